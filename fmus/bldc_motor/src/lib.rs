@@ -1,0 +1,129 @@
+//! The `BldcMotor` FMU: the BLDC motor as its DC-equivalent armature circuit
+//! (thesis eq. 7.17, table 7.1), integrated exactly over each communication
+//! step with `V_a` and `omega_m` held ([`agv_models::motor`]).
+#![allow(non_snake_case)]
+
+use agv_models::motor::{Motor, MotorParameters};
+use fmi2::{CoSimModel, ModelInfo, Variable};
+use serde::{Deserialize, Serialize};
+
+/// The unit's state: the motor and its two inputs.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct BldcMotorFmu {
+    motor: Motor,
+    /// Armature voltage `V_a` [V].
+    V_a: f64,
+    /// Motor shaft speed `omega_m` [rad/s].
+    omega_m: f64,
+}
+
+impl Default for BldcMotorFmu {
+    fn default() -> Self {
+        Self {
+            motor: Motor::new(MotorParameters::default()),
+            V_a: 0.0,
+            omega_m: 0.0,
+        }
+    }
+}
+
+type V = Variable<BldcMotorFmu>;
+
+static VARIABLES: [V; 11] = [
+    V::input("V_a", "V", "armature voltage", |m| m.V_a, |m, v| m.V_a = v),
+    V::input(
+        "omega_m",
+        "rad/s",
+        "motor shaft speed (held over a step)",
+        |m| m.omega_m,
+        |m, v| m.omega_m = v,
+    ),
+    V::output("i_a", "A", "armature current (eq. 7.17)", |m| m.motor.i_a()),
+    V::output(
+        "tau_m",
+        "N.m",
+        "motor torque tau_m = K_m i_a (eq. 7.17)",
+        |m| m.motor.tau_m(),
+    ),
+    V::output("emf", "V", "back EMF E = K_w omega_m (eq. 7.17)", |m| {
+        m.motor.emf(m.omega_m)
+    })
+    .depends_on(&["omega_m"]),
+    V::boolean_output(
+        "limited",
+        "the current sits at the drive's limit i_max",
+        |m| m.motor.is_limited(),
+    ),
+    V::parameter(
+        "R_a",
+        "Ohm",
+        "equivalent terminal resistance (table 7.1)",
+        |m| m.motor.params.R_a,
+        |m, v| m.motor.params.R_a = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "L_a",
+        "H",
+        "equivalent terminal inductance (table 7.1)",
+        |m| m.motor.params.L_a,
+        |m, v| m.motor.params.L_a = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "K_m",
+        "N.m/A",
+        "torque constant (table 7.1)",
+        |m| m.motor.params.K_m,
+        |m, v| m.motor.params.K_m = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "K_w",
+        "V.s/rad",
+        "speed constant (table 7.1)",
+        |m| m.motor.params.K_w,
+        |m, v| m.motor.params.K_w = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "i_max",
+        "A",
+        "drive current limit; 0 = no limit",
+        |m| m.motor.params.i_max,
+        |m, v| m.motor.params.i_max = v,
+    )
+    .min(0.0),
+];
+
+impl CoSimModel for BldcMotorFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "BldcMotor",
+        description: "BLDC motor of the Agilino AGV as a DC-equivalent RL circuit (thesis eq. 7.17, table 7.1), exact for held inputs",
+        default_experiment: (0.0, 0.1, 1e-3),
+        equations: "tau_m = K_m i_a                               (eq. 7.17)\n\
+                    E     = K_w omega_m                           (eq. 7.17)\n\
+                    L_a di_a/dt = V_a - R_a i_a - E               (eq. 7.17)\n\
+                    over a step h with V_a, omega_m held (exact):\n\
+                    i_ss = (V_a - K_w omega_m) / R_a\n\
+                    i_a(t+h) = i_ss + (i_a(t) - i_ss) exp(-h R_a / L_a)\n\
+                    with i_max > 0: i_a clamped to [-i_max, i_max]\n\
+                    time constant tau_arm = L_a / R_a = 2.73 ms   (eq. 7.19)",
+    };
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        self.motor.params.validate()
+    }
+
+    #[inline]
+    fn do_step(&mut self, _t: f64, h: f64, _warnings: &mut Vec<String>) -> Result<(), String> {
+        self.motor.step(self.V_a, self.omega_m, h);
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(BldcMotorFmu);

@@ -1,0 +1,36 @@
+//! Physics of the AGV drive train as plain Rust (no FMI); the FMU crates wrap it.
+//!
+//! One module per physical part. All quantities are SI (V, A, Ω, H, N·m,
+//! rad/s, kg·m², s). Names are the thesis symbols (`R_a`, `K_m`, `tau_w`, …),
+//! and each formula cites the thesis equation it comes from.
+
+pub mod gearbox;
+pub mod motor;
+
+/// `Ok` when `value` is finite and `> 0`; otherwise an error naming the parameter.
+fn positive(name: &str, value: f64) -> Result<(), String> {
+    require(
+        value.is_finite() && value > 0.0,
+        name,
+        value,
+        "finite and > 0",
+    )
+}
+
+/// `Ok` when `value` is finite and `>= 0`; otherwise an error naming the parameter.
+fn non_negative(name: &str, value: f64) -> Result<(), String> {
+    require(
+        value.is_finite() && value >= 0.0,
+        name,
+        value,
+        "finite and >= 0",
+    )
+}
+
+fn require(ok: bool, name: &str, value: f64, rule: &str) -> Result<(), String> {
+    if ok {
+        Ok(())
+    } else {
+        Err(format!("{name} must be {rule}, got {value}"))
+    }
+}

@@ -1,0 +1,104 @@
+//! `cargo xtask`: the project's build, demo and test commands.
+//!
+//! - `cargo xtask fmus`: build every unit in release mode and package it as
+//!   `target/fmus/<ModelIdentifier>.fmu`;
+//! - `cargo xtask demo`: the main job (for now the motor + gearbox demo);
+//! - `cargo xtask test`: every Rust test, then the FMPy tests in a virtual
+//!   environment made from `tests/requirements.txt`;
+//! - `cargo xtask bench`: the benchmarks.
+mod demo;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// The unit crates, each a cdylib that becomes one FMU.
+const UNITS: &[&str] = &["bldc_motor", "gearbox"];
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmus") => build_fmus().map(|_| ()),
+        Some("demo") => build_fmus().and_then(|dir| demo::run(&dir)),
+        Some("test") => test(),
+        Some("bench") => run(Command::new(cargo())
+            .args(["bench", "--workspace"])
+            .args(&args[1..])),
+        _ => Err("usage: cargo xtask <fmus|demo|test|bench>".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
+}
+
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
+}
+
+fn cargo() -> String {
+    std::env::var("CARGO").unwrap_or_else(|_| "cargo".into())
+}
+
+fn run(cmd: &mut Command) -> Result<(), String> {
+    let status = cmd
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("{cmd:?}: {e}"))?;
+    status
+        .success()
+        .then_some(())
+        .ok_or_else(|| format!("{cmd:?} failed ({status})"))
+}
+
+/// Builds the units in release mode and packages them into `target/fmus`.
+fn build_fmus() -> Result<PathBuf, String> {
+    let mut build = Command::new(cargo());
+    build.args(["build", "--release", "--quiet"]);
+    for unit in UNITS {
+        build.args(["-p", unit]);
+    }
+    run(&mut build)?;
+    let out = target_dir().join("fmus");
+    for unit in UNITS {
+        let library = target_dir().join("release").join(format!("lib{unit}.so"));
+        let fmu = fmi2::package::package_library(&library, &out)?;
+        let size = std::fs::metadata(&fmu).map_err(|e| e.to_string())?.len();
+        println!("packaged {} ({} kB)", fmu.display(), size.div_ceil(1024));
+    }
+    Ok(out)
+}
+
+/// All Rust tests, then the Python (FMPy) tests against the packaged FMUs.
+fn test() -> Result<(), String> {
+    run(Command::new(cargo()).args(["test", "--workspace"]))?;
+    build_fmus()?;
+    let venv = target_dir().join("venv");
+    let python = venv.join("bin").join("python");
+    if !python.exists() {
+        run(Command::new("python3").arg("-m").arg("venv").arg(&venv))?;
+    }
+    run(Command::new(&python).args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+        "-r",
+        "tests/requirements.txt",
+    ]))?;
+    run(Command::new(&python)
+        .args(["-m", "pytest", "-q", "tests"])
+        .env("AGVSIM_FMU_DIR", target_dir().join("fmus")))
+}

@@ -1,0 +1,26 @@
+"""Shared fixtures: where the packaged FMUs are (`cargo xtask fmus`)."""
+import os
+import pathlib
+
+import pytest
+
+FMU_DIR = pathlib.Path(
+    os.environ.get("AGVSIM_FMU_DIR", pathlib.Path(__file__).parent.parent / "target" / "fmus")
+)
+
+
+def fmu_path(model_identifier: str) -> str:
+    path = FMU_DIR / f"{model_identifier}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} is missing: run `cargo xtask fmus` first")
+    return str(path)
+
+
+@pytest.fixture
+def bldc_motor() -> str:
+    return fmu_path("BldcMotor")
+
+
+@pytest.fixture
+def gearbox() -> str:
+    return fmu_path("Gearbox")

@@ -67,8 +67,12 @@ fn describe_library(library: &Path) -> Result<(String, String), String> {
     }
 }
 
+/// Writes the archive under a temporary name and renames it into place, so
+/// a reader (or a concurrent packager) never sees half an `.fmu`.
 fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::error::Error>> {
-    let mut zip = zip::ZipWriter::new(std::fs::File::create(path)?);
+    let dir = path.parent().ok_or("the .fmu path has no directory")?;
+    let file = tempfile::NamedTempFile::new_in(dir)?;
+    let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
@@ -76,26 +80,24 @@ fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::
         zip.start_file(*name, options)?;
         zip.write_all(bytes)?;
     }
-    zip.finish()?;
+    zip.finish()?.persist(path)?;
     Ok(())
 }
 
-/// The library cargo built for `crate_name` next to the running test or
-/// benchmark executable (`target/<profile>/deps/<exe>`), for hosts that
-/// package the unit they are testing.
-pub fn built_cdylib(crate_name: &str) -> Result<PathBuf, String> {
+/// Packages the unit library cargo built for `crate_name` next to the
+/// running test or benchmark executable (`target/<profile>/deps/<exe>`) into
+/// `target/<profile>/test-fmus/`: how hosts test the unit they are built with.
+pub fn package_built_unit(crate_name: &str) -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let profile_dir = exe
         .parent()
         .and_then(Path::parent)
         .ok_or_else(|| format!("{} has no target/<profile> directory", exe.display()))?;
-    let lib = profile_dir.join(format!("lib{crate_name}.so"));
-    lib.exists().then_some(lib.clone()).ok_or_else(|| {
-        format!(
-            "{} is not built (crate-type must include cdylib)",
-            lib.display()
-        )
-    })
+    let library = profile_dir.join(format!("lib{crate_name}.so"));
+    if !library.exists() {
+        return Err(format!("{} is not built (crate-type must include cdylib)", library.display()));
+    }
+    package_library(&library, &profile_dir.join("test-fmus"))
 }
 
 /// `documentation/index.html`: the unit's equations and its variable table

@@ -8,11 +8,7 @@ use std::sync::OnceLock;
 /// `BldcMotor.fmu`, packaged once per test binary.
 pub fn fmu() -> Fmu {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
-    let path = PATH.get_or_init(|| {
-        let library = fmi2::package::built_cdylib("bldc_motor").unwrap();
-        let out = library.parent().unwrap().join("test-fmus");
-        fmi2::package::package_library(&library, &out).unwrap()
-    });
+    let path = PATH.get_or_init(|| fmi2::package::package_built_unit("bldc_motor").unwrap());
     Fmu::load(path).unwrap()
 }
 

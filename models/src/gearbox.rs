@@ -206,6 +206,37 @@ impl Gearbox {
     }
 }
 
+/// Inertias of one transmission line (thesis ch. 4.3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TransmissionInertia {
+    /// Wheel about its axle `J_w` [kg·m²].
+    pub J_w: f64,
+    /// Motor rotor `J_mot` [kg·m²], at the motor shaft.
+    pub J_mot: f64,
+    /// Gearbox `J_rid` [kg·m²], at its input shaft.
+    pub J_rid: f64,
+}
+
+impl Default for TransmissionInertia {
+    /// Ch. 4.3: `J_w = 40e-4`, `J_mot = 1.890e-4`, `J_rid = 1.387e-4` kg·m².
+    fn default() -> Self {
+        Self {
+            J_w: 40e-4,
+            J_mot: 1.890e-4,
+            J_rid: 1.387e-4,
+        }
+    }
+}
+
+impl TransmissionInertia {
+    /// Total inertia at the wheel `J_tot = J_w + n² J_mot + n² J_rid`
+    /// [kg·m²] (eq. 4.18): what a lifted wheel spins up with.
+    pub fn J_tot(&self, n: f64) -> f64 {
+        self.J_w + n * n * (self.J_mot + self.J_rid)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -339,5 +370,11 @@ mod tests {
         bad_zone.friction.omega_t = 0.0;
         let err = bad_zone.validate().unwrap_err();
         assert!(err.starts_with("friction.omega_t"), "{err}");
+    }
+
+    #[test]
+    fn lifted_wheel_inertia_is_eq_4_18() {
+        // 0.004 + 625 (1.890e-4 + 1.387e-4) kg·m²
+        assert_close(TransmissionInertia::default().J_tot(25.0), 0.2088125, 1e-12);
     }
 }

@@ -7,7 +7,7 @@
 //!
 //! A unit crate is a `cdylib` that declares its model and calls the macro:
 //!
-//! ```ignore
+//! ```text
 //! fmi2::export_fmu!(BldcMotorFmu);
 //! ```
 pub mod abi;

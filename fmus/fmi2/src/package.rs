@@ -95,7 +95,10 @@ pub fn package_built_unit(crate_name: &str) -> Result<PathBuf, String> {
         .ok_or_else(|| format!("{} has no target/<profile> directory", exe.display()))?;
     let library = profile_dir.join(format!("lib{crate_name}.so"));
     if !library.exists() {
-        return Err(format!("{} is not built (crate-type must include cdylib)", library.display()));
+        return Err(format!(
+            "{} is not built (crate-type must include cdylib)",
+            library.display()
+        ));
     }
     package_library(&library, &profile_dir.join("test-fmus"))
 }

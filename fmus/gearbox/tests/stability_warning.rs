@@ -6,7 +6,12 @@ use fmi2::import::{Fmu, Instance};
 
 fn gearbox(omega_t: f64) -> Instance {
     let fmu = Fmu::load(&fmi2::package::package_built_unit("gearbox").unwrap()).unwrap();
-    let vr = |name: &str| fmu.model_description().variable(name).unwrap().value_reference;
+    let vr = |name: &str| {
+        fmu.model_description()
+            .variable(name)
+            .unwrap()
+            .value_reference
+    };
     let mut inst = fmu.instantiate("gear", false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.set_real(&[vr("omega_t")], &[omega_t]).unwrap();
@@ -30,7 +35,10 @@ fn the_thesis_zone_is_too_narrow_at_one_millisecond() {
     assert_eq!(inst.do_step(0.0, 1e-3).unwrap(), fmi2Status::WARNING);
     let w = warnings(&inst);
     assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("omega_t = 0.01 rad/s is below h n^2 f_coul / J_eff = 0.2563 rad/s"), "{w:?}");
+    assert!(
+        w[0].contains("omega_t = 0.01 rad/s is below h n^2 f_coul / J_eff = 0.2563 rad/s"),
+        "{w:?}"
+    );
     // Once per step size.
     assert_eq!(inst.do_step(1e-3, 1e-3).unwrap(), fmi2Status::OK);
     assert!(warnings(&inst).is_empty());

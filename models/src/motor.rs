@@ -209,7 +209,9 @@ mod tests {
     #[test]
     fn time_constants_match_eq_7_19() {
         let p = MotorParameters::default();
-        // The thesis rounds these to 2.73 ms and 4.0 ms.
+        // The thesis prints 2.73 ms and 4.0 ms (for J_t = 8.077e-4 kg·m²).
+        assert_eq!(format!("{:.2}", p.tau_arm() * 1e3), "2.73");
+        assert_eq!(format!("{:.1}", p.tau_mec(J_T) * 1e3), "4.0");
         assert!((p.tau_arm() - 2.727e-3).abs() < 5e-7, "{}", p.tau_arm());
         assert!(
             (p.tau_mec(J_T) - 4.045e-3).abs() < 5e-6,

@@ -8,6 +8,11 @@
 //! logged (there is no logger without an instance) and is answered with
 //! `fmi2Error` alone.
 //!
+//! Logging: errors (`logStatusError`) and warnings (`logStatusWarning`) are
+//! status reports, on unless switched off by name with
+//! `fmi2SetDebugLogging`; `logCalls` is debug logging, on with `loggingOn`
+//! at instantiation or `fmi2SetDebugLogging(c, fmi2True, 0, NULL)`.
+//!
 //! [`export_fmu!`]: crate::export_fmu
 use crate::abi::*;
 use crate::instance::{allowed, Instance, Log, Outcome};

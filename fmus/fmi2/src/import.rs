@@ -421,28 +421,33 @@ impl Instance {
         self.check("fmi2SetupExperiment", s)
     }
 
-    pub fn enter_initialization_mode(&mut self) -> CallResult<fmi2Status> {
+    /// Calls one of the functions that take only the component.
+    fn call(&mut self, function: &'static str, f: fmi2TerminateTYPE) -> CallResult<fmi2Status> {
         // SAFETY: a live component of this FMU.
-        let s = unsafe { (self.fmu.0.functions.enter_initialization_mode)(self.component) };
-        self.check("fmi2EnterInitializationMode", s)
+        let s = unsafe { f(self.component) };
+        self.check(function, s)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult<fmi2Status> {
+        self.call(
+            "fmi2EnterInitializationMode",
+            self.fmu.0.functions.enter_initialization_mode,
+        )
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult<fmi2Status> {
-        // SAFETY: a live component of this FMU.
-        let s = unsafe { (self.fmu.0.functions.exit_initialization_mode)(self.component) };
-        self.check("fmi2ExitInitializationMode", s)
+        self.call(
+            "fmi2ExitInitializationMode",
+            self.fmu.0.functions.exit_initialization_mode,
+        )
     }
 
     pub fn terminate(&mut self) -> CallResult<fmi2Status> {
-        // SAFETY: a live component of this FMU.
-        let s = unsafe { (self.fmu.0.functions.terminate)(self.component) };
-        self.check("fmi2Terminate", s)
+        self.call("fmi2Terminate", self.fmu.0.functions.terminate)
     }
 
     pub fn reset(&mut self) -> CallResult<fmi2Status> {
-        // SAFETY: a live component of this FMU.
-        let s = unsafe { (self.fmu.0.functions.reset)(self.component) };
-        self.check("fmi2Reset", s)
+        self.call("fmi2Reset", self.fmu.0.functions.reset)
     }
 
     /// `fmi2DoStep(t, h)`.

@@ -84,22 +84,27 @@ fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::
     Ok(())
 }
 
-/// Packages the unit library cargo built for `crate_name` next to the
-/// running test or benchmark executable (`target/<profile>/deps/<exe>`) into
-/// `target/<profile>/test-fmus/`: how hosts test the unit they are built with.
+/// Packages the unit library cargo built for `crate_name` together with
+/// the running test or benchmark executable into
+/// `target/<profile>/test-fmus/`: how hosts test the unit they are built
+/// with. `cargo test` leaves that library beside the executable in
+/// `target/<profile>/deps/` (`cargo build` also copies it one level up).
 pub fn package_built_unit(crate_name: &str) -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let profile_dir = exe
+    let deps = exe
         .parent()
-        .and_then(Path::parent)
-        .ok_or_else(|| format!("{} has no target/<profile> directory", exe.display()))?;
-    let library = profile_dir.join(format!("lib{crate_name}.so"));
-    if !library.exists() {
-        return Err(format!(
-            "{} is not built (crate-type must include cdylib)",
-            library.display()
-        ));
-    }
+        .ok_or_else(|| format!("{} has no directory", exe.display()))?;
+    let profile_dir = deps.parent().unwrap_or(deps);
+    let name = format!("lib{crate_name}.so");
+    let library = [deps.join(&name), profile_dir.join(&name)]
+        .into_iter()
+        .find(|l| l.exists())
+        .ok_or_else(|| {
+            format!(
+                "{name} is not built in {} (crate-type must include cdylib)",
+                deps.display()
+            )
+        })?;
     package_library(&library, &profile_dir.join("test-fmus"))
 }
 

@@ -38,10 +38,18 @@ impl CoSimModel for Fragile {
     }
 }
 
-unsafe extern "C" fn logger(env: *mut c_void, _: fmi2String, status: fmi2Status, category: fmi2String, msg: fmi2String) {
+unsafe extern "C" fn logger(
+    env: *mut c_void,
+    _: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    msg: fmi2String,
+) {
     let sink = &*(env as *const Mutex<Vec<(fmi2Status, String, String)>>);
     let text = |s: fmi2String| CStr::from_ptr(s).to_string_lossy().into_owned();
-    sink.lock().unwrap().push((status, text(category), text(msg)));
+    sink.lock()
+        .unwrap()
+        .push((status, text(category), text(msg)));
 }
 
 #[test]
@@ -50,7 +58,19 @@ fn a_panicking_step_is_an_error_not_a_crash() {
     let callbacks = fmi2CallbackFunctions {
         // SAFETY: a fixed-argument logger called through the variadic type
         // (see fmi2::import).
-        logger: Some(unsafe { std::mem::transmute::<unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String), unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(logger) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String),
+                unsafe extern "C" fn(
+                    *mut c_void,
+                    fmi2String,
+                    fmi2Status,
+                    fmi2String,
+                    fmi2String,
+                    ...
+                ),
+            >(logger)
+        }),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
@@ -59,12 +79,27 @@ fn a_panicking_step_is_an_error_not_a_crash() {
     let guid = std::ffi::CString::new(fmi2::model::guid::<Fragile>()).unwrap();
     unsafe {
         let start = |name: &CStr, u: f64| {
-            let c = export::instantiate::<Fragile>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), &callbacks, 0);
+            let c = export::instantiate::<Fragile>(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                &callbacks,
+                0,
+            );
             assert!(!c.is_null());
-            assert_eq!(export::setup_experiment::<Fragile>(c, 0, 0.0, 0.0), fmi2Status::OK);
+            assert_eq!(
+                export::setup_experiment::<Fragile>(c, 0, 0.0, 0.0),
+                fmi2Status::OK
+            );
             assert_eq!(export::set_real::<Fragile>(c, &0, 1, &u), fmi2Status::OK);
-            assert_eq!(export::enter_initialization_mode::<Fragile>(c), fmi2Status::OK);
-            assert_eq!(export::exit_initialization_mode::<Fragile>(c), fmi2Status::OK);
+            assert_eq!(
+                export::enter_initialization_mode::<Fragile>(c),
+                fmi2Status::OK
+            );
+            assert_eq!(
+                export::exit_initialization_mode::<Fragile>(c),
+                fmi2Status::OK
+            );
             c
         };
         let bad = start(c"bad", -1.0);
@@ -77,21 +112,37 @@ fn a_panicking_step_is_an_error_not_a_crash() {
         assert_eq!(status, fmi2Status::ERROR);
         let logged = log.lock().unwrap().clone();
         assert!(
-            logged.iter().any(|(s, cat, m)| *s == fmi2Status::ERROR && cat == "logStatusError" && m.contains("internal error: u = -1 is negative")),
+            logged.iter().any(|(s, cat, m)| *s == fmi2Status::ERROR
+                && cat == "logStatusError"
+                && m.contains("internal error: u = -1 is negative")),
             "{logged:?}"
         );
-        assert_eq!(export::do_step::<Fragile>(bad, 0.0, 0.1), fmi2Status::ERROR, "in the error state until reset");
+        assert_eq!(
+            export::do_step::<Fragile>(bad, 0.0, 0.1),
+            fmi2Status::ERROR,
+            "in the error state until reset"
+        );
 
         // The other instance steps on.
         assert_eq!(export::do_step::<Fragile>(good, 0.0, 0.1), fmi2Status::OK);
         let mut y = 0.0;
-        assert_eq!(export::get_real::<Fragile>(good, &1, 1, &mut y), fmi2Status::OK);
+        assert_eq!(
+            export::get_real::<Fragile>(good, &1, 1, &mut y),
+            fmi2Status::OK
+        );
         assert_eq!(y, 6.0);
 
         // Reset recovers the failed one.
         assert_eq!(export::reset::<Fragile>(bad), fmi2Status::OK);
-        assert_eq!(export::set_real::<Fragile>(bad, &0, 1, &1.0), fmi2Status::OK);
-        assert_eq!(export::get_real::<Fragile>(bad, null(), 0, std::ptr::null_mut()), fmi2Status::ERROR, "no get in Instantiated");
+        assert_eq!(
+            export::set_real::<Fragile>(bad, &0, 1, &1.0),
+            fmi2Status::OK
+        );
+        assert_eq!(
+            export::get_real::<Fragile>(bad, null(), 0, std::ptr::null_mut()),
+            fmi2Status::ERROR,
+            "no get in Instantiated"
+        );
 
         export::free_instance::<Fragile>(bad);
         export::free_instance::<Fragile>(good);

@@ -303,11 +303,6 @@ pub unsafe fn no_variables_of_type<M: CoSimModel, T>(
     })
 }
 
-/// The set mask for [`no_variables_of_type`].
-pub const SET: u8 = allowed::SET;
-/// The get mask for [`no_variables_of_type`].
-pub const GET: u8 = allowed::GET;
-
 /// # Safety
 /// As [`with`].
 pub unsafe fn do_step<M: CoSimModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real) -> fmi2Status {

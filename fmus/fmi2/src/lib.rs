@@ -122,7 +122,14 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                x::no_variables_of_type::<$m, _>(c, "fmi2GetInteger", x::GET, vr, nvr, value)
+                x::no_variables_of_type::<$m, _>(
+                    c,
+                    "fmi2GetInteger",
+                    $crate::instance::allowed::GET,
+                    vr,
+                    nvr,
+                    value,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBoolean(
@@ -140,7 +147,14 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                x::no_variables_of_type::<$m, _>(c, "fmi2GetString", x::GET, vr, nvr, value)
+                x::no_variables_of_type::<$m, _>(
+                    c,
+                    "fmi2GetString",
+                    $crate::instance::allowed::GET,
+                    vr,
+                    nvr,
+                    value,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetReal(
@@ -158,7 +172,14 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
-                x::no_variables_of_type::<$m, _>(c, "fmi2SetInteger", x::SET, vr, nvr, value)
+                x::no_variables_of_type::<$m, _>(
+                    c,
+                    "fmi2SetInteger",
+                    $crate::instance::allowed::SET,
+                    vr,
+                    nvr,
+                    value,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetBoolean(
@@ -176,7 +197,14 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2String,
             ) -> fmi2Status {
-                x::no_variables_of_type::<$m, _>(c, "fmi2SetString", x::SET, vr, nvr, value)
+                x::no_variables_of_type::<$m, _>(
+                    c,
+                    "fmi2SetString",
+                    $crate::instance::allowed::SET,
+                    vr,
+                    nvr,
+                    value,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(

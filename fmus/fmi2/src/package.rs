@@ -80,7 +80,11 @@ fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::
         zip.start_file(*name, options)?;
         zip.write_all(bytes)?;
     }
-    zip.finish()?.persist(path)?;
+    let file = zip.finish()?;
+    // A temporary file is private (0600); an .fmu is for everyone to read.
+    file.as_file()
+        .set_permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644))?;
+    file.persist(path)?;
     Ok(())
 }
 

@@ -1,6 +1,14 @@
 //! The orchestrator: loads FMI 2.0 Co-Simulation FMUs (any tool's, through
-//! [`fmi2::import`]) and runs systems of them.
+//! [`fmi2::import`]) and runs systems of them (DESIGN section 6).
 //!
-//! So far it inspects an FMU; system descriptions (TOML, SSP) and the
-//! master algorithms are to come (DESIGN section 6).
+//! The pieces, in the order a run uses them: a description is read into
+//! one [`system::System`] ([`system_toml`]); [`validate`] checks it against
+//! the FMUs' model descriptions and resolves every name to a value
+//! reference; [`graph`] orders the components and finds algebraic loops;
+//! [`execution`] instantiates, initializes and steps them with a master
+//! algorithm, handing each recorded row to the [`recorder`]; [`output`]
+//! writes the summary and the plots.
 pub mod inspect;
+pub mod system;
+pub mod system_toml;
+pub mod validate;

@@ -2,7 +2,9 @@
 //! through a safe API. The orchestrator and every test host use it, so
 //! there is one importer.
 //!
-//! Loading unzips the archive into a private temporary directory, reads
+//! Loading unzips the archive into a cache directory named by the SHA-256
+//! of its bytes (reused across runs; an extraction is renamed into place
+//! whole, so runs that start at once never see half of one), reads
 //! `modelDescription.xml` with the tolerant [`crate::schema`], opens
 //! `binaries/linux64/<modelIdentifier>.so` with libloading and resolves
 //! every common and Co-Simulation `fmi2*` function up front, naming all that
@@ -101,32 +103,62 @@ functions! {
 #[derive(Clone)]
 pub struct Fmu(Arc<Loaded>);
 
-/// Field order is drop order: the library is closed before its directory
-/// is deleted.
 struct Loaded {
     functions: Functions,
     model_description: ModelDescription,
     resources_uri: CString,
     _library: libloading::Library,
-    _dir: tempfile::TempDir,
+}
+
+/// Where unpacked FMUs are kept: `$AGVSIM_CACHE`, else
+/// `$XDG_CACHE_HOME/agvsim/fmus`, else `~/.cache/agvsim/fmus`.
+pub fn cache_root() -> std::path::PathBuf {
+    let var = |name| {
+        std::env::var_os(name)
+            .filter(|v| !v.is_empty())
+            .map(std::path::PathBuf::from)
+    };
+    var("AGVSIM_CACHE")
+        .or_else(|| var("XDG_CACHE_HOME").map(|d| d.join("agvsim").join("fmus")))
+        .or_else(|| var("HOME").map(|d| d.join(".cache").join("agvsim").join("fmus")))
+        .unwrap_or_else(|| std::env::temp_dir().join("agvsim-fmus"))
+}
+
+/// Unpacks the archive `bytes` into the cache (once per content) and
+/// returns its directory.
+fn unpack(bytes: &[u8]) -> Result<std::path::PathBuf, String> {
+    use sha2::Digest;
+    let root = cache_root();
+    let hash = sha2::Sha256::digest(bytes);
+    let dir = root.join(hash.iter().map(|b| format!("{b:02x}")).collect::<String>());
+    if dir.exists() {
+        return Ok(dir);
+    }
+    std::fs::create_dir_all(&root).map_err(|e| format!("cache {}: {e}", root.display()))?;
+    let partial = tempfile::Builder::new()
+        .prefix(".unpacking-")
+        .tempdir_in(&root)
+        .map_err(|e| format!("cache {}: {e}", root.display()))?;
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes))
+        .map_err(|e| format!("not a zip archive ({e})"))?;
+    archive
+        .extract(partial.path())
+        .map_err(|e| format!("cannot unzip ({e})"))?;
+    match std::fs::rename(partial.path(), &dir) {
+        Ok(()) => Ok(dir),
+        // Another run renamed the same content into place first.
+        Err(_) if dir.exists() => Ok(dir),
+        Err(e) => Err(format!("cache {}: {e}", dir.display())),
+    }
 }
 
 impl Fmu {
-    /// Unzips, reads and opens the `.fmu` at `path`.
+    /// Unpacks (into the cache), reads and opens the `.fmu` at `path`.
     pub fn load(path: &Path) -> Result<Self, LoadError> {
         let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
-        let file = std::fs::File::open(path).map_err(|e| at(&e))?;
-        let mut archive =
-            zip::ZipArchive::new(file).map_err(|e| at(&format!("not a zip archive ({e})")))?;
-        let dir = tempfile::Builder::new()
-            .prefix("agvsim-fmu-")
-            .tempdir()
-            .map_err(|e| at(&e))?;
-        archive
-            .extract(dir.path())
-            .map_err(|e| at(&format!("cannot unzip ({e})")))?;
-
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+        let bytes = std::fs::read(path).map_err(|e| at(&e))?;
+        let dir = unpack(&bytes).map_err(|e| at(&e))?;
+        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
             .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
         let model_description = ModelDescription::from_xml(&xml)
             .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
@@ -136,7 +168,6 @@ impl Fmu {
             .ok_or_else(|| at(&"not a Co-Simulation FMU (no <CoSimulation> element)"))?
             .model_identifier;
         let binary = dir
-            .path()
             .join("binaries")
             .join(crate::package::PLATFORM)
             .join(format!("{id}.so"));
@@ -153,14 +184,12 @@ impl Fmu {
         // SAFETY: these symbols are the FMI 2.0 functions of that name.
         let functions = unsafe { Functions::resolve(&library) }
             .map_err(|missing| at(&format!("{id}.so lacks {}", missing.join(", "))))?;
-        let resources_uri =
-            CString::new(file_uri(&dir.path().join("resources"))).map_err(|e| at(&e))?;
+        let resources_uri = CString::new(file_uri(&dir.join("resources"))).map_err(|e| at(&e))?;
         Ok(Self(Arc::new(Loaded {
             functions,
             model_description,
             resources_uri,
             _library: library,
-            _dir: dir,
         })))
     }
 

@@ -1,0 +1,264 @@
+//! The in-memory system: components, connections, experiment, recording
+//! and plots. Every description form (TOML now, SSP later) is read into
+//! this one model, so the masters never know where a system came from.
+//! Each element keeps the place it was written ([`Location`]), so that
+//! validation and run-time errors can name the file and line.
+use std::fmt;
+use std::path::PathBuf;
+
+/// Where something was written: a file and a 1-based line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Location {
+    pub file: PathBuf,
+    pub line: usize,
+}
+
+impl Location {
+    /// A value given on the command line (`--set`).
+    pub fn command_line() -> Self {
+        Self {
+            file: PathBuf::from("--set"),
+            line: 0,
+        }
+    }
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            0 => write!(f, "{}", self.file.display()),
+            line => write!(f, "{}:{line}", self.file.display()),
+        }
+    }
+}
+
+/// An error in a system, named by where it was written when it was.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemError {
+    pub at: Option<Location>,
+    pub message: String,
+}
+
+impl SystemError {
+    pub fn at(at: &Location, message: impl Into<String>) -> Self {
+        Self {
+            at: Some(at.clone()),
+            message: message.into(),
+        }
+    }
+
+    pub fn new(message: impl Into<String>) -> Self {
+        Self {
+            at: None,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for SystemError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.at {
+            Some(at) => write!(f, "{at}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for SystemError {}
+
+/// A value given to a variable: its start value (parameters, inputs).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i64),
+    Boolean(bool),
+    String(String),
+}
+
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Value::Real(v) => write!(f, "{v}"),
+            Value::Integer(v) => write!(f, "{v}"),
+            Value::Boolean(v) => write!(f, "{v}"),
+            Value::String(v) => write!(f, "{v:?}"),
+        }
+    }
+}
+
+/// What a setting may set: what the description's table promised, or
+/// either (a `--set` on the command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SettingKind {
+    Parameter,
+    Input,
+    ParameterOrInput,
+}
+
+/// A start value for one variable of a component; a later setting of the
+/// same variable overrides an earlier one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    pub variable: String,
+    pub value: Value,
+    pub kind: SettingKind,
+    pub at: Location,
+}
+
+/// One FMU instance of the system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Component {
+    pub name: String,
+    /// The `.fmu` file, resolved against the description's directory.
+    pub fmu: PathBuf,
+    /// Multi-rate: the component steps once every `every` macro steps.
+    pub every: u64,
+    /// Values of parameters and start values of inputs (which inputs no
+    /// connection drives keep).
+    pub settings: Vec<Setting>,
+    pub at: Location,
+}
+
+/// `component.variable`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Endpoint {
+    pub component: String,
+    pub variable: String,
+}
+
+impl Endpoint {
+    /// Parses `component.variable` (the variable may contain dots).
+    pub fn parse(text: &str) -> Option<Self> {
+        let (component, variable) = text.trim().split_once('.')?;
+        (!component.is_empty() && !variable.is_empty()).then(|| Self {
+            component: component.to_owned(),
+            variable: variable.to_owned(),
+        })
+    }
+}
+
+impl fmt::Display for Endpoint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}.{}", self.component, self.variable)
+    }
+}
+
+/// `to = factor * from + offset`, read at each communication point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connection {
+    pub from: Endpoint,
+    pub to: Endpoint,
+    pub factor: f64,
+    pub offset: f64,
+    /// An Integer output may drive a Real input only when asked for.
+    pub convert: bool,
+    pub at: Location,
+}
+
+/// How components exchange values at a communication point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    /// Components step in dependency order, each reading the newest outputs.
+    GaussSeidel,
+    /// All components step from the previous point's outputs.
+    Jacobi,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "gauss-seidel" => Ok(Self::GaussSeidel),
+            "jacobi" => Ok(Self::Jacobi),
+            other => Err(format!(
+                "unknown algorithm '{other}' (gauss-seidel or jacobi)"
+            )),
+        }
+    }
+}
+
+impl fmt::Display for Algorithm {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::GaussSeidel => "gauss-seidel",
+            Self::Jacobi => "jacobi",
+        })
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Experiment {
+    /// [s]
+    pub start: f64,
+    /// [s]
+    pub stop: f64,
+    /// Macro (communication) step [s].
+    pub step: f64,
+    pub algorithm: Algorithm,
+    /// Worker threads for Jacobi (1 = serial).
+    pub threads: usize,
+    /// Initialization: relative tolerance of the fixed point of an
+    /// algebraic loop, and the iteration limit.
+    pub tolerance: f64,
+    pub max_iterations: usize,
+}
+
+impl Default for Experiment {
+    fn default() -> Self {
+        Self {
+            start: 0.0,
+            stop: 1.0,
+            step: 1e-3,
+            algorithm: Algorithm::GaussSeidel,
+            threads: 1,
+            tolerance: 1e-10,
+            max_iterations: 100,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Recording {
+    /// The variables to record; `None` records every output.
+    pub variables: Option<Vec<(Endpoint, Location)>>,
+    /// Record every N macro steps (the last step is always recorded).
+    pub every: u64,
+}
+
+impl Default for Recording {
+    fn default() -> Self {
+        Self {
+            variables: None,
+            every: 1,
+        }
+    }
+}
+
+/// An SVG plot of recorded variables against time or another variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plot {
+    /// Relative to the output directory.
+    pub file: PathBuf,
+    /// `None` plots against time.
+    pub x: Option<Endpoint>,
+    pub y: Vec<Endpoint>,
+    pub at: Location,
+}
+
+/// A whole system, as read from its description.
+#[derive(Debug, Clone, PartialEq)]
+pub struct System {
+    /// The description file.
+    pub source: PathBuf,
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    pub experiment: Experiment,
+    pub recording: Recording,
+    pub plots: Vec<Plot>,
+}
+
+impl System {
+    pub fn component(&self, name: &str) -> Option<&Component> {
+        self.components.iter().find(|c| c.name == name)
+    }
+}

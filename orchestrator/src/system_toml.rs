@@ -1,0 +1,327 @@
+//! The TOML form of a system (DESIGN section 6), read into [`System`].
+//!
+//! ```toml
+//! [experiment]
+//! start = 0.0
+//! stop = 25.0
+//! step = 0.001                  # macro step [s]
+//! algorithm = "gauss-seidel"    # or "jacobi"; threads = N for Jacobi
+//!
+//! [components.motor_L]
+//! fmu = "../target/fmus/BldcMotor.fmu"   # relative to this file
+//! every = 1                     # optional: step every N macro steps
+//! parameters = { R_a = 0.055 }
+//! inputs = { V_a = 24.0 }       # start values of inputs
+//!
+//! connections = [
+//!   "ctrl_L.V_a -> motor_L.V_a",
+//!   { from = "gear_L.tau_w", to = "body.tau_L", factor = 1.0, offset = 0.0 },
+//! ]
+//!
+//! [recording]
+//! variables = ["body.x"]        # default: every output
+//! every = 10
+//!
+//! [[plots]]
+//! file = "path.svg"
+//! x = "body.x"                  # default: time
+//! y = ["body.y"]
+//! ```
+//!
+//! `connections` may stand at the top, before any table, or, as in the
+//! example above, after a component's table (where TOML puts it inside
+//! that table); both are the system's connections. Unknown keys are errors.
+use crate::system::*;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+use toml::Spanned;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSystem {
+    #[serde(default)]
+    experiment: RawExperiment,
+    #[serde(default)]
+    components: BTreeMap<String, Spanned<RawComponent>>,
+    #[serde(default)]
+    connections: Vec<Spanned<RawConnection>>,
+    #[serde(default)]
+    recording: RawRecording,
+    #[serde(default)]
+    plots: Vec<Spanned<RawPlot>>,
+}
+
+#[derive(Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawExperiment {
+    start: Option<f64>,
+    stop: Option<f64>,
+    step: Option<f64>,
+    algorithm: Option<Spanned<String>>,
+    threads: Option<usize>,
+    tolerance: Option<f64>,
+    max_iterations: Option<usize>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawComponent {
+    fmu: String,
+    every: Option<Spanned<i64>>,
+    #[serde(default)]
+    parameters: BTreeMap<String, Spanned<toml::Value>>,
+    #[serde(default)]
+    inputs: BTreeMap<String, Spanned<toml::Value>>,
+    #[serde(default)]
+    connections: Vec<Spanned<RawConnection>>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawConnection {
+    Arrow(String),
+    Table {
+        from: String,
+        to: String,
+        factor: Option<f64>,
+        offset: Option<f64>,
+        convert: Option<bool>,
+    },
+}
+
+#[derive(Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRecording {
+    variables: Option<Vec<Spanned<String>>>,
+    every: Option<Spanned<i64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPlot {
+    file: String,
+    x: Option<String>,
+    y: Vec<String>,
+}
+
+/// Reads the TOML system at `path`.
+pub fn read(path: &Path) -> Result<System, SystemError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| SystemError::new(format!("{}: {e}", path.display())))?;
+    parse(&text, path)
+}
+
+/// Parses `text`, the TOML system written at `path`.
+pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
+    let raw: RawSystem = toml::from_str(text).map_err(|e| {
+        let line = e.span().map_or(0, |s| line_of(text, s.start));
+        let message = e.message().to_owned();
+        SystemError::at(
+            &Location {
+                file: path.to_owned(),
+                line,
+            },
+            message,
+        )
+    })?;
+    let at = |span: std::ops::Range<usize>| Location {
+        file: path.to_owned(),
+        line: line_of(text, span.start),
+    };
+    let dir = path.parent().unwrap_or(Path::new("."));
+
+    let e = raw.experiment;
+    let default = Experiment::default();
+    let algorithm = match e.algorithm {
+        None => default.algorithm,
+        Some(a) => a
+            .get_ref()
+            .parse()
+            .map_err(|m: String| SystemError::at(&at(a.span()), m))?,
+    };
+    let experiment = Experiment {
+        start: e.start.unwrap_or(default.start),
+        stop: e.stop.unwrap_or(default.stop),
+        step: e.step.unwrap_or(default.step),
+        algorithm,
+        threads: e.threads.unwrap_or(default.threads).max(1),
+        tolerance: e.tolerance.unwrap_or(default.tolerance),
+        max_iterations: e.max_iterations.unwrap_or(default.max_iterations),
+    };
+
+    let mut components = Vec::new();
+    let mut raw_connections = raw.connections;
+    for (name, spanned) in raw.components {
+        let location = at(spanned.span());
+        let c = spanned.into_inner();
+        let every = match c.every {
+            None => 1,
+            Some(n) => positive(&n, &at(n.span()), "every")?,
+        };
+        let mut settings = Vec::new();
+        for (table, kind) in [
+            (c.parameters, SettingKind::Parameter),
+            (c.inputs, SettingKind::Input),
+        ] {
+            for (variable, value) in table {
+                let location = at(value.span());
+                settings.push(Setting {
+                    value: value_of(value.get_ref(), &location, &variable)?,
+                    variable,
+                    kind,
+                    at: location,
+                });
+            }
+        }
+        raw_connections.extend(c.connections);
+        components.push(Component {
+            name,
+            fmu: dir.join(c.fmu),
+            every,
+            settings,
+            at: location,
+        });
+    }
+    // In the order they are written.
+    components.sort_by_key(|c| c.at.line);
+
+    let connections = raw_connections
+        .into_iter()
+        .map(|spanned| connection(spanned.get_ref(), at(spanned.span())))
+        .collect::<Result<_, _>>()?;
+
+    let recording = Recording {
+        variables: raw
+            .recording
+            .variables
+            .map(|vars| {
+                vars.into_iter()
+                    .map(|v| {
+                        let location = at(v.span());
+                        endpoint(v.get_ref(), &location).map(|e| (e, location))
+                    })
+                    .collect::<Result<_, _>>()
+            })
+            .transpose()?,
+        every: match raw.recording.every {
+            None => 1,
+            Some(n) => positive(&n, &at(n.span()), "recording.every")?,
+        },
+    };
+
+    let plots = raw
+        .plots
+        .into_iter()
+        .map(|spanned| {
+            let location = at(spanned.span());
+            let p = spanned.into_inner();
+            Ok(Plot {
+                file: p.file.into(),
+                x: p.x.map(|x| endpoint(&x, &location)).transpose()?,
+                y: p.y
+                    .iter()
+                    .map(|y| endpoint(y, &location))
+                    .collect::<Result<_, _>>()?,
+                at: location,
+            })
+        })
+        .collect::<Result<_, SystemError>>()?;
+
+    Ok(System {
+        source: path.to_owned(),
+        components,
+        connections,
+        experiment,
+        recording,
+        plots,
+    })
+}
+
+/// The 1-based line of byte `offset` in `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())]
+        .bytes()
+        .filter(|&b| b == b'\n')
+        .count()
+        + 1
+}
+
+fn positive(n: &Spanned<i64>, at: &Location, key: &str) -> Result<u64, SystemError> {
+    u64::try_from(*n.get_ref())
+        .ok()
+        .filter(|&v| v > 0)
+        .ok_or_else(|| {
+            SystemError::at(
+                at,
+                format!("{key} = {} must be a positive integer", n.get_ref()),
+            )
+        })
+}
+
+fn endpoint(text: &str, at: &Location) -> Result<Endpoint, SystemError> {
+    Endpoint::parse(text).ok_or_else(|| {
+        SystemError::at(
+            at,
+            format!("'{text}' is not of the form component.variable"),
+        )
+    })
+}
+
+fn connection(raw: &RawConnection, at: Location) -> Result<Connection, SystemError> {
+    let (from, to, factor, offset, convert) = match raw {
+        RawConnection::Arrow(text) => {
+            let (from, to) = text.split_once("->").ok_or_else(|| {
+                SystemError::at(
+                    &at,
+                    format!("connection '{text}' is not of the form \"a.x -> b.u\""),
+                )
+            })?;
+            (from, to, None, None, None)
+        }
+        RawConnection::Table {
+            from,
+            to,
+            factor,
+            offset,
+            convert,
+        } => (from.as_str(), to.as_str(), *factor, *offset, *convert),
+    };
+    Ok(Connection {
+        from: endpoint(from, &at)?,
+        to: endpoint(to, &at)?,
+        factor: factor.unwrap_or(1.0),
+        offset: offset.unwrap_or(0.0),
+        convert: convert.unwrap_or(false),
+        at,
+    })
+}
+
+fn value_of(v: &toml::Value, at: &Location, variable: &str) -> Result<Value, SystemError> {
+    Ok(match v {
+        toml::Value::Float(f) => Value::Real(*f),
+        toml::Value::Integer(i) => Value::Integer(*i),
+        toml::Value::Boolean(b) => Value::Boolean(*b),
+        toml::Value::String(s) => Value::String(s.clone()),
+        other => {
+            return Err(SystemError::at(
+                at,
+                format!("'{variable}' = {other}: a value must be a number, a Boolean or a string"),
+            ))
+        }
+    })
+}
+
+/// Parses the value of a `--set comp.var=value`: a Boolean, an integer, a
+/// number, or else a string.
+pub fn parse_value(text: &str) -> Value {
+    match text.trim() {
+        "true" => Value::Boolean(true),
+        "false" => Value::Boolean(false),
+        t => t
+            .parse::<i64>()
+            .map(Value::Integer)
+            .or_else(|_| t.parse::<f64>().map(Value::Real))
+            .unwrap_or_else(|_| Value::String(t.to_owned())),
+    }
+}

@@ -1,0 +1,433 @@
+//! Checks a [`System`] against the model descriptions of its FMUs before
+//! anything runs, and resolves every name into a value reference: the
+//! result, a [`Plan`], is what the execution runs.
+//!
+//! Each error names where it was written (file and line) and the variable.
+use crate::system::*;
+use fmi2::import::Fmu;
+use fmi2::schema::{Causality, ModelDescription, ScalarVariable, Variability, VariableType};
+
+/// A variable of a component, resolved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct VarRef {
+    /// Index of the component in [`Plan::components`].
+    pub component: usize,
+    pub vr: u32,
+    pub kind: VariableType,
+}
+
+/// A component with its FMU loaded and its start values resolved.
+pub struct PlannedComponent {
+    pub name: String,
+    pub fmu: Fmu,
+    pub every: u64,
+    pub settings: Vec<(VarRef, Value)>,
+}
+
+/// A connection between resolved variables: `to = factor * from + offset`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Link {
+    pub from: VarRef,
+    pub to: VarRef,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// A system ready to run.
+pub struct Plan {
+    pub components: Vec<PlannedComponent>,
+    pub links: Vec<Link>,
+    pub experiment: Experiment,
+    /// Number of macro steps from start to stop.
+    pub steps: u64,
+    /// The recorded variables and their column names (`component.variable`).
+    pub recorded: Vec<(VarRef, String)>,
+    pub record_every: u64,
+    /// Inputs no connection drives: they keep their start value.
+    pub unconnected_inputs: Vec<String>,
+    /// For naming variables in messages: `component.variable` of a VarRef.
+    names: Vec<Vec<(u32, VariableType, String)>>,
+}
+
+impl Plan {
+    /// `component.variable` of `v`.
+    pub fn name_of(&self, v: VarRef) -> String {
+        let component = &self.components[v.component].name;
+        let variable = self.names[v.component]
+            .iter()
+            .find(|(vr, kind, _)| *vr == v.vr && *kind == v.kind)
+            .map_or("?", |(_, _, n)| n.as_str());
+        format!("{component}.{variable}")
+    }
+
+    /// The model description of component `i`.
+    pub fn description(&self, i: usize) -> &ModelDescription {
+        self.components[i].fmu.model_description()
+    }
+}
+
+/// Loads the FMUs of `system` and checks everything the run will rely on.
+pub fn plan(system: &System) -> Result<Plan, SystemError> {
+    let experiment = system.experiment.clone();
+    let steps = check_experiment(system)?;
+
+    let mut components = Vec::new();
+    for c in &system.components {
+        let fmu = Fmu::load(&c.fmu)
+            .map_err(|e| SystemError::at(&c.at, format!("component '{}': {e}", c.name)))?;
+        if steps % c.every != 0 {
+            return Err(SystemError::at(
+                &c.at,
+                format!(
+                    "component '{}': every = {} does not divide the {steps} macro steps",
+                    c.name, c.every
+                ),
+            ));
+        }
+        components.push(PlannedComponent {
+            name: c.name.clone(),
+            fmu,
+            every: c.every,
+            settings: Vec::new(),
+        });
+    }
+    let lookup = Lookup {
+        system,
+        components: &components,
+    };
+
+    let mut settings = vec![Vec::new(); components.len()];
+    for (i, c) in system.components.iter().enumerate() {
+        for s in &c.settings {
+            let (v, sv) = lookup.variable(
+                &Endpoint {
+                    component: c.name.clone(),
+                    variable: s.variable.clone(),
+                },
+                &s.at,
+            )?;
+            let expected: &[Causality] = match s.kind {
+                SettingKind::Parameter => &[Causality::Parameter],
+                SettingKind::Input => &[Causality::Input],
+                SettingKind::ParameterOrInput => &[Causality::Parameter, Causality::Input],
+            };
+            if !expected.contains(&sv.causality) || sv.variability == Variability::Constant {
+                let wanted = match s.kind {
+                    SettingKind::Parameter => "a parameter",
+                    SettingKind::Input => "an input",
+                    SettingKind::ParameterOrInput => "a parameter or an input",
+                };
+                return Err(SystemError::at(
+                    &s.at,
+                    format!(
+                        "'{}.{}' is not {wanted} (it is a {:?} {:?})",
+                        c.name, s.variable, sv.variability, sv.causality
+                    ),
+                ));
+            }
+            let value = coerce(&s.value, sv)
+                .map_err(|m| SystemError::at(&s.at, format!("'{}.{}': {m}", c.name, s.variable)))?;
+            let setting: &mut Vec<(VarRef, Value)> = &mut settings[i];
+            setting.retain(|(w, _)| *w != v);
+            setting.push((v, value));
+        }
+    }
+
+    let mut links: Vec<(Link, &Location)> = Vec::new();
+    for c in &system.connections {
+        let (from, fsv) = lookup.variable(&c.from, &c.at)?;
+        let (to, tsv) = lookup.variable(&c.to, &c.at)?;
+        if fsv.causality != Causality::Output {
+            return Err(SystemError::at(
+                &c.at,
+                format!(
+                    "'{}' is a {:?}, not an output: only outputs drive connections",
+                    c.from, fsv.causality
+                ),
+            ));
+        }
+        if tsv.causality != Causality::Input {
+            return Err(SystemError::at(
+                &c.at,
+                format!(
+                    "'{}' is a {:?}, not an input: connections drive inputs",
+                    c.to, tsv.causality
+                ),
+            ));
+        }
+        if let Some((_, first)) = links.iter().find(|(l, _)| l.to == to) {
+            return Err(SystemError::at(
+                &c.at,
+                format!("input '{}' is driven twice (first at {first})", c.to),
+            ));
+        }
+        check_types(c, from.kind, to.kind)?;
+        links.push((
+            Link {
+                from,
+                to,
+                factor: c.factor,
+                offset: c.offset,
+            },
+            &c.at,
+        ));
+    }
+    let links: Vec<Link> = links.into_iter().map(|(l, _)| l).collect();
+
+    let names: Vec<Vec<(u32, VariableType, String)>> = components
+        .iter()
+        .map(|c| {
+            c.fmu
+                .model_description()
+                .model_variables
+                .variables
+                .iter()
+                .filter_map(|v| Some((v.value_reference, v.kind()?, v.name.clone())))
+                .collect()
+        })
+        .collect();
+
+    let mut unconnected_inputs = Vec::new();
+    for (i, c) in components.iter().enumerate() {
+        for v in &c.fmu.model_description().model_variables.variables {
+            if v.causality == Causality::Input
+                && !links
+                    .iter()
+                    .any(|l| l.to.component == i && l.to.vr == v.value_reference)
+            {
+                unconnected_inputs.push(format!("{}.{}", c.name, v.name));
+            }
+        }
+    }
+
+    let mut recorded = Vec::new();
+    match &system.recording.variables {
+        Some(vars) => {
+            for (e, at) in vars {
+                recorded.push((lookup.variable(e, at)?.0, e.to_string()));
+            }
+        }
+        None => {
+            for (i, c) in components.iter().enumerate() {
+                for v in &c.fmu.model_description().model_variables.variables {
+                    if v.causality == Causality::Output
+                        && v.kind().is_some_and(|k| k != VariableType::String)
+                    {
+                        let kind = v.kind().expect("checked");
+                        recorded.push((
+                            VarRef {
+                                component: i,
+                                vr: v.value_reference,
+                                kind,
+                            },
+                            format!("{}.{}", c.name, v.name),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    for p in &system.plots {
+        for e in p.x.iter().chain(&p.y) {
+            let v = lookup.variable(e, &p.at)?.0;
+            if !recorded.iter().any(|(r, _)| *r == v) {
+                recorded.push((v, e.to_string()));
+            }
+        }
+    }
+    if let Some((v, name)) = recorded
+        .iter()
+        .find(|(v, _)| v.kind == VariableType::String)
+    {
+        let at = &system
+            .component(&components[v.component].name)
+            .expect("planned from the system")
+            .at;
+        return Err(SystemError::at(
+            at,
+            format!("'{name}' is a String; only numbers and Booleans can be recorded"),
+        ));
+    }
+
+    for (c, s) in components.iter_mut().zip(settings) {
+        c.settings = s;
+    }
+    Ok(Plan {
+        components,
+        links,
+        experiment,
+        steps,
+        recorded,
+        record_every: system.recording.every,
+        unconnected_inputs,
+        names,
+    })
+}
+
+/// Step, start and stop; returns the number of macro steps.
+fn check_experiment(system: &System) -> Result<u64, SystemError> {
+    let e = &system.experiment;
+    let here = || Location {
+        file: system.source.clone(),
+        line: 0,
+    };
+    if !(e.step.is_finite() && e.step > 0.0) {
+        return Err(SystemError::at(
+            &here(),
+            format!("experiment.step = {} s must be positive", e.step),
+        ));
+    }
+    if !(e.start.is_finite() && e.stop.is_finite() && e.stop > e.start) {
+        return Err(SystemError::at(
+            &here(),
+            format!(
+                "experiment: stop = {} s must be after start = {} s",
+                e.stop, e.start
+            ),
+        ));
+    }
+    let span = e.stop - e.start;
+    let steps = (span / e.step).round();
+    if (steps * e.step - span).abs() > 1e-9 * span {
+        return Err(SystemError::at(
+            &here(),
+            format!("experiment.step = {} s does not divide stop - start = {span} s (to a relative 1e-9)", e.step),
+        ));
+    }
+    Ok(steps as u64)
+}
+
+struct Lookup<'a> {
+    system: &'a System,
+    components: &'a [PlannedComponent],
+}
+
+impl Lookup<'_> {
+    /// Resolves `component.variable`, or names what is unknown.
+    fn variable(
+        &self,
+        e: &Endpoint,
+        at: &Location,
+    ) -> Result<(VarRef, &ScalarVariable), SystemError> {
+        let Some(i) = self
+            .system
+            .components
+            .iter()
+            .position(|c| c.name == e.component)
+        else {
+            let known: Vec<&str> = self
+                .system
+                .components
+                .iter()
+                .map(|c| c.name.as_str())
+                .collect();
+            return Err(SystemError::at(
+                at,
+                format!(
+                    "unknown component '{}' in '{e}' (components: {})",
+                    e.component,
+                    known.join(", ")
+                ),
+            ));
+        };
+        let md = self.components[i].fmu.model_description();
+        let sv = md.variable(&e.variable).ok_or_else(|| {
+            SystemError::at(
+                at,
+                format!(
+                    "unknown variable '{}' in '{e}': {} has no such variable",
+                    e.variable, md.model_name
+                ),
+            )
+        })?;
+        let kind = sv.kind().ok_or_else(|| {
+            SystemError::at(
+                at,
+                format!("'{e}' has no type element in its model description"),
+            )
+        })?;
+        Ok((
+            VarRef {
+                component: i,
+                vr: sv.value_reference,
+                kind,
+            },
+            sv,
+        ))
+    }
+}
+
+/// The value converted to the variable's type, and within its [min, max].
+fn coerce(value: &Value, sv: &ScalarVariable) -> Result<Value, String> {
+    let kind = sv.kind().expect("resolved variables have a type");
+    let v = match (kind, value) {
+        (VariableType::Real, Value::Real(x)) => Value::Real(*x),
+        (VariableType::Real, Value::Integer(i)) => Value::Real(*i as f64),
+        (VariableType::Integer | VariableType::Enumeration, Value::Integer(i)) => {
+            Value::Integer(*i)
+        }
+        (VariableType::Boolean, Value::Boolean(b)) => Value::Boolean(*b),
+        (VariableType::String, Value::String(s)) => Value::String(s.clone()),
+        (kind, value) => return Err(format!("{value} is not a value of a {kind:?} variable")),
+    };
+    let (min, max) = match (
+        &v,
+        &sv.real,
+        sv.integer.as_ref().or(sv.enumeration.as_ref()),
+    ) {
+        (Value::Real(x), Some(r), _) => (r.min.filter(|m| x < m), r.max.filter(|m| x > m)),
+        (Value::Integer(i), _, Some(a)) => (
+            a.min.filter(|m| i < &(*m as i64)).map(f64::from),
+            a.max.filter(|m| i > &(*m as i64)).map(f64::from),
+        ),
+        _ => (None, None),
+    };
+    if min.is_some() || max.is_some() {
+        let (lo, hi) = match (&sv.real, sv.integer.as_ref().or(sv.enumeration.as_ref())) {
+            (Some(r), _) => (r.min, r.max),
+            (_, Some(a)) => (a.min.map(f64::from), a.max.map(f64::from)),
+            _ => (None, None),
+        };
+        return Err(format!(
+            "{v} is outside [{}, {}]",
+            lo.map_or("-inf".into(), |m| m.to_string()),
+            hi.map_or("inf".into(), |m| m.to_string())
+        ));
+    }
+    Ok(v)
+}
+
+fn check_types(c: &Connection, from: VariableType, to: VariableType) -> Result<(), SystemError> {
+    use VariableType::*;
+    let numeric = |k| matches!(k, Integer | Enumeration);
+    let ok = match (from, to) {
+        (Real, Real) | (Boolean, Boolean) | (String, String) => true,
+        (a, b) if numeric(a) && numeric(b) => true,
+        (a, Real) if numeric(a) => c.convert,
+        _ => false,
+    };
+    if !ok {
+        let hint = if numeric(from) && to == Real {
+            " (write the connection as a table with convert = true)"
+        } else {
+            ""
+        };
+        return Err(SystemError::at(
+            &c.at,
+            format!(
+                "'{}' is a {from:?} but '{}' is a {to:?}{hint}",
+                c.from, c.to
+            ),
+        ));
+    }
+    if to != Real && (c.factor != 1.0 || c.offset != 0.0) {
+        return Err(SystemError::at(
+            &c.at,
+            format!(
+                "factor and offset apply to Real inputs only; '{}' is a {to:?}",
+                c.to
+            ),
+        ));
+    }
+    Ok(())
+}

@@ -8,7 +8,12 @@
 //! [`execution`] instantiates, initializes and steps them with a master
 //! algorithm, handing each recorded row to the [`recorder`]; [`output`]
 //! writes the summary and the plots.
+pub mod commands;
+pub mod execution;
+pub mod graph;
 pub mod inspect;
+pub mod output;
+pub mod recorder;
 pub mod system;
 pub mod system_toml;
 pub mod validate;

@@ -1,5 +1,6 @@
 //! `agvsim`: the command line of the orchestrator.
 use clap::{Parser, Subcommand};
+use orchestrator::commands::{self, Overrides};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -14,24 +15,80 @@ struct Cli {
     command: Command,
 }
 
+#[derive(clap::Args)]
+struct Changes {
+    /// Stop time [s].
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Macro step [s].
+    #[arg(long)]
+    step: Option<f64>,
+    /// gauss-seidel or jacobi.
+    #[arg(long)]
+    algorithm: Option<String>,
+    /// Worker threads for Jacobi.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// component.variable=value: a parameter or an input's start value.
+    #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
+    set: Vec<String>,
+}
+
+impl From<Changes> for Overrides {
+    fn from(c: Changes) -> Self {
+        Self {
+            stop: c.stop,
+            step: c.step,
+            algorithm: c.algorithm,
+            threads: c.threads,
+            set: c.set,
+        }
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
+    /// Runs a system: DIR/results.csv, DIR/summary.json and its plots.
+    Run {
+        system: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// No progress bar, no summary line.
+        #[arg(long)]
+        quiet: bool,
+        #[command(flatten)]
+        changes: Changes,
+    },
+    /// Validates a system and lists its unconnected inputs.
+    Check {
+        system: PathBuf,
+        #[command(flatten)]
+        changes: Changes,
+    },
     /// Variables (causality, type, unit, start, description) and capability
     /// flags of an FMU.
     Inspect { fmu: PathBuf },
 }
 
 fn main() -> ExitCode {
-    match Cli::parse().command {
-        Command::Inspect { fmu } => match fmi2::import::Fmu::load(&fmu) {
-            Ok(fmu) => {
-                print!("{}", orchestrator::inspect::report(fmu.model_description()));
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                eprintln!("agvsim: {e}");
-                ExitCode::FAILURE
-            }
-        },
+    let result = match Cli::parse().command {
+        Command::Run {
+            system,
+            out,
+            quiet,
+            changes,
+        } => commands::run(&system, &out, &changes.into(), quiet),
+        Command::Check { system, changes } => commands::check(&system, &changes.into()),
+        Command::Inspect { fmu } => fmi2::import::Fmu::load(&fmu)
+            .map(|fmu| print!("{}", orchestrator::inspect::report(fmu.model_description())))
+            .map_err(|e| e.to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("agvsim: {e}");
+            ExitCode::FAILURE
+        }
     }
 }

@@ -383,6 +383,10 @@ impl std::error::Error for CallError {}
 pub struct FmuState(fmi2FMUstate);
 
 /// An instance of an FMU, freed on drop.
+///
+/// It may move between threads: FMI 2.0 (ch. 2.1.2) lets a host call an
+/// instance from any thread as long as it never calls the same instance
+/// from two threads at once, which `&mut self` on every call guarantees.
 pub struct Instance {
     fmu: Fmu,
     component: fmi2Component,
@@ -390,6 +394,9 @@ pub struct Instance {
     _callbacks: Box<fmi2CallbackFunctions>,
     log: Box<LogSink>,
 }
+
+// SAFETY: see the doc of `Instance`; the log sink is behind a Mutex.
+unsafe impl Send for Instance {}
 
 type CallResult<T> = std::result::Result<T, CallError>;
 
@@ -524,6 +531,42 @@ impl Instance {
         self.check("fmi2SetReal", s)
     }
 
+    pub fn get_integer(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &mut [i32],
+    ) -> CallResult<fmi2Status> {
+        assert_eq!(vrs.len(), values.len(), "one value per value reference");
+        // SAFETY: both slices hold vrs.len() elements.
+        let s = unsafe {
+            (self.fmu.0.functions.get_integer)(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetInteger", s)
+    }
+
+    pub fn set_integer(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &[i32],
+    ) -> CallResult<fmi2Status> {
+        assert_eq!(vrs.len(), values.len(), "one value per value reference");
+        // SAFETY: both slices hold vrs.len() elements.
+        let s = unsafe {
+            (self.fmu.0.functions.set_integer)(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_ptr(),
+            )
+        };
+        self.check("fmi2SetInteger", s)
+    }
+
     pub fn get_boolean(
         &mut self,
         vrs: &[fmi2ValueReference],
@@ -563,6 +606,29 @@ impl Instance {
             )
         };
         self.check("fmi2SetBoolean", s)
+    }
+
+    pub fn set_string(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        values: &[&str],
+    ) -> CallResult<fmi2Status> {
+        assert_eq!(vrs.len(), values.len(), "one value per value reference");
+        let owned: Vec<CString> = values
+            .iter()
+            .map(|v| CString::new(v.replace('\0', "")).unwrap_or_default())
+            .collect();
+        let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: both buffers hold vrs.len() elements; the strings outlive the call.
+        let s = unsafe {
+            (self.fmu.0.functions.set_string)(
+                self.component,
+                vrs.as_ptr(),
+                vrs.len(),
+                ptrs.as_ptr(),
+            )
+        };
+        self.check("fmi2SetString", s)
     }
 
     pub fn get_fmu_state(&mut self) -> CallResult<FmuState> {

@@ -1,4 +1,5 @@
-"""Shared fixtures: where the packaged FMUs are (`cargo xtask fmus`)."""
+"""Shared fixtures: where the packaged FMUs are (`cargo xtask fmus`) and the
+`agvsim` binary is (`cargo build -p orchestrator`)."""
 import os
 import pathlib
 
@@ -7,6 +8,16 @@ import pytest
 FMU_DIR = pathlib.Path(
     os.environ.get("AGVSIM_FMU_DIR", pathlib.Path(__file__).parent.parent / "target" / "fmus")
 )
+
+
+def agvsim_bin() -> str:
+    """The `agvsim` binary: $AGVSIM_BIN, else target/debug/agvsim."""
+    path = pathlib.Path(
+        os.environ.get("AGVSIM_BIN", pathlib.Path(__file__).parent.parent / "target" / "debug" / "agvsim")
+    )
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo build -p orchestrator` first (or set AGVSIM_BIN)")
+    return str(path)
 
 
 def fmu_path(model_identifier: str) -> str:

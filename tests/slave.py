@@ -1,4 +1,6 @@
 """A small FMPy host for tests that call an FMU step by step."""
+import math
+
 import fmpy
 from fmpy.fmi2 import FMU2Slave
 
@@ -10,6 +12,7 @@ class Slave:
         self.md = fmpy.read_model_description(fmu)
         self.unzipdir = unzipdir or fmpy.extract(fmu)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.type = {v.name: v.type for v in self.md.modelVariables}
         self.fmu = FMU2Slave(
             guid=self.md.guid,
             unzipDirectory=self.unzipdir,
@@ -32,6 +35,34 @@ class Slave:
 
     def get(self, *names: str) -> list[float]:
         return self.fmu.getReal([self.vr[n] for n in names])
+
+    def read(self, name: str) -> float:
+        """One Real, Integer, Enumeration or Boolean variable as a float
+        (Booleans as 0 or 1, as agvsim records them)."""
+        vr = [self.vr[name]]
+        match self.type[name]:
+            case "Real":
+                return self.fmu.getReal(vr)[0]
+            case "Integer" | "Enumeration":
+                return float(self.fmu.getInteger(vr)[0])
+            case "Boolean":
+                return float(self.fmu.getBoolean(vr)[0])
+        raise TypeError(f"{name} is a {self.type[name]}")
+
+    def write(self, name: str, value: float | bool) -> None:
+        """Sets one variable by its type, converting as agvsim does
+        (Integer: rounded, Boolean: nonzero)."""
+        vr = [self.vr[name]]
+        match self.type[name]:
+            case "Real":
+                self.fmu.setReal(vr, [float(value)])
+            case "Integer" | "Enumeration":
+                # Half away from zero, as Rust's f64::round (not Python's round).
+                self.fmu.setInteger(vr, [int(math.copysign(math.floor(abs(value) + 0.5), value))])
+            case "Boolean":
+                self.fmu.setBoolean(vr, [value != 0])
+            case _:
+                raise TypeError(f"{name} is a {self.type[name]}")
 
     def step(self, h: float) -> None:
         self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)

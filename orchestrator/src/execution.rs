@@ -105,8 +105,10 @@ pub struct Execution {
     tolerance: f64,
     max_iterations: usize,
     pool: Option<rayon::ThreadPool>,
-    /// Per link: the target (unit, position in its inputs).
+    /// Per link: the target (unit, position in its inputs), and the value
+    /// initialization last set it to.
     link_targets: Vec<(usize, usize)>,
+    link_values: Vec<f64>,
     link_names: Vec<String>,
     output_names: Vec<(VarRef, String)>,
 }
@@ -353,6 +355,7 @@ impl Execution {
             tolerance: e.tolerance,
             max_iterations: e.max_iterations,
             pool,
+            link_values: vec![f64::NAN; plan.links.len()],
             link_targets,
             link_names: plan.links.iter().map(|l| plan.name_of(l.to)).collect(),
             output_names: plan
@@ -404,7 +407,7 @@ impl Execution {
                             component: None,
                             time: t,
                             message: format!(
-                                "algebraic loop not resolved in {} iterations (tolerance {}): {}",
+                                "algebraic loop not resolved in {} iterations (tolerance {:e}): {}",
                                 self.max_iterations,
                                 self.tolerance,
                                 names.join(" -> ")
@@ -426,7 +429,7 @@ impl Execution {
     }
 
     /// Carries out one initialization node; returns the relative change of
-    /// an output it read (0 for an input).
+    /// the value it read or set (infinite the first time).
     fn init_node(&mut self, node: Node) -> Result<f64, RunError> {
         let t = self.start;
         match node {
@@ -461,7 +464,13 @@ impl Execution {
                     value,
                 )
                 .map_err(|e| call_error(&unit.name, t, e))?;
-                Ok(0.0)
+                let change = (value - self.link_values[link]).abs() / (1.0 + value.abs());
+                self.link_values[link] = value;
+                Ok(if change.is_nan() {
+                    f64::INFINITY
+                } else {
+                    change
+                })
             }
         }
     }

@@ -325,3 +325,102 @@ pub fn parse_value(text: &str) -> Value {
             .unwrap_or_else(|_| Value::String(t.to_owned())),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = r#"[experiment]
+stop = 2
+step = 0.5
+algorithm = "jacobi"
+
+[components.b]
+fmu = "units/B.fmu"
+parameters = { k = 3, on = true }
+
+[components.a]
+fmu = "/abs/A.fmu"
+every = 2
+inputs = { u = 1.5 }
+
+connections = [
+  "a.y -> b.u",
+  { from = "b.y", to = "a.u", factor = 2.0, offset = -1.0 },
+]
+
+[recording]
+variables = ["a.y"]
+every = 2
+
+[[plots]]
+file = "p.svg"
+y = ["b.y"]
+"#;
+
+    #[test]
+    fn the_design_example_form_reads_into_the_system_model() {
+        let s = parse(TEXT, Path::new("/sys/s.toml")).unwrap();
+        assert_eq!(
+            (s.experiment.stop, s.experiment.step, s.experiment.algorithm),
+            (2.0, 0.5, Algorithm::Jacobi)
+        );
+        // Components in the order written, FMU paths against the file's directory.
+        let names: Vec<&str> = s.components.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(names, ["b", "a"]);
+        assert_eq!(s.components[0].fmu, Path::new("/sys/units/B.fmu"));
+        assert_eq!(s.components[1].fmu, Path::new("/abs/A.fmu"));
+        assert_eq!(s.components[1].every, 2);
+        let k = &s.components[0].settings[0];
+        assert_eq!(
+            (k.variable.as_str(), &k.value, k.kind, k.at.line),
+            ("k", &Value::Integer(3), SettingKind::Parameter, 8)
+        );
+        assert_eq!(s.components[1].settings[0].kind, SettingKind::Input);
+        // The connections written after [components.a] are the system's.
+        assert_eq!(s.connections.len(), 2);
+        assert_eq!(
+            (
+                s.connections[1].factor,
+                s.connections[1].offset,
+                s.connections[1].at.line
+            ),
+            (2.0, -1.0, 17)
+        );
+        assert_eq!(s.connections[0].to, Endpoint::parse("b.u").unwrap());
+        assert_eq!(s.recording.every, 2);
+        assert_eq!(s.plots[0].y, [Endpoint::parse("b.y").unwrap()]);
+    }
+
+    #[test]
+    fn malformed_entries_are_named_with_their_line() {
+        let bad = TEXT.replace("\"a.y -> b.u\"", "\"a.y => b.u\"");
+        let e = parse(&bad, Path::new("s.toml")).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "s.toml:16: connection 'a.y => b.u' is not of the form \"a.x -> b.u\""
+        );
+        let e = parse(
+            &TEXT.replace("every = 2\ninputs", "every = 0\ninputs"),
+            Path::new("s.toml"),
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "s.toml:12: every = 0 must be a positive integer"
+        );
+        let e = parse(&TEXT.replace("stop = 2", "stopp = 2"), Path::new("s.toml")).unwrap_err();
+        assert!(
+            e.to_string().starts_with("s.toml:2: unknown field `stopp`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn command_line_values_are_typed() {
+        assert_eq!(parse_value("true"), Value::Boolean(true));
+        assert_eq!(parse_value("3"), Value::Integer(3));
+        assert_eq!(parse_value("2.5e-3"), Value::Real(2.5e-3));
+        assert_eq!(parse_value("left"), Value::String("left".into()));
+    }
+}

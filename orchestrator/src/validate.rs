@@ -120,8 +120,11 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
                 return Err(SystemError::at(
                     &s.at,
                     format!(
-                        "'{}.{}' is not {wanted} (it is a {:?} {:?})",
-                        c.name, s.variable, sv.variability, sv.causality
+                        "'{}.{}' is not {wanted} (it is {}, {:?})",
+                        c.name,
+                        s.variable,
+                        article(sv.causality),
+                        sv.variability
                     ),
                 ));
             }
@@ -141,8 +144,9 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
             return Err(SystemError::at(
                 &c.at,
                 format!(
-                    "'{}' is a {:?}, not an output: only outputs drive connections",
-                    c.from, fsv.causality
+                    "'{}' is {}, not an output: only outputs drive connections",
+                    c.from,
+                    article(fsv.causality)
                 ),
             ));
         }
@@ -150,8 +154,9 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
             return Err(SystemError::at(
                 &c.at,
                 format!(
-                    "'{}' is a {:?}, not an input: connections drive inputs",
-                    c.to, tsv.causality
+                    "'{}' is {}, not an input: connections drive inputs",
+                    c.to,
+                    article(tsv.causality)
                 ),
             ));
         }
@@ -262,6 +267,18 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
         unconnected_inputs,
         names,
     })
+}
+
+/// "an input", "a parameter", … for messages.
+fn article(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "a parameter",
+        Causality::CalculatedParameter => "a calculated parameter",
+        Causality::Input => "an input",
+        Causality::Output => "an output",
+        Causality::Local => "a local variable",
+        Causality::Independent => "the independent variable",
+    }
 }
 
 /// Step, start and stop; returns the number of macro steps.
@@ -430,4 +447,47 @@ fn check_types(c: &Connection, from: VariableType, to: VariableType) -> Result<(
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use VariableType::*;
+
+    fn link(convert: bool, factor: f64) -> Connection {
+        Connection {
+            from: Endpoint::parse("a.n").unwrap(),
+            to: Endpoint::parse("b.u").unwrap(),
+            factor,
+            offset: 0.0,
+            convert,
+            at: Location {
+                file: "s.toml".into(),
+                line: 3,
+            },
+        }
+    }
+
+    #[test]
+    fn integer_to_real_needs_an_explicit_conversion() {
+        let refused = check_types(&link(false, 1.0), Integer, Real).unwrap_err();
+        assert_eq!(refused.to_string(), "s.toml:3: 'a.n' is a Integer but 'b.u' is a Real (write the connection as a table with convert = true)");
+        assert!(check_types(&link(true, 1.0), Integer, Real).is_ok());
+        assert!(check_types(&link(true, 2.0), Enumeration, Real).is_ok());
+        assert!(check_types(&link(false, 1.0), Enumeration, Integer).is_ok());
+    }
+
+    #[test]
+    fn reals_never_drive_integers_or_booleans_and_factors_need_reals() {
+        assert!(check_types(&link(true, 1.0), Real, Integer).is_err());
+        assert!(check_types(&link(false, 1.0), Real, Boolean).is_err());
+        assert!(check_types(&link(false, 1.0), Boolean, Boolean).is_ok());
+        let scaled = check_types(&link(false, 2.0), Integer, Integer).unwrap_err();
+        assert!(
+            scaled
+                .message
+                .contains("factor and offset apply to Real inputs only"),
+            "{scaled}"
+        );
+    }
 }

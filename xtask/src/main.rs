@@ -81,10 +81,14 @@ fn build_fmus() -> Result<PathBuf, String> {
     Ok(out)
 }
 
-/// All Rust tests, then the Python (FMPy) tests against the packaged FMUs.
+/// Packages the FMUs (the orchestrator's tests run them), runs all Rust
+/// tests, then the Python (FMPy) tests against the same FMUs and binary.
 fn test() -> Result<(), String> {
-    run(Command::new(cargo()).args(["test", "--workspace"]))?;
-    build_fmus()?;
+    let fmus = build_fmus()?;
+    run(Command::new(cargo())
+        .args(["test", "--workspace"])
+        .env("AGVSIM_FMU_DIR", &fmus))?;
+    run(Command::new(cargo()).args(["build", "--quiet", "-p", "orchestrator"]))?;
     let venv = target_dir().join("venv");
     let python = venv.join("bin").join("python");
     if !python.exists() {
@@ -101,5 +105,6 @@ fn test() -> Result<(), String> {
     ]))?;
     run(Command::new(&python)
         .args(["-m", "pytest", "-q", "tests"])
-        .env("AGVSIM_FMU_DIR", target_dir().join("fmus")))
+        .env("AGVSIM_FMU_DIR", &fmus)
+        .env("AGVSIM_BIN", target_dir().join("debug").join("agvsim")))
 }

@@ -105,7 +105,7 @@ pub fn run(path: &Path, out: &Path, overrides: &Overrides, quiet: bool) -> Resul
         }
         bar.set_position(done);
     };
-    let result = execution.run(&mut recorder, &mut progress);
+    let result = execution.run(Some(&mut recorder), &mut progress);
     bar.finish_and_clear();
     let rows = recorder.finish()?;
     let report = result.map_err(|e| {

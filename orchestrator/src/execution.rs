@@ -545,23 +545,28 @@ impl Execution {
         })
     }
 
-    /// Initializes and runs to the stop time, recording through `recorder`;
-    /// `progress` is told the number of steps done now and then.
+    /// Initializes and runs to the stop time, recording through `recorder`
+    /// (none: nothing is recorded); `progress` is told the number of steps
+    /// done now and then.
     pub fn run(
         &mut self,
-        recorder: &mut Recorder,
+        mut recorder: Option<&mut Recorder>,
         progress: &mut dyn FnMut(u64),
     ) -> Result<RunReport, RunError> {
         let began = Instant::now();
         self.initialize()?;
-        self.record(self.start, recorder)?;
+        if let Some(r) = recorder.as_deref_mut() {
+            self.record(self.start, r)?;
+        }
         for k in 0..self.steps {
             self.step(k)?;
             let done = k + 1;
-            if done % self.record_every == 0 || done == self.steps {
-                self.record(self.start + done as f64 * self.step, recorder)?;
+            if let Some(r) = recorder.as_deref_mut() {
+                if done.is_multiple_of(self.record_every) || done == self.steps {
+                    self.record(self.start + done as f64 * self.step, r)?;
+                }
             }
-            if done % 4096 == 0 {
+            if done.is_multiple_of(4096) {
                 progress(done);
             }
         }

@@ -80,8 +80,8 @@ fn main() -> ExitCode {
             changes,
         } => commands::run(&system, &out, &changes.into(), quiet),
         Command::Check { system, changes } => commands::check(&system, &changes.into()),
-        Command::Inspect { fmu } => fmi2::import::Fmu::load(&fmu)
-            .map(|fmu| print!("{}", orchestrator::inspect::report(fmu.model_description())))
+        Command::Inspect { fmu } => fmi2::import::read_model_description(&fmu)
+            .map(|md| print!("{}", orchestrator::inspect::report(&md)))
             .map_err(|e| e.to_string()),
     };
     match result {

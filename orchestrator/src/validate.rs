@@ -75,7 +75,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
     for c in &system.components {
         let fmu = Fmu::load(&c.fmu)
             .map_err(|e| SystemError::at(&c.at, format!("component '{}': {e}", c.name)))?;
-        if steps % c.every != 0 {
+        if !steps.is_multiple_of(c.every) {
             return Err(SystemError::at(
                 &c.at,
                 format!(

@@ -21,9 +21,12 @@ fn main() -> ExitCode {
         Some("fmus") => build_fmus().map(|_| ()),
         Some("demo") => build_fmus().and_then(|dir| demo::run(&dir)),
         Some("test") => test(),
-        Some("bench") => run(Command::new(cargo())
-            .args(["bench", "--workspace"])
-            .args(&args[1..])),
+        Some("bench") => build_fmus().and_then(|fmus| {
+            run(Command::new(cargo())
+                .args(["bench", "--workspace"])
+                .args(&args[1..])
+                .env("AGVSIM_FMU_DIR", fmus))
+        }),
         _ => Err("usage: cargo xtask <fmus|demo|test|bench>".into()),
     };
     match result {

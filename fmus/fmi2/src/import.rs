@@ -124,6 +124,35 @@ pub fn cache_root() -> std::path::PathBuf {
         .unwrap_or_else(|| std::env::temp_dir().join("agvsim-fmus"))
 }
 
+/// Reads the model description of the `.fmu` at `path` (unpacking it into
+/// the cache) without opening its library: what `agvsim inspect` needs.
+pub fn read_model_description(path: &Path) -> Result<ModelDescription, LoadError> {
+    unpack_description(path).map(|(md, _)| md)
+}
+
+fn unpack_description(path: &Path) -> Result<(ModelDescription, std::path::PathBuf), LoadError> {
+    let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
+    let bytes = std::fs::read(path).map_err(|e| at(&e))?;
+    let dir = unpack(&bytes).map_err(|e| at(&e))?;
+    let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+        .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
+    let md =
+        ModelDescription::from_xml(&xml).map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
+    Ok((md, dir))
+}
+
+/// An error with the chain of its causes (the dynamic loader's reason, for
+/// one, is the source of libloading's "dlopen failed").
+fn with_causes(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        text.push_str(&format!(": {c}"));
+        cause = c.source();
+    }
+    text
+}
+
 /// Unpacks the archive `bytes` into the cache (once per content) and
 /// returns its directory.
 fn unpack(bytes: &[u8]) -> Result<std::path::PathBuf, String> {
@@ -156,12 +185,7 @@ impl Fmu {
     /// Unpacks (into the cache), reads and opens the `.fmu` at `path`.
     pub fn load(path: &Path) -> Result<Self, LoadError> {
         let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
-        let bytes = std::fs::read(path).map_err(|e| at(&e))?;
-        let dir = unpack(&bytes).map_err(|e| at(&e))?;
-        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
-            .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
-        let model_description = ModelDescription::from_xml(&xml)
-            .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
+        let (model_description, dir) = unpack_description(path)?;
         let id = &model_description
             .co_simulation
             .as_ref()
@@ -180,7 +204,8 @@ impl Fmu {
         }
         // SAFETY: opening a shared library runs its initialisers; an FMU's
         // are the FMU author's responsibility, as in every FMI host.
-        let library = unsafe { libloading::Library::new(&binary) }.map_err(|e| at(&e))?;
+        let library =
+            unsafe { libloading::Library::new(&binary) }.map_err(|e| at(&with_causes(&e)))?;
         // SAFETY: these symbols are the FMI 2.0 functions of that name.
         let functions = unsafe { Functions::resolve(&library) }
             .map_err(|missing| at(&format!("{id}.so lacks {}", missing.join(", "))))?;

@@ -4,8 +4,14 @@
 //! rad/s, kg·m², s). Names are the thesis symbols (`R_a`, `K_m`, `tau_w`, …),
 //! and each formula cites the thesis equation it comes from.
 
+pub mod cart;
+pub mod control_model;
 pub mod gearbox;
+pub mod inverse;
+pub mod kinematics;
 pub mod motor;
+pub mod robot;
+pub mod trajectory;
 
 /// `Ok` when `value` is finite and `> 0`; otherwise an error naming the parameter.
 fn positive(name: &str, value: f64) -> Result<(), String> {

@@ -178,11 +178,7 @@ impl ControlModel {
 mod tests {
     use super::*;
     use crate::motor::J_T;
-
-    fn assert_rel(actual: f64, expected: f64, rel: f64) {
-        let err = (actual - expected).abs() / expected.abs();
-        assert!(err <= rel, "{actual} vs {expected}: relative error {err:e}");
-    }
+    use crate::testing::assert_rel;
 
     #[test]
     fn thesis_uses_the_upper_volume() {

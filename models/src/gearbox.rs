@@ -240,11 +240,7 @@ impl TransmissionInertia {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn assert_close(actual: f64, expected: f64, tol: f64) {
-        let err = (actual - expected).abs();
-        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
-    }
+    use crate::testing::assert_close;
 
     #[test]
     fn eq_6_6_matches_thesis_numbers() {

@@ -214,12 +214,8 @@ fn sinc(u: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::testing::assert_close;
     use std::f64::consts::PI;
-
-    fn assert_close(actual: f64, expected: f64, tol: f64) {
-        let err = (actual - expected).abs();
-        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
-    }
 
     #[test]
     fn eq_5_1_numbers_and_sign_convention() {

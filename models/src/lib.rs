@@ -40,3 +40,19 @@ fn require(ok: bool, name: &str, value: f64, rule: &str) -> Result<(), String> {
         Err(format!("{name} must be {rule}, got {value}"))
     }
 }
+
+/// Assertions the unit tests share.
+#[cfg(test)]
+mod testing {
+    /// `actual` within relative `rel` of `expected`.
+    pub fn assert_rel(actual: f64, expected: f64, rel: f64) {
+        let err = (actual - expected).abs() / expected.abs();
+        assert!(err <= rel, "{actual} vs {expected}: relative error {err:e}");
+    }
+
+    /// `actual` within `tol` of `expected`.
+    pub fn assert_close(actual: f64, expected: f64, tol: f64) {
+        let err = (actual - expected).abs();
+        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
+    }
+}

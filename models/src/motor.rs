@@ -166,11 +166,7 @@ impl Motor {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn assert_rel(actual: f64, expected: f64, rel: f64) {
-        let err = (actual - expected).abs() / expected.abs();
-        assert!(err <= rel, "{actual} vs {expected}: relative error {err:e}");
-    }
+    use crate::testing::assert_rel;
 
     #[test]
     fn step_response_is_exact_for_any_step_size() {

@@ -997,11 +997,7 @@ fn finite(name: &str, value: f64) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn assert_close(actual: f64, expected: f64, tol: f64) {
-        let err = (actual - expected).abs();
-        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
-    }
+    use crate::testing::assert_close;
 
     /// Table 3.9's heights [m], in the order of `design_components`.
     const DESIGN_Z: [f64; 10] = [0.175, 0.175, 0.07, 0.07, 0.13, 0.0, 0.0, 0.225, 0.0, 0.168];

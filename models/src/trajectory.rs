@@ -897,11 +897,7 @@ fn ramp(delta: f64, a_max: f64, j_max: f64) -> Vec<(f64, f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn assert_close(actual: f64, expected: f64, tol: f64) {
-        let err = (actual - expected).abs();
-        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
-    }
+    use crate::testing::assert_close;
 
     fn assert_pose(actual: Pose, expected: Pose, tol: f64) {
         assert_close(actual.x, expected.x, tol);

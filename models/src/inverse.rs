@@ -42,8 +42,9 @@
 //! - The castor: the thesis merges the four castors into one front and one
 //!   rear on the longitudinal axis at `+-L1` and solves both sub-models; the
 //!   one whose castor force is positive is the one in contact (ch. 4.4).
-//!   With the mass centre over the logic centre (`d = 0`) their castor
-//!   forces are equal and opposite, so one solve gives both.
+//!   The pitch balance, with the wheels' share of the normal forces moved
+//!   over, reads `P = x_castor f_t3z`: the two castors at `+-L1` get equal
+//!   and opposite forces, so one solve gives both.
 //! - The drives' reaction on the base is the full torque `tau_tiy` (motor
 //!   stator and gearbox housing are fixed to the base), where table A.3
 //!   writes the approximation `-R f_cix` of eq. 4.23, which leaves out the

@@ -205,6 +205,7 @@ impl<M: CoSimModel> Instance<M> {
         }
         self.time = start;
         self.stop_time = stop;
+        self.model.set_start_time(start);
         OK
     }
 

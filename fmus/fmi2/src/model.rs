@@ -27,6 +27,10 @@ pub trait CoSimModel: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// The variable table; a value reference is the position in it.
     fn variables() -> &'static [Variable<Self>];
 
+    /// Called by `fmi2SetupExperiment` with the start time [s], for models
+    /// whose outputs are functions of time.
+    fn set_start_time(&mut self, _start: f64) {}
+
     /// Called by `fmi2ExitInitializationMode`: check the parameters as a
     /// whole (each value was already checked against its min/max) and set
     /// up what depends on them. The error names the offending parameter.

@@ -1,0 +1,847 @@
+//! The `InverseDynamics` FMU: the Newton-Euler inverse dynamics of the robot
+//! (thesis ch. 4, table A.3, eq. 4.3-4.5, 4.24; [`agv_models::inverse`]):
+//! from the reference motion `v, v_dot, omega, omega_dot` and the heading
+//! `psi` to the wheel and motor torques, the ground forces on the wheels,
+//! the castor's load and which castor carries it, and the friction-circle
+//! check of eq. 4.3.
+//!
+//! It is stateless: its outputs are functions of its inputs (all five feed
+//! every output through), computed when they are read. Gravity in the robot
+//! frame comes from the slope, fixed in the world and seen from heading
+//! `psi` ([`Slope::gravity`], ch. 4.1 item 6); a towed cart (eq. 4.25-4.26,
+//! [`Cart::tow`]) adds its load at the hitch, and `m_L = I_Lzz = 0` (the
+//! default) means no cart, so no tow.
+//!
+//! The parameters write straight into the fields of one
+//! [`InverseModel`] built from `Robot::design()`, so for the same values the
+//! FMU gives the library's numbers. Changing `n`, `J_mot` or `J_rid` also
+//! updates the wheel's spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)`
+//! (eq. 4.18); `f_visc`, `f_coul` and `omega_t` set the transmission friction
+//! of eq. 6.6 (for `tau_mL`, `tau_mR`) of both lines alike. The model keeps
+//! the castor sub-models' assumption of the library: the base's mass centre
+//! over the logic centre (`d = 0`).
+//!
+//! Each output getter solves the model again: a closed-form elimination of
+//! about 120 ns (release build), about 1.1 us with `bearing_friction` on (a
+//! fixed-point iteration inside the solve). Reading all 17 outputs costs
+//! about 2 us (20 us), small against a step of the co-simulation, and there
+//! is no cache to go stale.
+//!
+//! Friction-circle use is infinite for a wheel that lifts off (`f_cz <= 0`);
+//! FMI outputs must be finite, so `use_L`, `use_R` are clamped to `1e6`, and
+//! `lift_L`, `lift_R` say which wheel lifts.
+#![allow(non_snake_case)]
+
+use std::f64::consts::FRAC_PI_2;
+
+use agv_models::cart::Cart;
+use agv_models::gearbox::TransmissionInertia;
+use agv_models::inverse::{InverseModel, Slope, Solution};
+use agv_models::robot::{BearingFriction, Hitch, Robot};
+use agv_models::trajectory::Motion;
+use fmi2::schema::{Causality, Variability};
+use fmi2::{Access, CoSimModel, ModelInfo, Variable};
+use serde::{Deserialize, Serialize};
+
+/// The largest friction-circle use reported: a lifted wheel's (infinite)
+/// use reads as this.
+pub const USE_MAX: f64 = 1e6;
+
+/// The unit's state: the inverse model, its spin-inertia constants, the
+/// slope, the cart and the five inputs.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct InverseDynamicsFmu {
+    model: InverseModel,
+    /// Rotor inertias behind `model.J_spin` (eq. 4.18).
+    inertia: TransmissionInertia,
+    slope: Slope,
+    cart: Cart,
+    /// `v`, `v_dot`, `omega`, `omega_dot`.
+    motion: Motion,
+    /// Heading `psi` [rad] in the world.
+    psi: f64,
+}
+
+impl Default for InverseDynamicsFmu {
+    /// The design robot on flat ground, no cart, at rest.
+    fn default() -> Self {
+        let robot = Robot::design();
+        Self {
+            model: InverseModel::new(&robot),
+            inertia: robot.transmission.inertia,
+            slope: Slope::default(),
+            cart: Cart::default(),
+            motion: Motion::default(),
+            psi: 0.0,
+        }
+    }
+}
+
+impl InverseDynamicsFmu {
+    /// Table A.3 solved for the inputs and parameters.
+    pub fn solution(&self) -> Solution {
+        let g = self.slope.gravity(self.model.g, self.psi);
+        let hitch = Hitch {
+            x_L: self.model.x_L,
+            y_L: self.model.y_L,
+            z_L: self.model.z_L,
+        };
+        let tow = self.cart.tow(&self.motion, g, &hitch);
+        self.model.solve(&self.motion, g, &tow)
+    }
+
+    /// `J_spin = J_w + n^2 (J_mot + J_rid)` after a change of `n`, `J_mot`
+    /// or `J_rid`.
+    fn update_J_spin(&mut self) {
+        self.model.J_spin = self.inertia.J_tot(self.model.n);
+    }
+}
+
+/// `Ok` when `value` is finite and `>= 0`; the error names the parameter.
+fn non_negative(name: &str, value: f64) -> Result<(), String> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} must be finite and >= 0, got {value}"))
+    }
+}
+
+/// `Ok` when `value` is finite and `> 0`; the error names the parameter.
+fn positive(name: &str, value: f64) -> Result<(), String> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("{name} must be finite and > 0, got {value}"))
+    }
+}
+
+/// The inputs every output depends on.
+const INPUTS: &[&str] = &["v", "v_dot", "omega", "omega_dot", "psi"];
+
+type V = Variable<InverseDynamicsFmu>;
+
+static VARIABLES: [V; 54] = [
+    V::input(
+        "v",
+        "m/s",
+        "longitudinal speed of the logic centre",
+        |m| m.motion.v,
+        |m, v| m.motion.v = v,
+    ),
+    V::input(
+        "v_dot",
+        "m/s2",
+        "longitudinal acceleration",
+        |m| m.motion.v_dot,
+        |m, v| m.motion.v_dot = v,
+    ),
+    V::input(
+        "omega",
+        "rad/s",
+        "yaw rate, counter-clockwise",
+        |m| m.motion.omega,
+        |m, v| m.motion.omega = v,
+    ),
+    V::input(
+        "omega_dot",
+        "rad/s2",
+        "yaw acceleration",
+        |m| m.motion.omega_dot,
+        |m, v| m.motion.omega_dot = v,
+    ),
+    V::input(
+        "psi",
+        "rad",
+        "heading in the world (for a slope fixed in the world)",
+        |m| m.psi,
+        |m, v| m.psi = v,
+    ),
+    V::output(
+        "tau_L",
+        "N.m",
+        "torque to deliver at the left wheel, -tau_t1y (as AgvBody takes it)",
+        |m| m.solution().tau_L,
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "tau_R",
+        "N.m",
+        "torque to deliver at the right wheel, -tau_t2y (as AgvBody takes it)",
+        |m| m.solution().tau_R,
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "tau_mL",
+        "N.m",
+        "left motor torque tau_L/n + transmission friction (eq. 6.6)",
+        |m| m.solution().tau_mL,
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "tau_mR",
+        "N.m",
+        "right motor torque tau_R/n + transmission friction (eq. 6.6)",
+        |m| m.solution().tau_mR,
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fx_L",
+        "N",
+        "ground on the left wheel, forward (traction) f_c1x",
+        |m| m.solution().forces.f_c1[0],
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fy_L",
+        "N",
+        "ground on the left wheel, leftward (lateral) f_c1y",
+        |m| m.solution().forces.f_c1[1],
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fz_L",
+        "N",
+        "ground on the left wheel, upward (normal) f_c1z",
+        |m| m.solution().forces.f_c1[2],
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fx_R",
+        "N",
+        "ground on the right wheel, forward (traction) f_c2x",
+        |m| m.solution().forces.f_c2[0],
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fy_R",
+        "N",
+        "ground on the right wheel, leftward (lateral) f_c2y",
+        |m| m.solution().forces.f_c2[1],
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fz_R",
+        "N",
+        "ground on the right wheel, upward (normal) f_c2z",
+        |m| m.solution().forces.f_c2[2],
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "Fz_castor",
+        "N",
+        "normal force of the castor in contact, f_t3z",
+        |m| m.solution().forces.f_t3z,
+    )
+    .depends_on(INPUTS),
+    V::boolean_output(
+        "castor_front",
+        "the castor in contact is the front one (else the rear)",
+        |m| m.solution().castor_front,
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "use_L",
+        "",
+        "left friction-circle use sqrt(Fx^2 + Fy^2)/(mu_s Fz) (eq. 4.3); 1e6 when the wheel lifts (Fz <= 0), clamped to 1e6",
+        |m| m.solution().use_L.min(USE_MAX),
+    )
+    .depends_on(INPUTS),
+    V::output(
+        "use_R",
+        "",
+        "right friction-circle use sqrt(Fx^2 + Fy^2)/(mu_s Fz) (eq. 4.3); 1e6 when the wheel lifts (Fz <= 0), clamped to 1e6",
+        |m| m.solution().use_R.min(USE_MAX),
+    )
+    .depends_on(INPUTS),
+    V::boolean_output(
+        "safe",
+        "both wheels on the ground with use <= 1 - margin, and both motors within tau_m_max",
+        |m| m.solution().safe,
+    )
+    .depends_on(INPUTS),
+    V::boolean_output(
+        "lift_L",
+        "the left wheel lifts off (Fz_L <= 0)",
+        |m| m.solution().lift().0,
+    )
+    .depends_on(INPUTS),
+    V::boolean_output(
+        "lift_R",
+        "the right wheel lifts off (Fz_R <= 0)",
+        |m| m.solution().lift().1,
+    )
+    .depends_on(INPUTS),
+    // ---- the safety check ----
+    V::parameter(
+        "mu_s",
+        "",
+        "static friction coefficient wheel-floor (eq. 4.3; polyurethane on an industrial floor)",
+        |m| m.model.mu_s,
+        |m, v| m.model.mu_s = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "margin",
+        "",
+        "margin kept below the friction circle: safe needs use <= 1 - margin, in [0, 1)",
+        |m| m.model.margin,
+        |m, v| m.model.margin = v,
+    )
+    .min(0.0)
+    .max(1.0),
+    V::parameter(
+        "tau_m_max",
+        "N.m",
+        "motor torque limit for safe; 0 = no limit",
+        |m| m.model.tau_m_max,
+        |m, v| m.model.tau_m_max = v,
+    )
+    .min(0.0),
+    // ---- the slope ----
+    V::parameter(
+        "slope_angle",
+        "rad",
+        "inclination of the ground",
+        |m| m.slope.angle,
+        |m, v| m.slope.angle = v,
+    )
+    .min(-FRAC_PI_2)
+    .max(FRAC_PI_2),
+    V::parameter(
+        "slope_direction",
+        "rad",
+        "world direction the slope falls toward (0 = world x)",
+        |m| m.slope.fall_direction,
+        |m, v| m.slope.fall_direction = v,
+    ),
+    // ---- the cart ----
+    V::parameter(
+        "m_L",
+        "kg",
+        "towed cart's mass with its payload; 0 (and I_Lzz = 0) = no cart (eq. 4.25)",
+        |m| m.cart.m_L,
+        |m, v| m.cart.m_L = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "I_Lzz",
+        "kg.m2",
+        "cart's vertical inertia about its mass centre (eq. 4.25)",
+        |m| m.cart.I_Lzz,
+        |m, v| m.cart.I_Lzz = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "x_mL",
+        "m",
+        "cart's mass centre ahead of the hitch",
+        |m| m.cart.x_mL,
+        |m, v| m.cart.x_mL = v,
+    ),
+    V::parameter(
+        "y_mL",
+        "m",
+        "cart's mass centre left of the hitch",
+        |m| m.cart.y_mL,
+        |m, v| m.cart.y_mL = v,
+    ),
+    V::parameter(
+        "x_L",
+        "m",
+        "hitch ahead of the base's mass centre",
+        |m| m.model.x_L,
+        |m, v| m.model.x_L = v,
+    ),
+    V::parameter(
+        "y_L",
+        "m",
+        "hitch left of the base's mass centre",
+        |m| m.model.y_L,
+        |m, v| m.model.y_L = v,
+    ),
+    V::parameter(
+        "z_L",
+        "m",
+        "hitch height above the ground (the arm of the tow about the contact line)",
+        |m| m.model.z_L,
+        |m, v| m.model.z_L = v,
+    ),
+    // ---- the robot ----
+    V::parameter(
+        "M_m",
+        "kg",
+        "upper volume's mass (table 3.10)",
+        |m| m.model.M_m,
+        |m, v| m.model.M_m = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "x_m",
+        "m",
+        "upper volume's mass centre ahead of the base's (table 3.10)",
+        |m| m.model.x_m,
+        |m, v| m.model.x_m = v,
+    ),
+    V::parameter(
+        "y_m",
+        "m",
+        "upper volume's mass centre left of the base's (table 3.10)",
+        |m| m.model.y_m,
+        |m, v| m.model.y_m = v,
+    ),
+    V::parameter(
+        "z_m",
+        "m",
+        "upper volume's mass centre above the base's (table 3.10)",
+        |m| m.model.z_m,
+        |m, v| m.model.z_m = v,
+    ),
+    V::parameter(
+        "I_mzz",
+        "kg.m2",
+        "upper volume's vertical inertia (table 3.10)",
+        |m| m.model.I_mzz,
+        |m, v| m.model.I_mzz = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "m_b",
+        "kg",
+        "robot base's mass (table A.5)",
+        |m| m.model.m_b,
+        |m, v| m.model.m_b = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "I_bzz",
+        "kg.m2",
+        "robot base's vertical inertia (table A.5)",
+        |m| m.model.I_bzz,
+        |m, v| m.model.I_bzz = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "R",
+        "m",
+        "driving-wheel radius (table 3.5)",
+        |m| m.model.R,
+        |m, v| m.model.R = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "b1",
+        "m",
+        "half the distance between the wheel centres (table A.6)",
+        |m| m.model.b1,
+        |m, v| m.model.b1 = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "m_w",
+        "kg",
+        "driving wheel's mass (table 3.5)",
+        |m| m.model.m_w,
+        |m, v| m.model.m_w = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "L1",
+        "m",
+        "castor distance from the logic centre, front or rear (table A.6)",
+        |m| m.model.L1,
+        |m, v| m.model.L1 = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "n",
+        "",
+        "gear ratio omega_m / omega_w (eq. 4.17)",
+        |m| m.model.n,
+        |m, v| {
+            m.model.n = v;
+            m.update_J_spin();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "J_mot",
+        "kg.m2",
+        "motor rotor inertia at the motor shaft (ch. 4.3; J_spin = J_w + n^2 (J_mot + J_rid))",
+        |m| m.inertia.J_mot,
+        |m, v| {
+            m.inertia.J_mot = v;
+            m.update_J_spin();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "J_rid",
+        "kg.m2",
+        "gearbox inertia at its input shaft (ch. 4.3)",
+        |m| m.inertia.J_rid,
+        |m, v| {
+            m.inertia.J_rid = v;
+            m.update_J_spin();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "f_visc",
+        "N.m.s/rad",
+        "transmission viscous friction at the motor side, both lines (eq. 6.5-6.6)",
+        |m| m.model.transmission[0].f_visc,
+        |m, v| m.model.transmission.iter_mut().for_each(|f| f.f_visc = v),
+    )
+    .min(0.0),
+    V::parameter(
+        "f_coul",
+        "N.m",
+        "transmission Coulomb friction at the motor side, both lines (eq. 6.5-6.6)",
+        |m| m.model.transmission[0].f_coul,
+        |m, v| m.model.transmission.iter_mut().for_each(|f| f.f_coul = v),
+    )
+    .min(0.0),
+    V::parameter(
+        "omega_t",
+        "rad/s",
+        "half-width of the transmission's stiction zone at the motor side (eq. 6.6)",
+        |m| m.model.transmission[0].omega_t,
+        |m, v| m.model.transmission.iter_mut().for_each(|f| f.omega_t = v),
+    )
+    .min(0.0),
+    V::parameter(
+        "c_v",
+        "",
+        "vertical friction slope c [m.s/rad] at the wheels' contacts, torque -c omega Fz (test 5b)",
+        |m| m.model.c_v,
+        |m, v| m.model.c_v = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "g",
+        "m/s2",
+        "gravitational acceleration",
+        |m| m.model.g,
+        |m, v| m.model.g = v,
+    )
+    .min(0.0),
+    Variable {
+        name: "bearing_friction",
+        description: "wheel-bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: "",
+        min: None,
+        max: None,
+        depends_on: &[],
+        access: Access::Boolean(
+            |m| m.model.bearing.is_some(),
+            Some(|m, on| m.model.bearing = on.then(BearingFriction::default)),
+        ),
+    },
+];
+
+impl CoSimModel for InverseDynamicsFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "InverseDynamics",
+        description: "Newton-Euler inverse dynamics of the Agilino AGV (thesis ch. 4, table A.3): wheel and motor torques, ground forces, castor load and the friction-circle check for a reference motion, on a slope and with a towed cart",
+        default_experiment: (0.0, 1.0, 1e-3),
+        equations: "table A.3 (23 unknowns of eq. 4.24) solved in closed form, block by block:\n\
+                    upper volume: M_m a_m = M_m g - f_tm, I_mzz omega_dot = -tau_tmz; accelerations eq. 4.13-4.14\n\
+                    base x, y: sums of the wheels' traction and lateral forces; lateral force shared equally (f_c1y = f_c2y)\n\
+                    base pitch: castor force f_t3z (front castor at +L1 if it comes out >= 0, else rear at -L1)\n\
+                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -c_v omega Fz)\n\
+                    wheel spin (eq. 4.22): tau_i = J_spin theta_ddot_i + R f_cix + tau_ai,  J_spin = J_w + n^2 (J_mot + J_rid) (eq. 4.18)\n\
+                    tau_mi = tau_i / n + tau_f(n theta_dot_i)   (eq. 6.6 friction at the motor side)\n\
+                    bearing friction tau_ai (eq. 4.4-4.5), if on: fixed point inside the solve\n\
+                    gravity in the robot frame: g sin(slope_angle) [cos(slope_direction - psi), sin(slope_direction - psi)], -g cos(slope_angle)\n\
+                    cart (eq. 4.25-4.26): f_tL = -m_L (a_cart - g), tau_tLz = -(I_Lzz omega_dot + x_mL f_Ly - y_mL f_Lx)\n\
+                    use_i = sqrt(Fx_i^2 + Fy_i^2) / (mu_s Fz_i)   (eq. 4.3; 1e6 if Fz_i <= 0)\n\
+                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)\n\
+                    at rest on flat ground (test 1): Fz_L = 296.26 N, Fz_R = 312.84 N, front castor 30.71 N",
+    };
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        let m = &self.model;
+        for (name, value) in [
+            ("M_m", m.M_m),
+            ("I_mzz", m.I_mzz),
+            ("m_b", m.m_b),
+            ("I_bzz", m.I_bzz),
+            ("m_w", m.m_w),
+            ("m_L", self.cart.m_L),
+            ("I_Lzz", self.cart.I_Lzz),
+            ("tau_m_max", m.tau_m_max),
+            ("J_mot", self.inertia.J_mot),
+            ("J_rid", self.inertia.J_rid),
+            ("c_v", m.c_v),
+        ] {
+            non_negative(name, value)?;
+        }
+        for (name, value) in [
+            ("R", m.R),
+            ("b1", m.b1),
+            ("L1", m.L1),
+            ("n", m.n),
+            ("g", m.g),
+            ("mu_s", m.mu_s),
+        ] {
+            positive(name, value)?;
+        }
+        if !(m.margin.is_finite() && (0.0..1.0).contains(&m.margin)) {
+            return Err(format!("margin must be in [0, 1), got {}", m.margin));
+        }
+        for friction in &m.transmission {
+            friction.validate()?;
+        }
+        if !(self.slope.angle.is_finite() && self.slope.angle.abs() <= FRAC_PI_2) {
+            return Err(format!(
+                "slope_angle must be in [-pi/2, pi/2], got {}",
+                self.slope.angle
+            ));
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, _h: f64, _warnings: &mut Vec<String>) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(InverseDynamicsFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn variable(name: &str) -> &'static V {
+        VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    fn get(m: &InverseDynamicsFmu, name: &str) -> f64 {
+        match variable(name).access {
+            Access::Real(get, _) => get(m),
+            Access::Boolean(..) => panic!("{name} is a Boolean"),
+        }
+    }
+
+    fn get_bool(m: &InverseDynamicsFmu, name: &str) -> bool {
+        match variable(name).access {
+            Access::Boolean(get, _) => get(m),
+            Access::Real(..) => panic!("{name} is a Real"),
+        }
+    }
+
+    fn set(m: &mut InverseDynamicsFmu, name: &str, value: f64) {
+        match variable(name).access {
+            Access::Real(_, Some(set)) => set(m, value),
+            _ => panic!("{name} is not a settable Real"),
+        }
+    }
+
+    fn with(params: &[(&str, f64)]) -> InverseDynamicsFmu {
+        let mut m = InverseDynamicsFmu::default();
+        for (name, value) in params {
+            set(&mut m, name, *value);
+        }
+        m.initialize().unwrap();
+        m
+    }
+
+    fn library() -> InverseModel {
+        InverseModel::new(&Robot::design())
+    }
+
+    const FLAT: [f64; 3] = [0.0, 0.0, -9.81];
+
+    #[test]
+    fn table_is_valid_and_defaults_are_the_design_robot() {
+        fmi2::model::check_table::<InverseDynamicsFmu>().unwrap();
+        let m = InverseDynamicsFmu::default();
+        assert_eq!(m.model, library());
+        assert_eq!(m.model.J_spin, Robot::design().J_tot());
+        assert_eq!(m.model.d, 0.0);
+    }
+
+    #[test]
+    fn at_rest_the_forces_are_test_1s() {
+        let m = with(&[]);
+        assert!(
+            (get(&m, "Fz_L") - 296.26).abs() < 0.02,
+            "{}",
+            get(&m, "Fz_L")
+        );
+        assert!(
+            (get(&m, "Fz_R") - 312.84).abs() < 0.02,
+            "{}",
+            get(&m, "Fz_R")
+        );
+        assert!((get(&m, "Fz_castor") - 30.71).abs() < 0.02);
+        assert!(get_bool(&m, "castor_front"));
+        assert!(get_bool(&m, "safe"));
+        assert!(!get_bool(&m, "lift_L") && !get_bool(&m, "lift_R"));
+        for name in ["tau_L", "tau_R", "Fx_L", "Fy_L", "Fx_R", "Fy_R", "use_L"] {
+            assert!(get(&m, name).abs() < 1e-9, "{name} = {}", get(&m, name));
+        }
+    }
+
+    #[test]
+    fn outputs_equal_the_library_for_the_same_motion() {
+        let mut m = with(&[]);
+        let motion = Motion {
+            v: 0.8,
+            v_dot: 0.25,
+            omega: 0.35,
+            omega_dot: -0.2,
+        };
+        for (name, value) in [
+            ("v", motion.v),
+            ("v_dot", motion.v_dot),
+            ("omega", motion.omega),
+            ("omega_dot", motion.omega_dot),
+            ("psi", 1.3),
+        ] {
+            set(&mut m, name, value);
+        }
+        let s = library().solve(&motion, FLAT, &Default::default());
+        let f = s.forces;
+        for (name, value) in [
+            ("tau_L", s.tau_L),
+            ("tau_R", s.tau_R),
+            ("tau_mL", s.tau_mL),
+            ("tau_mR", s.tau_mR),
+            ("Fx_L", f.f_c1[0]),
+            ("Fy_L", f.f_c1[1]),
+            ("Fz_L", f.f_c1[2]),
+            ("Fx_R", f.f_c2[0]),
+            ("Fy_R", f.f_c2[1]),
+            ("Fz_R", f.f_c2[2]),
+            ("Fz_castor", f.f_t3z),
+            ("use_L", s.use_L),
+            ("use_R", s.use_R),
+        ] {
+            assert_eq!(get(&m, name), value, "{name}");
+        }
+        assert_eq!(get_bool(&m, "castor_front"), s.castor_front);
+        assert_eq!(get_bool(&m, "safe"), s.safe);
+    }
+
+    #[test]
+    fn a_hard_start_loads_the_rear_castor() {
+        let mut m = with(&[]);
+        set(&mut m, "v", 0.5);
+        set(&mut m, "v_dot", 2.0);
+        assert!(!get_bool(&m, "castor_front"));
+        assert!(get(&m, "Fz_castor") > 0.0);
+        assert!(get(&m, "tau_L") > 0.0 && get(&m, "tau_R") > 0.0);
+    }
+
+    #[test]
+    fn the_slope_is_fixed_in_the_world_and_seen_from_psi() {
+        // 10 % uphill along world x: facing +x (psi = 0) the robot holds
+        // against gravity with positive torques; facing -x (psi = pi) with
+        // negative ones, the same in size.
+        let angle = 0.1f64.atan();
+        let mut m = with(&[
+            ("slope_angle", angle),
+            ("slope_direction", std::f64::consts::PI),
+        ]);
+        let up = (get(&m, "tau_L"), get(&m, "tau_R"));
+        set(&mut m, "psi", std::f64::consts::PI);
+        let down = (get(&m, "tau_L"), get(&m, "tau_R"));
+        assert!(up.0 > 1.0 && up.1 > 1.0, "{up:?}");
+        assert!((up.0 + down.0).abs() < 1e-9 && (up.1 + down.1).abs() < 1e-9);
+        let s = library().solve(
+            &Motion::default(),
+            Slope {
+                angle,
+                fall_direction: std::f64::consts::PI,
+            }
+            .gravity(9.81, 0.0),
+            &Default::default(),
+        );
+        assert_eq!(up, (s.tau_L, s.tau_R));
+    }
+
+    #[test]
+    fn a_cart_adds_its_inertia_at_the_hitch() {
+        // A 200 kg cart on a hitch at ground height: accelerating at
+        // 0.4 m/s2 takes 80 N more traction and moves no load.
+        let go = [("v", 0.5), ("v_dot", 0.4)];
+        let mut alone = with(&[("z_L", 0.0)]);
+        let mut towing = with(&[("z_L", 0.0), ("m_L", 200.0), ("x_mL", -0.8)]);
+        for (name, value) in go {
+            set(&mut alone, name, value);
+            set(&mut towing, name, value);
+        }
+        let traction = |m: &InverseDynamicsFmu| get(m, "Fx_L") + get(m, "Fx_R");
+        assert!((traction(&towing) - traction(&alone) - 80.0).abs() < 1e-9);
+        assert!((get(&towing, "Fz_L") - get(&alone, "Fz_L")).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_lifted_wheel_reads_the_clamped_use() {
+        // A tight fast turn throws the load off the inner (left) wheel.
+        let mut m = with(&[]);
+        set(&mut m, "v", 5.0);
+        set(&mut m, "omega", 5.0);
+        assert!(get_bool(&m, "lift_L"), "Fz_L = {}", get(&m, "Fz_L"));
+        assert_eq!(get(&m, "use_L"), USE_MAX);
+        assert!(!get_bool(&m, "safe"));
+    }
+
+    #[test]
+    fn gear_ratio_and_rotor_inertias_update_the_spin_inertia() {
+        let m = with(&[("n", 30.0), ("J_mot", 2e-4)]);
+        let expected = TransmissionInertia {
+            J_mot: 2e-4,
+            ..TransmissionInertia::default()
+        }
+        .J_tot(30.0);
+        assert_eq!(m.model.J_spin, expected);
+        assert_eq!(m.model.n, 30.0);
+    }
+
+    #[test]
+    fn bearing_friction_switches_on_eq_4_4() {
+        let mut m = with(&[("v", 0.5)]);
+        let off = get(&m, "tau_L");
+        let Access::Boolean(get_on, Some(set_on)) = variable("bearing_friction").access else {
+            panic!("bearing_friction is a settable Boolean");
+        };
+        assert!(!get_on(&m));
+        set_on(&mut m, true);
+        assert!(get_on(&m));
+        assert!(get(&m, "tau_L") > off + 0.1);
+        set_on(&mut m, false);
+        assert_eq!(get(&m, "tau_L"), off);
+    }
+
+    #[test]
+    fn bad_parameters_are_refused_by_name() {
+        for (name, value) in [
+            ("M_m", -1.0),
+            ("m_L", -1.0),
+            ("R", 0.0),
+            ("b1", 0.0),
+            ("L1", 0.0),
+            ("mu_s", 0.0),
+            ("margin", 1.0),
+            ("n", 0.0),
+            ("g", 0.0),
+            ("omega_t", 0.0),
+        ] {
+            let mut m = InverseDynamicsFmu::default();
+            set(&mut m, name, value);
+            let err = m.initialize().unwrap_err();
+            assert!(err.starts_with(name), "{name}: {err}");
+        }
+    }
+}

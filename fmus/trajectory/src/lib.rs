@@ -1,0 +1,526 @@
+//! The `Trajectory` FMU: the reference motion of the logic centre as a
+//! function of time, the nine-phase profile of thesis ch. 5 (test 4, table
+//! 5.1; [`agv_models::trajectory::TurnTest`]), its nominal pose (eq. 5.2)
+//! and the wheel and motor speed references (eq. 5.1, 4.17).
+//!
+//! It has no inputs: every output is a function of the FMU's time `t` only
+//! (no direct feedthrough). The model keeps `t`, `0` until the first step
+//! and `t + h` after a step from `t`, and evaluates the profile there:
+//! `v`, `v_dot`, `omega`, `omega_dot` from [`Profile::motion`], `x`, `y`,
+//! `psi` from [`Profile::pose`] (heading exact; position exact on arcs and by
+//! 8-point Gauss-Legendre quadrature, to rounding, on the ramps), the wheel
+//! speeds `(v -+ b1 omega)/R` and accelerations `(v_dot -+ b1 omega_dot)/R`
+//! (eq. 5.1, left at `+b1` first) and the motor speeds `n` times the wheel's
+//! (eq. 4.17). Before the profile starts (`t < 0`) it rests at the origin;
+//! after its end `v` and `omega` are held (zero for this family).
+//!
+//! # The family and the thesis tests
+//!
+//! The nine phases are: rest `t_rest`; `v` ramps to `v_max` at `a_max`;
+//! cruise `t_cruise`; `omega` ramps to `+-omega_max` at `alpha_max`; a
+//! constant turn; `omega` ramps back; cruise `t_cruise`; `v` ramps to 0;
+//! rest `t_rest`. The turn is given by its angle (`turn_angle`, negative
+//! turns right); the constant turn lasts `|turn_angle|/omega_max -
+//! omega_max/alpha_max`. Checked against `TurnTest` and `Profile`:
+//!
+//! | test | parameters (others = test 4) | same profile as |
+//! |---|---|---|
+//! | 4 (and 5a, 5b, which drive test 4's path) | defaults | `Profile::test4()` |
+//! | 6a | `omega_max = 0.05` | `Profile::test6a()` |
+//! | 6b | `v_max = 0.5` | `Profile::test6b()` |
+//! | 6c | `a_max = 2` | `Profile::test6c()` |
+//! | 6d | `alpha_max = 1.4` | `Profile::test6d()` |
+//! | 7 (spin in place) | `v_max = 0`, `t_cruise = 0` | `Profile::test7()` |
+//! | 2 (straight) | `turn_angle = 0`, `v_max = 0.1`, `t_cruise = 3` | `Profile::test2()` |
+//! | 3 (straight) | `turn_angle = 0`, `v_max = 1.0`, `t_cruise = 3` | `Profile::test3()` |
+//!
+//! Tests 6a-6d and 7 are `TurnTest` constants. Tests 2 and 3 fit the family
+//! only with a zero turn, which `TurnTest` refuses (it requires
+//! `|turn_angle| >= omega_max^2/alpha_max`, what the two `omega` ramps alone
+//! turn): with `turn_angle = 0` this unit builds the straight run of
+//! `StraightTest` instead, whose single cruise lasts `2 t_cruise` (the two
+//! cruise phases merge), so test 2's and 3's 6 s cruise is `t_cruise = 3`.
+//! With `turn_angle = 0` and `v_max = 0` the robot rests for `2 (t_rest +
+//! t_cruise)` (test 1). A nonzero turn smaller than `omega_max^2/alpha_max`
+//! is refused. Not in the family: the jerk-limited third-degree profile of
+//! ch. 8.2 (`StraightTest::JERK_LIMITED`) and the lap of ch. 6.3 (`Lap`).
+//!
+//! # Parameters and time
+//!
+//! The profile is built from the parameters in `fmi2ExitInitializationMode`
+//! ([`CoSimModel::initialize`]), which refuses a bad combination by naming
+//! the parameter. Each parameter set also rebuilds it when the values so far
+//! form a valid profile, so outputs read in initialization mode (at the
+//! start time of `fmi2SetupExperiment`) already follow the parameters;
+//! before any set they are the test-4 profile's.
+#![allow(non_snake_case)]
+
+use agv_models::kinematics::{DriveGeometry, Wheels};
+use agv_models::trajectory::{Motion, Phase, Profile, StraightTest, TurnTest};
+use fmi2::{CoSimModel, ModelInfo, Variable};
+use serde::{Deserialize, Serialize};
+
+/// The unit's state: the profile's parameters and the profile built from
+/// them, the drive geometry, the gear ratio and the time.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct TrajectoryFmu {
+    /// The nine-phase profile's parameters (`turn_angle = 0`: straight).
+    test: TurnTest,
+    /// Wheel radius `R` and half track `b1` for eq. 5.1.
+    geometry: DriveGeometry,
+    /// Gear ratio `n` = motor speed / wheel speed (eq. 4.17).
+    n: f64,
+    /// The profile of `test`, rebuilt when a parameter is set.
+    profile: Profile,
+    /// The FMU's time [s]: 0 until the first step, `t + h` after one.
+    t: f64,
+}
+
+impl Default for TrajectoryFmu {
+    /// Test 4 on the design robot (`R = 0.1 m`, `b1 = 0.25 m`, `n = 25`).
+    fn default() -> Self {
+        Self {
+            test: TurnTest::TEST4,
+            geometry: DriveGeometry::default(),
+            n: 25.0,
+            profile: Profile::test4(),
+            t: 0.0,
+        }
+    }
+}
+
+/// The profile of the nine-phase family for `test`; `turn_angle = 0` is the
+/// straight run (see the crate doc). The error names the parameter.
+pub fn profile(test: &TurnTest) -> Result<Profile, String> {
+    if test.turn_angle != 0.0 {
+        return test.profile();
+    }
+    // TurnTest's checks of every other parameter: it checks the turn last,
+    // and the ramps' own angle always passes.
+    let ramps = test.omega_max * test.omega_max / test.alpha_max;
+    TurnTest {
+        turn_angle: ramps,
+        ..*test
+    }
+    .validate()?;
+    if test.v_max > 0.0 {
+        StraightTest {
+            v_max: test.v_max,
+            a_max: test.a_max,
+            j_max: 0.0,
+            t_rest: test.t_rest,
+            t_cruise: 2.0 * test.t_cruise,
+        }
+        .profile()
+    } else {
+        let rest = Phase {
+            duration: 2.0 * (test.t_rest + test.t_cruise),
+            ..Default::default()
+        };
+        Profile::new(Default::default(), vec![rest])
+    }
+}
+
+impl TrajectoryFmu {
+    /// The reference motion at the FMU's time.
+    fn motion(&self) -> Motion {
+        self.profile.motion(self.t)
+    }
+
+    /// Wheel speeds [rad/s] (eq. 5.1).
+    fn wheels(&self) -> Wheels {
+        let m = self.motion();
+        self.geometry.wheel_speeds(m.v, m.omega)
+    }
+
+    /// Wheel accelerations [rad/s2] (eq. 5.1 differentiated).
+    fn wheel_accelerations(&self) -> Wheels {
+        let m = self.motion();
+        self.geometry.wheel_accelerations(m.v_dot, m.omega_dot)
+    }
+
+    /// Rebuilds the profile if the parameters so far make a valid one
+    /// ([`CoSimModel::initialize`] reports it otherwise).
+    fn rebuild(&mut self) {
+        if let Ok(p) = profile(&self.test) {
+            self.profile = p;
+        }
+    }
+}
+
+type V = Variable<TrajectoryFmu>;
+
+static VARIABLES: [V; 23] = [
+    V::output("v", "m/s", "longitudinal speed of the logic centre", |m| {
+        m.motion().v
+    }),
+    V::output("v_dot", "m/s2", "longitudinal acceleration", |m| {
+        m.motion().v_dot
+    }),
+    V::output("omega", "rad/s", "yaw rate, counter-clockwise", |m| {
+        m.motion().omega
+    }),
+    V::output("omega_dot", "rad/s2", "yaw acceleration", |m| {
+        m.motion().omega_dot
+    }),
+    V::output("x", "m", "nominal position x = q_1 (eq. 5.2)", |m| {
+        m.profile.pose(m.t).x
+    }),
+    V::output("y", "m", "nominal position y = q_2 (eq. 5.2)", |m| {
+        m.profile.pose(m.t).y
+    }),
+    V::output(
+        "psi",
+        "rad",
+        "nominal heading psi = q_3, not wrapped (eq. 5.2)",
+        |m| m.profile.pose(m.t).psi,
+    ),
+    V::output(
+        "omega_L_ref",
+        "rad/s",
+        "left wheel speed (v - b1 omega)/R (eq. 5.1)",
+        |m| m.wheels().left,
+    ),
+    V::output(
+        "omega_R_ref",
+        "rad/s",
+        "right wheel speed (v + b1 omega)/R (eq. 5.1)",
+        |m| m.wheels().right,
+    ),
+    V::output(
+        "omega_mL_ref",
+        "rad/s",
+        "left motor speed n omega_L_ref (eq. 4.17)",
+        |m| m.wheels().to_motor(m.n).left,
+    ),
+    V::output(
+        "omega_mR_ref",
+        "rad/s",
+        "right motor speed n omega_R_ref (eq. 4.17)",
+        |m| m.wheels().to_motor(m.n).right,
+    ),
+    V::output(
+        "omega_L_dot_ref",
+        "rad/s2",
+        "left wheel acceleration (v_dot - b1 omega_dot)/R",
+        |m| m.wheel_accelerations().left,
+    ),
+    V::output(
+        "omega_R_dot_ref",
+        "rad/s2",
+        "right wheel acceleration (v_dot + b1 omega_dot)/R",
+        |m| m.wheel_accelerations().right,
+    ),
+    V::parameter(
+        "v_max",
+        "m/s",
+        "cruise and turn speed; 0 = spin in place (test 7)",
+        |m| m.test.v_max,
+        |m, v| {
+            m.test.v_max = v;
+            m.rebuild();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "a_max",
+        "m/s2",
+        "longitudinal acceleration and deceleration |v_dot| (> 0)",
+        |m| m.test.a_max,
+        |m, v| {
+            m.test.a_max = v;
+            m.rebuild();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "omega_max",
+        "rad/s",
+        "yaw rate of the constant turn (> 0)",
+        |m| m.test.omega_max,
+        |m, v| {
+            m.test.omega_max = v;
+            m.rebuild();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "alpha_max",
+        "rad/s2",
+        "yaw acceleration and deceleration |omega_dot| (> 0)",
+        |m| m.test.alpha_max,
+        |m, v| {
+            m.test.alpha_max = v;
+            m.rebuild();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "turn_angle",
+        "rad",
+        "total turn, negative turns right; 0 = straight (tests 2, 3), else |turn_angle| >= omega_max^2/alpha_max",
+        |m| m.test.turn_angle,
+        |m, v| {
+            m.test.turn_angle = v;
+            m.rebuild();
+        },
+    ),
+    V::parameter(
+        "t_rest",
+        "s",
+        "rest at the start and at the end (phases 1 and 9)",
+        |m| m.test.t_rest,
+        |m, v| {
+            m.test.t_rest = v;
+            m.rebuild();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "t_cruise",
+        "s",
+        "cruise before and after the turn (phases 3 and 7)",
+        |m| m.test.t_cruise,
+        |m, v| {
+            m.test.t_cruise = v;
+            m.rebuild();
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "R",
+        "m",
+        "driving-wheel radius (table 3.5)",
+        |m| m.geometry.R,
+        |m, v| m.geometry.R = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "b1",
+        "m",
+        "half the distance between the wheel centres (table A.6)",
+        |m| m.geometry.b1,
+        |m, v| m.geometry.b1 = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "n",
+        "",
+        "gear ratio omega_m / omega_w (eq. 4.17)",
+        |m| m.n,
+        |m, v| m.n = v,
+    )
+    .min(0.0),
+];
+
+/// Test 4's duration [s]: the default stop time.
+const TEST4_DURATION: f64 = {
+    let p = TurnTest::TEST4;
+    2.0 * (p.t_rest + p.v_max / p.a_max + p.t_cruise)
+        + p.turn_angle / p.omega_max
+        + p.omega_max / p.alpha_max
+};
+
+impl CoSimModel for TrajectoryFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "Trajectory",
+        description: "Reference trajectory of the Agilino AGV: the nine-phase profile of thesis ch. 5 (tests 2-4, 6, 7), its nominal pose (eq. 5.2) and the wheel and motor speed references (eq. 5.1)",
+        default_experiment: (0.0, TEST4_DURATION, 0.01),
+        equations: "phases: rest t_rest | v: 0 -> v_max at a_max | cruise t_cruise | omega: 0 -> omega_max at alpha_max |\n\
+                    turn |turn_angle|/omega_max - omega_max/alpha_max | omega -> 0 | cruise t_cruise | v -> 0 | rest t_rest   (test 4, table 5.1)\n\
+                    turn_angle = 0: straight run with one cruise of 2 t_cruise (tests 2, 3); v_max = 0: spin in place (test 7)\n\
+                    x' = v cos psi,  y' = v sin psi,  psi' = omega   (eq. 5.2: psi exact, x, y exact on arcs, Gauss-Legendre on ramps)\n\
+                    omega_L_ref = (v - b1 omega)/R,  omega_R_ref = (v + b1 omega)/R   (eq. 5.1; L = left at +b1)\n\
+                    omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17)\n\
+                    omega_L_dot_ref = (v_dot - b1 omega_dot)/R,  omega_R_dot_ref = (v_dot + b1 omega_dot)/R\n\
+                    outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end\n\
+                    defaults: test 4, v_max = 1 m/s, a_max = 0.25 m/s2, omega_max = 0.35 rad/s, alpha_max = 0.35 rad/s2, 90 deg, 24.49 s",
+    };
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        self.geometry.validate()?;
+        if !(self.n.is_finite() && self.n > 0.0) {
+            return Err(format!("n must be finite and > 0, got {}", self.n));
+        }
+        self.profile = profile(&self.test)?;
+        Ok(())
+    }
+
+    fn set_start_time(&mut self, start: f64) {
+        self.t = start;
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, _warnings: &mut Vec<String>) -> Result<(), String> {
+        self.t = t + h;
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(TrajectoryFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    fn get(m: &TrajectoryFmu, name: &str) -> f64 {
+        let v = VARIABLES.iter().find(|v| v.name == name).unwrap();
+        match v.access {
+            fmi2::Access::Real(get, _) => get(m),
+            _ => unreachable!(),
+        }
+    }
+
+    fn set(m: &mut TrajectoryFmu, name: &str, value: f64) {
+        let v = VARIABLES.iter().find(|v| v.name == name).unwrap();
+        match v.access {
+            fmi2::Access::Real(_, Some(set)) => set(m, value),
+            _ => panic!("{name} is not settable"),
+        }
+    }
+
+    /// A model initialized with `params` and stepped to `t` in one step.
+    fn at(params: &[(&str, f64)], t: f64) -> TrajectoryFmu {
+        let mut m = TrajectoryFmu::default();
+        for (name, value) in params {
+            set(&mut m, name, *value);
+        }
+        m.initialize().unwrap();
+        if t > 0.0 {
+            m.do_step(0.0, t, &mut Vec::new()).unwrap();
+        }
+        m
+    }
+
+    fn assert_close(actual: f64, expected: f64, tol: f64) {
+        let err = (actual - expected).abs();
+        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
+    }
+
+    #[test]
+    fn table_is_valid_and_defaults_are_test_4() {
+        fmi2::model::check_table::<TrajectoryFmu>().unwrap();
+        let m = TrajectoryFmu::default();
+        assert_eq!(profile(&m.test).unwrap(), Profile::test4());
+        assert_close(TEST4_DURATION, Profile::test4().duration(), 1e-12);
+        assert_close(TEST4_DURATION, 24.488, 1e-3);
+        for name in ["v", "omega", "x", "y", "psi", "omega_L_ref", "omega_mR_ref"] {
+            assert_eq!(get(&m, name), 0.0, "{name}");
+        }
+    }
+
+    #[test]
+    fn cruise_phase_gives_v_max_and_the_wheel_references_of_eq_5_1() {
+        // Phase 3 runs from 1 + 4 s to 9.5 s.
+        let m = at(&[], 7.0);
+        assert_eq!(get(&m, "v"), 1.0);
+        assert_eq!(get(&m, "v_dot"), 0.0);
+        assert_eq!(get(&m, "omega"), 0.0);
+        assert_close(get(&m, "x"), 0.5 * 0.25 * 16.0 + 2.0, 1e-12);
+        assert_eq!(get(&m, "omega_L_ref"), 10.0);
+        assert_eq!(get(&m, "omega_mL_ref"), 250.0);
+
+        // The constant turn (phase 5) starts at 10.5 s: omega_max, wheel
+        // speeds (1 -+ 0.25 0.35)/0.1.
+        let m = at(&[], 12.0);
+        assert_eq!(get(&m, "omega"), 0.35);
+        assert_close(get(&m, "omega_L_ref"), 9.125, 1e-12);
+        assert_close(get(&m, "omega_R_ref"), 10.875, 1e-12);
+        assert_close(get(&m, "omega_mL_ref"), 25.0 * 9.125, 1e-10);
+        assert_close(get(&m, "omega_mR_ref"), 25.0 * 10.875, 1e-10);
+        // The ramp turns 0.35 rad/s2 (1 s)^2 / 2, then 1.5 s at 0.35 rad/s.
+        assert_close(get(&m, "psi"), 0.35 / 2.0 + 0.35 * 1.5, 1e-14);
+
+        // The omega ramp (phase 4, 9.5 s to 10.5 s): the wheel accelerations.
+        let m = at(&[], 10.0);
+        assert_close(get(&m, "omega_L_dot_ref"), -0.25 * 0.35 / 0.1, 1e-12);
+        assert_close(get(&m, "omega_R_dot_ref"), 0.25 * 0.35 / 0.1, 1e-12);
+    }
+
+    #[test]
+    fn the_pose_at_the_end_is_the_90_degree_turn() {
+        let m = at(&[], TEST4_DURATION + 1.0);
+        assert_close(get(&m, "psi"), FRAC_PI_2, 1e-14);
+        let end = Profile::test4().pose(Profile::test4().duration());
+        assert_eq!((get(&m, "x"), get(&m, "y")), (end.x, end.y));
+        assert_eq!(get(&m, "v"), 0.0);
+    }
+
+    #[test]
+    fn steps_follow_the_master_time() {
+        let mut m = at(&[], 0.0);
+        let h = 0.01;
+        for k in 0..1100 {
+            m.do_step(k as f64 * h, h, &mut Vec::new()).unwrap();
+        }
+        let p = Profile::test4();
+        assert_eq!(get(&m, "v"), p.motion(1100.0 * h).v);
+        assert_eq!(get(&m, "psi"), p.pose(1100.0 * h).psi);
+    }
+
+    #[test]
+    fn thesis_tests_are_members_of_the_family() {
+        let cases: [(&[(&str, f64)], Profile); 8] = [
+            (&[], Profile::test4()),
+            (&[("omega_max", 0.05)], Profile::test6a()),
+            (&[("v_max", 0.5)], Profile::test6b()),
+            (&[("a_max", 2.0)], Profile::test6c()),
+            (&[("alpha_max", 1.4)], Profile::test6d()),
+            (&[("v_max", 0.0), ("t_cruise", 0.0)], Profile::test7()),
+            (
+                &[("turn_angle", 0.0), ("v_max", 0.1), ("t_cruise", 3.0)],
+                Profile::test2(),
+            ),
+            (
+                &[("turn_angle", 0.0), ("v_max", 1.0), ("t_cruise", 3.0)],
+                Profile::test3(),
+            ),
+        ];
+        for (params, expected) in cases {
+            let m = at(params, 0.0);
+            assert_eq!(m.profile, expected, "{params:?}");
+        }
+        // Test 1: no turn, no speed, at rest throughout.
+        let rest = at(&[("turn_angle", 0.0), ("v_max", 0.0)], 5.0);
+        assert_eq!(rest.profile.duration(), 2.0 * (1.0 + 4.5));
+        assert_eq!((get(&rest, "v"), get(&rest, "psi")), (0.0, 0.0));
+    }
+
+    #[test]
+    fn parameters_apply_before_initialization() {
+        // Without a rest phase the ramp starts at t = 0: the initial
+        // outputs show the a_max that was set.
+        let mut m = TrajectoryFmu::default();
+        set(&mut m, "t_rest", 0.0);
+        set(&mut m, "a_max", 2.0);
+        assert_eq!(get(&m, "v_dot"), 2.0);
+        assert_eq!(get(&m, "omega_L_dot_ref"), 20.0);
+    }
+
+    #[test]
+    fn bad_parameters_are_refused_by_name() {
+        for (name, value) in [
+            ("a_max", 0.0),
+            ("omega_max", 0.0),
+            ("alpha_max", 0.0),
+            ("turn_angle", 0.1),
+            ("R", 0.0),
+            ("b1", 0.0),
+            ("n", 0.0),
+        ] {
+            let mut m = TrajectoryFmu::default();
+            set(&mut m, name, value);
+            let err = m.initialize().unwrap_err();
+            assert!(err.starts_with(name), "{name}: {err}");
+        }
+        // A straight run still checks the turn's limits.
+        let mut m = TrajectoryFmu::default();
+        set(&mut m, "turn_angle", 0.0);
+        set(&mut m, "alpha_max", 0.0);
+        assert!(m.initialize().unwrap_err().starts_with("alpha_max"));
+    }
+}

@@ -1,11 +1,13 @@
-"""FMPy's own validation finds no problem in any of our FMUs."""
+"""FMPy's own validation finds no problem in any FMU we package."""
 import fmpy.validation
 import pytest
 
 from conftest import fmu_path
 
+MODELS = ["BldcMotor", "Gearbox", "Trajectory", "InverseDynamics", "FirstOrder", "Gain", "Failing"]
 
-@pytest.mark.parametrize("model", ["BldcMotor", "Gearbox"])
+
+@pytest.mark.parametrize("model", MODELS)
 def test_fmpy_validation_finds_no_problem(model):
     problems = fmpy.validation.validate_fmu(fmu_path(model))
     assert problems == []

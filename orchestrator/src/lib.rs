@@ -8,10 +8,16 @@
 //! [`execution`] instantiates, initializes and steps them with a master
 //! algorithm, handing each recorded row to the [`recorder`]; [`output`]
 //! writes the summary and the plots.
+//!
+//! The domain commands work on [`agv_models`] directly, without FMUs:
+//! [`inverse_run`] (`agvsim inverse`, the inverse dynamics along a
+//! profile) and [`envelope`] (`agvsim envelope`, the safe limits).
 pub mod commands;
+pub mod envelope;
 pub mod execution;
 pub mod graph;
 pub mod inspect;
+pub mod inverse_run;
 pub mod output;
 pub mod recorder;
 pub mod system;

@@ -69,6 +69,12 @@ enum Command {
     /// Variables (causality, type, unit, start, description) and capability
     /// flags of an FMU.
     Inspect { fmu: PathBuf },
+    /// Inverse dynamics along a profile: DIR/inverse.csv (forces, torques,
+    /// friction use, safety per sample) and five plots.
+    Inverse(orchestrator::inverse_run::InverseOptions),
+    /// Safe acceleration and speed limits per load case and heading on the
+    /// slope: DIR/envelope.csv, a table, and the safe region per load case.
+    Envelope(orchestrator::envelope::EnvelopeOptions),
 }
 
 fn main() -> ExitCode {
@@ -83,6 +89,8 @@ fn main() -> ExitCode {
         Command::Inspect { fmu } => fmi2::import::read_model_description(&fmu)
             .map(|md| print!("{}", orchestrator::inspect::report(&md)))
             .map_err(|e| e.to_string()),
+        Command::Inverse(options) => orchestrator::inverse_run::run(&options),
+        Command::Envelope(options) => orchestrator::envelope::run(&options),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -29,17 +29,12 @@ impl Recorder {
         })
     }
 
-    /// One row: the time and the recorded values, each with the fewest
-    /// digits that read back to the same f64 (Rust's `{}` and `{:e}`), in
-    /// exponent form when very small or large.
+    /// One row: the time and the recorded values, each as [`write_number`]
+    /// formats it.
     pub fn row(&mut self, t: f64, values: &[f64]) -> Result<(), String> {
         for v in std::iter::once(&t).chain(values) {
             self.field.clear();
-            let _ = if *v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
-                write!(self.field, "{v:e}")
-            } else {
-                write!(self.field, "{v}")
-            };
+            write_number(&mut self.field, *v);
             self.csv
                 .write_field(&self.field)
                 .map_err(|e| e.to_string())?;
@@ -58,4 +53,15 @@ impl Recorder {
         self.csv.flush().map_err(|e| e.to_string())?;
         Ok(self.kept.unwrap_or_default())
     }
+}
+
+/// Appends `v` to `out` with the fewest digits that read back to the same
+/// f64 (Rust's `{}` and `{:e}`), in exponent form when very small or large:
+/// the number format of every CSV the crate writes.
+pub fn write_number(out: &mut String, v: f64) {
+    let _ = if v != 0.0 && !(1e-5..1e16).contains(&v.abs()) {
+        write!(out, "{v:e}")
+    } else {
+        write!(out, "{v}")
+    };
 }

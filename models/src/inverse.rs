@@ -79,6 +79,18 @@ pub struct Slope {
 }
 
 impl Slope {
+    /// Checks that the angle is in [-pi/2, pi/2] and the direction finite.
+    pub fn validate(&self) -> Result<(), String> {
+        let ok = self.angle.is_finite() && self.angle.abs() <= std::f64::consts::FRAC_PI_2;
+        crate::require(ok, "slope angle", self.angle, "in [-pi/2, pi/2]")?;
+        crate::require(
+            self.fall_direction.is_finite(),
+            "slope fall direction",
+            self.fall_direction,
+            "finite",
+        )
+    }
+
     /// Gravity `g = [g1, g2, g3]` in the robot frame for heading `psi`
     /// [rad] (ch. 4.1 item 6): the along-slope part turns with the robot.
     pub fn gravity(&self, g: f64, psi: f64) -> [f64; 3] {
@@ -242,6 +254,58 @@ impl InverseModel {
             margin: 0.1,
             tau_m_max: 0.0,
         }
+    }
+
+    /// Checks the constants: masses, inertias, `c_v` and the torque limit
+    /// `>= 0`; `R`, `b1`, `L1`, `n`, `g`, `mu_s` `> 0`; the margin in
+    /// [0, 1); the friction lines valid. The error names the constant.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, value) in [
+            ("M_m", self.M_m),
+            ("I_mzz", self.I_mzz),
+            ("m_b", self.m_b),
+            ("I_bzz", self.I_bzz),
+            ("m_w", self.m_w),
+            ("I_wxx", self.I_wxx),
+            ("I_wyy", self.I_wyy),
+            ("J_spin", self.J_spin),
+            ("c_v", self.c_v),
+            ("tau_m_max", self.tau_m_max),
+        ] {
+            crate::non_negative(name, value)?;
+        }
+        for (name, value) in [
+            ("R", self.R),
+            ("b1", self.b1),
+            ("L1", self.L1),
+            ("n", self.n),
+            ("g", self.g),
+            ("mu_s", self.mu_s),
+        ] {
+            crate::positive(name, value)?;
+        }
+        for (name, value) in [
+            ("d", self.d),
+            ("h_b", self.h_b),
+            ("x_m", self.x_m),
+            ("y_m", self.y_m),
+            ("z_m", self.z_m),
+            ("x_L", self.x_L),
+            ("y_L", self.y_L),
+            ("z_L", self.z_L),
+        ] {
+            crate::require(value.is_finite(), name, value, "finite")?;
+        }
+        crate::require(
+            (0.0..1.0).contains(&self.margin),
+            "margin",
+            self.margin,
+            "in [0, 1)",
+        )?;
+        for friction in &self.transmission {
+            friction.validate()?;
+        }
+        Ok(())
     }
 
     /// Solves table A.3 for `motion`, with gravity `g_r` in the robot frame

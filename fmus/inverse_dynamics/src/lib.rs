@@ -97,24 +97,6 @@ impl InverseDynamicsFmu {
     }
 }
 
-/// `Ok` when `value` is finite and `>= 0`; the error names the parameter.
-fn non_negative(name: &str, value: f64) -> Result<(), String> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} must be finite and >= 0, got {value}"))
-    }
-}
-
-/// `Ok` when `value` is finite and `> 0`; the error names the parameter.
-fn positive(name: &str, value: f64) -> Result<(), String> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("{name} must be finite and > 0, got {value}"))
-    }
-}
-
 /// The inputs every output depends on.
 const INPUTS: &[&str] = &["v", "v_dot", "omega", "omega_dot", "psi"];
 
@@ -566,45 +548,9 @@ impl CoSimModel for InverseDynamicsFmu {
     }
 
     fn initialize(&mut self) -> Result<(), String> {
-        let m = &self.model;
-        for (name, value) in [
-            ("M_m", m.M_m),
-            ("I_mzz", m.I_mzz),
-            ("m_b", m.m_b),
-            ("I_bzz", m.I_bzz),
-            ("m_w", m.m_w),
-            ("m_L", self.cart.m_L),
-            ("I_Lzz", self.cart.I_Lzz),
-            ("tau_m_max", m.tau_m_max),
-            ("J_mot", self.inertia.J_mot),
-            ("J_rid", self.inertia.J_rid),
-            ("c_v", m.c_v),
-        ] {
-            non_negative(name, value)?;
-        }
-        for (name, value) in [
-            ("R", m.R),
-            ("b1", m.b1),
-            ("L1", m.L1),
-            ("n", m.n),
-            ("g", m.g),
-            ("mu_s", m.mu_s),
-        ] {
-            positive(name, value)?;
-        }
-        if !(m.margin.is_finite() && (0.0..1.0).contains(&m.margin)) {
-            return Err(format!("margin must be in [0, 1), got {}", m.margin));
-        }
-        for friction in &m.transmission {
-            friction.validate()?;
-        }
-        if !(self.slope.angle.is_finite() && self.slope.angle.abs() <= FRAC_PI_2) {
-            return Err(format!(
-                "slope_angle must be in [-pi/2, pi/2], got {}",
-                self.slope.angle
-            ));
-        }
-        Ok(())
+        self.model.validate()?;
+        self.cart.validate()?;
+        self.slope.validate()
     }
 
     fn do_step(&mut self, _t: f64, _h: f64, _warnings: &mut Vec<String>) -> Result<(), String> {
@@ -841,7 +787,7 @@ mod tests {
             let mut m = InverseDynamicsFmu::default();
             set(&mut m, name, value);
             let err = m.initialize().unwrap_err();
-            assert!(err.starts_with(name), "{name}: {err}");
+            assert!(err.contains(name), "{name}: {err}");
         }
     }
 }

@@ -61,10 +61,12 @@ struct Unit {
     name: String,
     inst: Instance,
     every: u64,
-    /// Inputs driven by connections, by type.
+    /// Inputs driven by connections, by type, and their names (in the
+    /// order Real, Integer, Boolean) for messages.
     set_real: Vec<u32>,
     set_int: Vec<u32>,
     set_bool: Vec<u32>,
+    input_names: Vec<String>,
     /// Variables read after each step (connection sources and recorded
     /// variables), by type; their values in `values`, in that order.
     get_real: Vec<u32>,
@@ -186,7 +188,22 @@ impl Unit {
         self.push(input)
             .and_then(|_| self.inst.do_step(t, h))
             .and_then(|_| self.fetch())
-            .map_err(|e| call_error(&self.name, t, e))?;
+            .map_err(|e| {
+                // Say what the unit was given, so the failure can be reproduced.
+                let mut error = call_error(&self.name, t, e);
+                let given: Vec<String> = self
+                    .input_names
+                    .iter()
+                    .zip(input)
+                    .map(|(n, v)| format!("{n} = {v}"))
+                    .collect();
+                if !given.is_empty() {
+                    error
+                        .message
+                        .push_str(&format!(" (inputs: {})", given.join(", ")));
+                }
+                error
+            })?;
         self.busy += began.elapsed();
         Ok(())
     }
@@ -270,7 +287,20 @@ impl Execution {
                 .chain(plan.recorded.iter().map(|(v, _)| *v));
             let (get_real, get_int, get_bool) = by_kind(&mut fetched.filter(|v| v.component == i));
             let n = get_real.len() + get_int.len() + get_bool.len();
+            let input_names = set_real
+                .iter()
+                .chain(&set_int)
+                .chain(&set_bool)
+                .map(|vr| {
+                    let link = plan
+                        .links
+                        .iter()
+                        .find(|l| l.to.component == i && l.to.vr == *vr);
+                    link.map_or_else(|| format!("vr {vr}"), |l| plan.name_of(l.to))
+                })
+                .collect();
             units.push(Unit {
+                input_names,
                 name: c.name.clone(),
                 inst,
                 every: c.every,

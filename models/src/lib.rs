@@ -5,6 +5,7 @@
 //! and each formula cites the thesis equation it comes from.
 
 pub mod cart;
+pub mod contact;
 pub mod control_model;
 pub mod gearbox;
 pub mod inverse;

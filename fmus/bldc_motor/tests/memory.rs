@@ -4,6 +4,7 @@
 mod common;
 
 use common::{fmu, running};
+use fmi2::import::Fmu;
 
 /// Resident set size of this process [bytes], from /proc/self/statm.
 fn resident_bytes() -> usize {
@@ -12,10 +13,9 @@ fn resident_bytes() -> usize {
     pages * 4096
 }
 
-fn cycles(n: usize) {
-    let fmu = fmu();
+fn cycles(fmu: &Fmu, n: usize) {
     for i in 0..n {
-        let mut inst = running(&fmu, "cycle", 24.0, 10.0);
+        let mut inst = running(fmu, "cycle", 24.0, 10.0);
         inst.do_step(0.0, 1e-3).unwrap();
         // A state left unfreed must go with its instance.
         let _unfreed = inst.get_fmu_state().unwrap();
@@ -29,9 +29,11 @@ fn cycles(n: usize) {
 
 #[test]
 fn ten_thousand_instantiate_free_cycles_leave_memory_flat() {
-    cycles(1_000); // warm up the allocator's pools
+    // Loaded once: loading reads the archive, which is not what is measured.
+    let fmu = fmu();
+    cycles(&fmu, 1_000); // warm up the allocator's pools
     let before = resident_bytes();
-    cycles(10_000);
+    cycles(&fmu, 10_000);
     let growth = resident_bytes().saturating_sub(before);
     // An instance with its log and state is ~1 kB: a leak would add ~10 MB.
     assert!(growth < 1 << 20, "resident memory grew by {growth} bytes");

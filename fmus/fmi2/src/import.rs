@@ -132,8 +132,7 @@ pub fn read_model_description(path: &Path) -> Result<ModelDescription, LoadError
 
 fn unpack_description(path: &Path) -> Result<(ModelDescription, std::path::PathBuf), LoadError> {
     let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
-    let bytes = std::fs::read(path).map_err(|e| at(&e))?;
-    let dir = unpack(&bytes).map_err(|e| at(&e))?;
+    let dir = unpack(path).map_err(|e| at(&e))?;
     let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
         .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
     let md =
@@ -153,12 +152,15 @@ fn with_causes(e: &dyn std::error::Error) -> String {
     text
 }
 
-/// Unpacks the archive `bytes` into the cache (once per content) and
-/// returns its directory.
-fn unpack(bytes: &[u8]) -> Result<std::path::PathBuf, String> {
+/// Unpacks the archive at `path` into the cache (once per content) and
+/// returns its directory. The file is streamed, never held in memory whole.
+fn unpack(path: &Path) -> Result<std::path::PathBuf, String> {
     use sha2::Digest;
     let root = cache_root();
-    let hash = sha2::Sha256::digest(bytes);
+    let mut file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut hasher = sha2::Sha256::new();
+    std::io::copy(&mut file, &mut hasher).map_err(|e| e.to_string())?;
+    let hash = hasher.finalize();
     let dir = root.join(hash.iter().map(|b| format!("{b:02x}")).collect::<String>());
     if dir.exists() {
         return Ok(dir);
@@ -168,7 +170,7 @@ fn unpack(bytes: &[u8]) -> Result<std::path::PathBuf, String> {
         .prefix(".unpacking-")
         .tempdir_in(&root)
         .map_err(|e| format!("cache {}: {e}", root.display()))?;
-    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes))
+    let mut archive = zip::ZipArchive::new(std::io::BufReader::new(file))
         .map_err(|e| format!("not a zip archive ({e})"))?;
     archive
         .extract(partial.path())

@@ -21,23 +21,13 @@ fn samples() -> Vec<(Motion, f64)> {
 
 fn solve(c: &mut Criterion) {
     let samples = samples();
-    let slope = Slope {
-        angle: 0.05,
-        fall_direction: 0.3,
-    };
+    let slope = Slope { angle: 0.05, fall_direction: 0.3 };
     let mut group = c.benchmark_group("inverse");
     group.throughput(Throughput::Elements(samples.len() as u64));
-    for (name, bearing) in [
-        ("solve", None),
-        (
-            "solve with bearing friction",
-            Some(BearingFriction::default()),
-        ),
-    ] {
-        let model = InverseModel {
-            bearing,
-            ..InverseModel::new(&Robot::design())
-        };
+    for (name, bearing) in
+        [("solve", None), ("solve with bearing friction", Some(BearingFriction::default()))]
+    {
+        let model = InverseModel { bearing, ..InverseModel::new(&Robot::design()) };
         group.bench_function(name, |b| {
             b.iter(|| {
                 for (motion, psi) in &samples {

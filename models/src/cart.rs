@@ -34,11 +34,7 @@ impl Cart {
         let f_Lx = self.m_L * (m.v_dot - y * m.omega_dot - x * w2 - g_r[0]);
         let f_Ly = self.m_L * (m.v * m.omega - y * w2 + x * m.omega_dot - g_r[1]);
         let tau_Lz = self.I_Lzz * m.omega_dot + self.x_mL * f_Ly - self.y_mL * f_Lx;
-        Tow {
-            f_tLx: -f_Lx,
-            f_tLy: -f_Ly,
-            tau_tLz: -tau_Lz,
-        }
+        Tow { f_tLx: -f_Lx, f_tLy: -f_Ly, tau_tLz: -tau_Lz }
     }
 
     /// Checks the cart: mass and inertia non-negative, all finite; the
@@ -59,21 +55,9 @@ mod tests {
 
     #[test]
     fn a_cart_resists_acceleration_with_its_inertia() {
-        let cart = Cart {
-            m_L: 200.0,
-            ..Cart::default()
-        };
-        let hitch = Hitch {
-            x_L: -0.3,
-            y_L: 0.0,
-            z_L: 0.4,
-        };
-        let go = Motion {
-            v: 0.5,
-            v_dot: 0.4,
-            omega: 0.0,
-            omega_dot: 0.0,
-        };
+        let cart = Cart { m_L: 200.0, ..Cart::default() };
+        let hitch = Hitch { x_L: -0.3, y_L: 0.0, z_L: 0.4 };
+        let go = Motion { v: 0.5, v_dot: 0.4, omega: 0.0, omega_dot: 0.0 };
         let tow = cart.tow(&go, FLAT, &hitch);
         assert_eq!((tow.f_tLx, tow.f_tLy, tow.tau_tLz), (-80.0, 0.0, 0.0));
         // Downhill (gravity along +x in the robot frame) the cart pushes.
@@ -85,43 +69,20 @@ mod tests {
     fn in_a_steady_turn_the_cart_needs_its_centripetal_force() {
         // Mass centre 1 m behind the logic centre; turning left at 0.5 rad/s
         // at 0.5 m/s: acceleration v omega (left) - x omega^2 (forward).
-        let cart = Cart {
-            m_L: 100.0,
-            I_Lzz: 30.0,
-            x_mL: -0.7,
-            y_mL: 0.0,
-        };
-        let hitch = Hitch {
-            x_L: -0.3,
-            y_L: 0.0,
-            z_L: 0.0,
-        };
-        let turn = Motion {
-            v: 0.5,
-            v_dot: 0.0,
-            omega: 0.5,
-            omega_dot: 0.0,
-        };
+        let cart = Cart { m_L: 100.0, I_Lzz: 30.0, x_mL: -0.7, y_mL: 0.0 };
+        let hitch = Hitch { x_L: -0.3, y_L: 0.0, z_L: 0.0 };
+        let turn = Motion { v: 0.5, v_dot: 0.0, omega: 0.5, omega_dot: 0.0 };
         let tow = cart.tow(&turn, FLAT, &hitch);
         assert!((tow.f_tLx + 100.0 * 0.25).abs() < 1e-12, "{}", tow.f_tLx);
         assert!((tow.f_tLy + 100.0 * 0.25).abs() < 1e-12, "{}", tow.f_tLy);
         // The lateral force at the hitch, 0.7 m ahead of the cart's mass
         // centre, would turn it: the rigid hitch holds it with a torque.
-        assert!(
-            (tow.tau_tLz - 0.7 * 100.0 * 0.25).abs() < 1e-12,
-            "{}",
-            tow.tau_tLz
-        );
+        assert!((tow.tau_tLz - 0.7 * 100.0 * 0.25).abs() < 1e-12, "{}", tow.tau_tLz);
     }
 
     #[test]
     fn impossible_carts_are_refused_by_name() {
-        let err = Cart {
-            m_L: -1.0,
-            ..Cart::default()
-        }
-        .validate()
-        .unwrap_err();
+        let err = Cart { m_L: -1.0, ..Cart::default() }.validate().unwrap_err();
         assert!(err.contains("cart.m_L") && err.contains("-1"), "{err}");
     }
 }

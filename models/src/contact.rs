@@ -273,9 +273,7 @@ impl Contact {
     /// when `mu` is negative, NaN or above `μ_s` (the contact slides).
     pub fn creep_speed(&self, mu: f64) -> Option<f64> {
         let m = mu / self.mu_s;
-        (0.0..=1.0)
-            .contains(&m)
-            .then(|| 2.0 * self.v_s * (m.asin() / 3.0).sin())
+        (0.0..=1.0).contains(&m).then(|| 2.0 * self.v_s * (m.asin() / 3.0).sin())
     }
 
     /// Friction force `F_f = −μ(|v|) F_n v/|v|` [N] on the wheel for the slip
@@ -284,10 +282,7 @@ impl Contact {
     /// of magnitude `μ(|v|) F_n`, exactly zero at zero slip.
     #[inline]
     pub fn friction_force(&self, slip: [f64; 2], F_n: f64) -> [f64; 2] {
-        debug_assert!(
-            F_n >= 0.0 || F_n.is_nan(),
-            "normal force must be >= 0, got {F_n}"
-        );
+        debug_assert!(F_n >= 0.0 || F_n.is_nan(), "normal force must be >= 0, got {F_n}");
         let g = -self.mu_over_speed(slip[0].hypot(slip[1])) * F_n;
         [g * slip[0], g * slip[1]]
     }
@@ -416,14 +411,8 @@ mod tests {
         let c = Contact::driving_wheel();
         let delta = 4e-4;
         let rest = c.normal_force(delta, 0.0);
-        assert!(
-            c.normal_force(delta, 0.01) > rest,
-            "sinking in pushes harder"
-        );
-        assert!(
-            c.normal_force(delta, -0.01) < rest,
-            "coming out pushes less"
-        );
+        assert!(c.normal_force(delta, 0.01) > rest, "sinking in pushes harder");
+        assert!(c.normal_force(delta, -0.01) < rest, "coming out pushes less");
         // It only takes energy out: the damper's power F_d δ' >= 0.
         for delta_dot in [-0.02, -1e-3, 0.0, 1e-3, 0.1] {
             let damper = c.normal_force(delta, delta_dot) - rest;
@@ -537,9 +526,7 @@ mod tests {
         }
         // Slope 1.5 μ_s/v_s = 90 s/m through the origin.
         assert_close(slope(mu, 0.0, 1e-8), 1.5 * c.mu_s / c.v_s, 1e-6);
-        let max = (0..=20_000)
-            .map(|i| mu(i as f64 * 1e-5))
-            .fold(f64::MIN, f64::max);
+        let max = (0..=20_000).map(|i| mu(i as f64 * 1e-5)).fold(f64::MIN, f64::max);
         assert!(max <= c.mu_s, "{max}");
         assert_close(max, c.mu_s, 1e-12);
     }
@@ -590,11 +577,7 @@ mod tests {
         // Issue 5's mu_scale: force times s = both coefficients times s.
         let c = Contact::driving_wheel();
         let s = 0.1;
-        let scaled = Contact {
-            mu_s: s * c.mu_s,
-            mu_d: s * c.mu_d,
-            ..c
-        };
+        let scaled = Contact { mu_s: s * c.mu_s, mu_d: s * c.mu_d, ..c };
         for v in [[0.002, 0.0], [0.01, 0.01], [0.03, -0.05], [-0.4, 0.2]] {
             let (a, b) = (c.friction_force(v, 300.0), scaled.friction_force(v, 300.0));
             assert_close(s * a[0], b[0], 1e-12);
@@ -664,13 +647,7 @@ mod tests {
         assert_close(F_n, 98.1, 1e-12);
         // (k [N/cm^e], DD [cm]): table 3.3's three, table 3.4's two (L = 1
         // and 8 cm: the same, the law has no length in it).
-        for (k, DD) in [
-            (1e3, "9.88"),
-            (5e2, "9.77"),
-            (1e2, "9.02"),
-            (5e2, "9.77"),
-            (5e2, "9.77"),
-        ] {
+        for (k, DD) in [(1e3, "9.88"), (5e2, "9.77"), (1e2, "9.02"), (5e2, "9.77"), (5e2, "9.77")] {
             let delta = spin_contact(k).static_penetration(F_n);
             assert_eq!(format!("{:.2}", (R_3_2 - delta) * 100.0), DD, "k = {k}");
         }

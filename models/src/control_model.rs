@@ -99,22 +99,14 @@ impl ControlModel {
     /// The thesis's choice (ch. 7.1): `M = M_m`, `J = I_mzz` of the upper
     /// volume only; `R`, `b1`, `n`, `J_rid`, `J_mot` of the robot.
     pub fn upper_volume(robot: &Robot) -> Self {
-        Self {
-            M: robot.upper_volume.M_m,
-            J: robot.upper_volume.I_mzz,
-            ..Self::drive(robot)
-        }
+        Self { M: robot.upper_volume.M_m, J: robot.upper_volume.I_mzz, ..Self::drive(robot) }
     }
 
     /// The complete robot of the Newton–Euler model: `M` = [`Robot::M`], `J` =
     /// [`Robot::J`] about the logic centre (where eq. 7.12 puts the mass
     /// centre).
     pub fn whole_robot(robot: &Robot) -> Self {
-        Self {
-            M: robot.M(),
-            J: robot.J(),
-            ..Self::drive(robot)
-        }
+        Self { M: robot.M(), J: robot.J(), ..Self::drive(robot) }
     }
 
     /// Wheel and drive-train data of `robot`, with `M` and `J` still to set.
@@ -250,16 +242,10 @@ mod tests {
 
     #[test]
     fn validate_names_the_bad_parameter() {
-        let c = ControlModel {
-            b1: 0.0,
-            ..Default::default()
-        };
+        let c = ControlModel { b1: 0.0, ..Default::default() };
         let err = c.validate().unwrap_err();
         assert!(err.starts_with("b1 ") && err.contains('0'), "{err}");
-        let c = ControlModel {
-            J_M: -1e-4,
-            ..Default::default()
-        };
+        let c = ControlModel { J_M: -1e-4, ..Default::default() };
         let err = c.validate().unwrap_err();
         assert!(err.starts_with("J_M ") && err.contains("-0.0001"), "{err}");
     }

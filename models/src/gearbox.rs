@@ -91,11 +91,7 @@ impl TransmissionFriction {
 
     /// A measured line with the thesis's zone half-width `omega_t = 0.01 rad/s`.
     const fn thesis_line(f_visc: f64, f_coul: f64) -> Self {
-        Self {
-            f_visc,
-            f_coul,
-            omega_t: 0.01,
-        }
+        Self { f_visc, f_coul, omega_t: 0.01 }
     }
 
     /// Checks that `f_visc`, `f_coul` are finite and `>= 0` and `omega_t` is
@@ -148,11 +144,7 @@ impl Default for GearboxParameters {
     /// `n = 25`, eq. 6.5 friction, `J_eff = n² J_t` with `J_t` from eq. 7.16.
     fn default() -> Self {
         let n = 25.0;
-        Self {
-            n,
-            friction: TransmissionFriction::default(),
-            J_eff: n * n * J_T,
-        }
+        Self { n, friction: TransmissionFriction::default(), J_eff: n * n * J_T }
     }
 }
 
@@ -162,9 +154,7 @@ impl GearboxParameters {
     pub fn validate(&self) -> Result<(), String> {
         crate::positive("n", self.n)?;
         crate::positive("J_eff", self.J_eff)?;
-        self.friction
-            .validate()
-            .map_err(|e| format!("friction.{e}"))
+        self.friction.validate().map_err(|e| format!("friction.{e}"))
     }
 
     /// Smallest `omega_t` [rad/s] that keeps the stiction zone monotone under
@@ -221,11 +211,7 @@ pub struct TransmissionInertia {
 impl Default for TransmissionInertia {
     /// Ch. 4.3: `J_w = 40e-4`, `J_mot = 1.890e-4`, `J_rid = 1.387e-4` kg·m².
     fn default() -> Self {
-        Self {
-            J_w: 40e-4,
-            J_mot: 1.890e-4,
-            J_rid: 1.387e-4,
-        }
+        Self { J_w: 40e-4, J_mot: 1.890e-4, J_rid: 1.387e-4 }
     }
 }
 
@@ -278,10 +264,7 @@ mod tests {
             assert_eq!(f.validate(), Ok(()));
         }
         // Eq. 6.5 is the average of eq. 6.4, rounded to the thesis's digits.
-        let (l, r) = (
-            TransmissionFriction::EQ6_4_LEFT,
-            TransmissionFriction::EQ6_4_RIGHT,
-        );
+        let (l, r) = (TransmissionFriction::EQ6_4_LEFT, TransmissionFriction::EQ6_4_RIGHT);
         let avg = TransmissionFriction::EQ6_5_AVERAGE;
         assert_close((l.f_visc + r.f_visc) / 2.0, avg.f_visc, 1e-12);
         assert_close((l.f_coul + r.f_coul) / 2.0, avg.f_coul, 5e-4);
@@ -290,11 +273,7 @@ mod tests {
     #[test]
     fn ideal_gearbox_ratio_and_power() {
         let frictionless = Gearbox::new(GearboxParameters {
-            friction: TransmissionFriction {
-                f_visc: 0.0,
-                f_coul: 0.0,
-                omega_t: 0.01,
-            },
+            friction: TransmissionFriction { f_visc: 0.0, f_coul: 0.0, omega_t: 0.01 },
             ..Default::default()
         });
         // Eq. 4.17: n = φ_in/φ_out = T_out/T_in.
@@ -314,11 +293,7 @@ mod tests {
     fn min_stable_omega_t_at_one_millisecond() {
         let p = GearboxParameters::default();
         assert_close(p.J_eff, 0.5048, 1e-4);
-        assert_close(
-            p.min_stable_omega_t(1e-3),
-            1e-3 * 625.0 * 0.207 / 0.5048,
-            1e-4,
-        );
+        assert_close(p.min_stable_omega_t(1e-3), 1e-3 * 625.0 * 0.207 / 0.5048, 1e-4);
         assert_close(p.min_stable_omega_t(1e-3), 0.256, 1e-3);
     }
 
@@ -356,10 +331,7 @@ mod tests {
     fn validate_names_the_bad_parameter() {
         assert_eq!(GearboxParameters::default().validate(), Ok(()));
 
-        let zero_n = GearboxParameters {
-            n: 0.0,
-            ..Default::default()
-        };
+        let zero_n = GearboxParameters { n: 0.0, ..Default::default() };
         assert!(zero_n.validate().unwrap_err().starts_with("n "));
 
         let mut bad_zone = GearboxParameters::default();

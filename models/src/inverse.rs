@@ -218,12 +218,8 @@ impl InverseModel {
     /// below the friction circle, no motor torque limit, and the bearing
     /// friction off.
     pub fn new(robot: &Robot) -> Self {
-        let (w, b, u, t) = (
-            &robot.driving_wheel,
-            &robot.base,
-            &robot.upper_volume,
-            &robot.transmission,
-        );
+        let (w, b, u, t) =
+            (&robot.driving_wheel, &robot.base, &robot.upper_volume, &robot.transmission);
         let n = t.n();
         Self {
             m_b: b.m_b,
@@ -296,12 +292,7 @@ impl InverseModel {
         ] {
             crate::require(value.is_finite(), name, value, "finite")?;
         }
-        crate::require(
-            (0.0..1.0).contains(&self.margin),
-            "margin",
-            self.margin,
-            "in [0, 1)",
-        )?;
+        crate::require((0.0..1.0).contains(&self.margin), "margin", self.margin, "in [0, 1)")?;
         for friction in &self.transmission {
             friction.validate()?;
         }
@@ -319,22 +310,13 @@ impl InverseModel {
         let th_ddot = [(v_dot - b1 * w_dot) / R, (v_dot + b1 * w_dot) / R];
         // Accelerations of the parts (eq. 4.13-4.14): base, wheels, upper volume.
         let a_b = [v_dot - d * w * w, v * w + d * w_dot];
-        let a_w = [
-            [v_dot - b1 * w_dot, v * w - b1 * w * w],
-            [v_dot + b1 * w_dot, v * w + b1 * w * w],
-        ];
+        let a_w =
+            [[v_dot - b1 * w_dot, v * w - b1 * w * w], [v_dot + b1 * w_dot, v * w + b1 * w * w]];
         let xm = d + self.x_m;
-        let a_m = [
-            v_dot - self.y_m * w_dot - xm * w * w,
-            v * w - self.y_m * w * w + xm * w_dot,
-        ];
+        let a_m = [v_dot - self.y_m * w_dot - xm * w * w, v * w - self.y_m * w * w + xm * w_dot];
 
         // Upper volume.
-        let f_tm = [
-            self.M_m * (g1 - a_m[0]),
-            self.M_m * (g2 - a_m[1]),
-            self.M_m * g3,
-        ];
+        let f_tm = [self.M_m * (g1 - a_m[0]), self.M_m * (g2 - a_m[1]), self.M_m * g3];
         let tau_tmz = -self.I_mzz * w_dot;
         // Base x, y: the sums over both wheels of the forces on the base,
         // then of the contact forces (f_ti = f_ci + m_w (g - a_i)).
@@ -346,10 +328,7 @@ impl InverseModel {
         let f_cy = (sum_fty - wheel_y[0] - wheel_y[1]) / 2.0;
         let f_ty = [f_cy + wheel_y[0], f_cy + wheel_y[1]];
         // Wheel roll: the gyroscopic moment of the spinning wheel.
-        let tau_tx = [
-            R * f_cy + self.I_wyy * w * th_dot[0],
-            R * f_cy + self.I_wyy * w * th_dot[1],
-        ];
+        let tau_tx = [R * f_cy + self.I_wyy * w * th_dot[0], R * f_cy + self.I_wyy * w * th_dot[1]];
         // Base z: the normal forces on the base carry everything above the wheels.
         let sum_ftz_and_castor = -f_tm[2] - self.m_b * g3;
         // Base roll gives the difference of the wheels' normal forces.
@@ -459,12 +438,7 @@ mod tests {
     }
 
     fn motion(v: f64, v_dot: f64, omega: f64, omega_dot: f64) -> Motion {
-        Motion {
-            v,
-            v_dot,
-            omega,
-            omega_dot,
-        }
+        Motion { v, v_dot, omega, omega_dot }
     }
 
     fn at_rest(m: &InverseModel) -> Solution {
@@ -478,10 +452,7 @@ mod tests {
         // 296.3 / 312.8 / 30.75 N).
         let s = at_rest(&model());
         let f = &s.forces;
-        assert!(
-            s.castor_front,
-            "the mass centre is ahead of the logic centre"
-        );
+        assert!(s.castor_front, "the mass centre is ahead of the logic centre");
         assert!((f.f_c1[2] - 296.26).abs() < 0.02, "{}", f.f_c1[2]);
         assert!((f.f_c2[2] - 312.84).abs() < 0.02, "{}", f.f_c2[2]);
         assert!((f.f_t3z - 30.71).abs() < 0.02, "{}", f.f_t3z);
@@ -505,10 +476,7 @@ mod tests {
     #[test]
     fn at_rest_on_a_slope_the_contact_forces_balance_the_weight() {
         let m = model();
-        let slope = Slope {
-            angle: 8f64.to_radians(),
-            fall_direction: 0.4,
-        };
+        let slope = Slope { angle: 8f64.to_radians(), fall_direction: 0.4 };
         let g = slope.gravity(9.81, 1.1);
         assert!((g[0].hypot(g[1]) - 9.81 * 8f64.to_radians().sin()).abs() < 1e-12);
         let s = m.solve(&motion(0.0, 0.0, 0.0, 0.0), g, &Tow::default());
@@ -522,16 +490,8 @@ mod tests {
     #[test]
     fn newtons_second_law_holds_for_the_whole_robot_in_any_motion() {
         let m = model();
-        let tow = Tow {
-            f_tLx: -40.0,
-            f_tLy: 7.0,
-            tau_tLz: 3.0,
-        };
-        let g = Slope {
-            angle: 0.05,
-            fall_direction: 2.0,
-        }
-        .gravity(9.81, 0.7);
+        let tow = Tow { f_tLx: -40.0, f_tLy: 7.0, tau_tLz: 3.0 };
+        let g = Slope { angle: 0.05, fall_direction: 2.0 }.gravity(9.81, 0.7);
         let (v, v_dot, w, w_dot) = (0.8, 0.6, 0.4, -0.9);
         let s = m.solve(&motion(v, v_dot, w, w_dot), g, &tow);
         // Sum of m a over the four bodies (eq. 4.13-4.14); the wheels'
@@ -548,12 +508,7 @@ mod tests {
         ];
         let f = external(&m, &s, g, &tow);
         for i in 0..3 {
-            assert!(
-                (f[i] - ma[i]).abs() < 1e-9,
-                "axis {i}: {} vs {}",
-                f[i],
-                ma[i]
-            );
+            assert!((f[i] - ma[i]).abs() < 1e-9, "axis {i}: {} vs {}", f[i], ma[i]);
         }
     }
 
@@ -564,12 +519,7 @@ mod tests {
         m.x_m = 0.0;
         m.y_m = 0.0;
         let s = m.solve(&motion(0.5, 0.8, 0.0, 0.0), FLAT, &Tow::default());
-        assert!(
-            (s.tau_L - s.tau_R).abs() < 1e-12 * s.tau_L.abs(),
-            "{} {}",
-            s.tau_L,
-            s.tau_R
-        );
+        assert!((s.tau_L - s.tau_R).abs() < 1e-12 * s.tau_L.abs(), "{} {}", s.tau_L, s.tau_R);
         assert!(s.tau_L > 0.0);
         // With the thesis's y_m = -7.3 mm the right wheel needs more (ch. 5 test 3).
         let s = model().solve(&motion(0.5, 0.8, 0.0, 0.0), FLAT, &Tow::default());
@@ -607,14 +557,7 @@ mod tests {
         let stop = motion(0.5, -0.3, 0.0, 0.0);
         let alone = m.solve(&stop, FLAT, &Tow::default());
         let pushed = |z_L| {
-            InverseModel { z_L, ..m }.solve(
-                &stop,
-                FLAT,
-                &Tow {
-                    f_tLx: 60.0,
-                    ..Tow::default()
-                },
-            )
+            InverseModel { z_L, ..m }.solve(&stop, FLAT, &Tow { f_tLx: 60.0, ..Tow::default() })
         };
         let traction = |s: &Solution| s.forces.f_c1[0] + s.forces.f_c2[0];
         let low = pushed(0.0);

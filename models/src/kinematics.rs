@@ -102,10 +102,7 @@ impl DriveGeometry {
     /// the longitudinal speed `v` [m/s] and yaw rate `omega` [rad/s] (eq. 5.1).
     #[inline]
     pub fn wheel_speeds(&self, v: f64, omega: f64) -> Wheels {
-        Wheels {
-            left: (v - self.b1 * omega) / self.R,
-            right: (v + self.b1 * omega) / self.R,
-        }
+        Wheels { left: (v - self.b1 * omega) / self.R, right: (v + self.b1 * omega) / self.R }
     }
 
     /// Wheel accelerations `θ1'' = (v' − b1 ω')/R`, `θ2'' = (v' + b1 ω')/R`
@@ -122,10 +119,7 @@ impl DriveGeometry {
     #[inline]
     pub fn body_speeds(&self, wheels: Wheels) -> (f64, f64) {
         let Wheels { left, right } = wheels;
-        (
-            self.R * (left + right) / 2.0,
-            self.R * (right - left) / (2.0 * self.b1),
-        )
+        (self.R * (left + right) / 2.0, self.R * (right - left) / (2.0 * self.b1))
     }
 }
 
@@ -145,19 +139,13 @@ impl Wheels {
     /// Motor side `omega_m = n omega_w` for gear ratio `n` (eq. 4.17).
     #[inline]
     pub fn to_motor(self, n: f64) -> Self {
-        Self {
-            left: n * self.left,
-            right: n * self.right,
-        }
+        Self { left: n * self.left, right: n * self.right }
     }
 
     /// Wheel side `omega_w = omega_m / n` for gear ratio `n` (eq. 6.3, first rows).
     #[inline]
     pub fn to_wheel(self, n: f64) -> Self {
-        Self {
-            left: self.left / n,
-            right: self.right / n,
-        }
+        Self { left: self.left / n, right: self.right / n }
     }
 }
 
@@ -183,11 +171,7 @@ impl Pose {
         let half = 0.5 * dpsi;
         let chord = s * sinc(half);
         let (sin, cos) = (self.psi + half).sin_cos();
-        Self {
-            x: self.x + chord * cos,
-            y: self.y + chord * sin,
-            psi: self.psi + dpsi,
-        }
+        Self { x: self.x + chord * cos, y: self.y + chord * sin, psi: self.psi + dpsi }
     }
 
     /// The pose after `h` [s] at constant speed `v` [m/s] and yaw rate
@@ -242,10 +226,7 @@ mod tests {
             assert_close(v2, v, 1e-14);
             assert_close(omega2, omega, 1e-14);
         }
-        let w = Wheels {
-            left: 3.0,
-            right: -1.5,
-        };
+        let w = Wheels { left: 3.0, right: -1.5 };
         let (v, omega) = g.body_speeds(w);
         let back = g.wheel_speeds(v, omega);
         assert_close(back.left, w.left, 1e-13);
@@ -277,11 +258,7 @@ mod tests {
 
     #[test]
     fn advance_is_the_closed_form_arc() {
-        let start = Pose {
-            x: 1.0,
-            y: -2.0,
-            psi: 0.7,
-        };
+        let start = Pose { x: 1.0, y: -2.0, psi: 0.7 };
         let (v, omega, h) = (0.8, 0.35, 2.5);
         let end = start.advance(v, omega, h);
         let r = v / omega;
@@ -327,15 +304,9 @@ mod tests {
     #[test]
     fn validate_names_the_bad_parameter() {
         assert_eq!(DriveGeometry::default().validate(), Ok(()));
-        let zero_r = DriveGeometry {
-            R: 0.0,
-            ..Default::default()
-        };
+        let zero_r = DriveGeometry { R: 0.0, ..Default::default() };
         assert!(zero_r.validate().unwrap_err().starts_with("R "));
-        let nan_b1 = DriveGeometry {
-            b1: f64::NAN,
-            ..Default::default()
-        };
+        let nan_b1 = DriveGeometry { b1: f64::NAN, ..Default::default() };
         assert!(nan_b1.validate().unwrap_err().starts_with("b1 "));
     }
 }

@@ -16,22 +16,12 @@ pub mod trajectory;
 
 /// `Ok` when `value` is finite and `> 0`; otherwise an error naming the parameter.
 fn positive(name: &str, value: f64) -> Result<(), String> {
-    require(
-        value.is_finite() && value > 0.0,
-        name,
-        value,
-        "finite and > 0",
-    )
+    require(value.is_finite() && value > 0.0, name, value, "finite and > 0")
 }
 
 /// `Ok` when `value` is finite and `>= 0`; otherwise an error naming the parameter.
 fn non_negative(name: &str, value: f64) -> Result<(), String> {
-    require(
-        value.is_finite() && value >= 0.0,
-        name,
-        value,
-        "finite and >= 0",
-    )
+    require(value.is_finite() && value >= 0.0, name, value, "finite and >= 0")
 }
 
 fn require(ok: bool, name: &str, value: f64, rule: &str) -> Result<(), String> {

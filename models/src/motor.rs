@@ -44,13 +44,7 @@ pub struct MotorParameters {
 impl Default for MotorParameters {
     /// Thesis table 7.1, no current limit.
     fn default() -> Self {
-        Self {
-            R_a: 0.055,
-            L_a: 0.150e-3,
-            K_m: 0.1156,
-            K_w: 0.095,
-            i_max: 0.0,
-        }
+        Self { R_a: 0.055, L_a: 0.150e-3, K_m: 0.1156, K_w: 0.095, i_max: 0.0 }
     }
 }
 
@@ -145,9 +139,7 @@ impl Motor {
     /// inward along the unclamped exponential.
     #[inline]
     pub fn step(&mut self, V_a: f64, omega_m: f64, h: f64) {
-        let MotorParameters {
-            R_a, L_a, i_max, ..
-        } = self.params;
+        let MotorParameters { R_a, L_a, i_max, .. } = self.params;
         let exponent = h * R_a / L_a;
         if exponent != self.decay_exponent {
             self.decay_exponent = exponent;
@@ -155,11 +147,7 @@ impl Motor {
         }
         let i_ss = (V_a - self.emf(omega_m)) / R_a;
         let i_a = i_ss + (self.i_a - i_ss) * self.decay;
-        self.i_a = if i_max > 0.0 {
-            i_a.clamp(-i_max, i_max)
-        } else {
-            i_a
-        };
+        self.i_a = if i_max > 0.0 { i_a.clamp(-i_max, i_max) } else { i_a };
     }
 }
 
@@ -209,20 +197,13 @@ mod tests {
         assert_eq!(format!("{:.2}", p.tau_arm() * 1e3), "2.73");
         assert_eq!(format!("{:.1}", p.tau_mec(J_T) * 1e3), "4.0");
         assert!((p.tau_arm() - 2.727e-3).abs() < 5e-7, "{}", p.tau_arm());
-        assert!(
-            (p.tau_mec(J_T) - 4.045e-3).abs() < 5e-6,
-            "{}",
-            p.tau_mec(J_T)
-        );
+        assert!((p.tau_mec(J_T) - 4.045e-3).abs() < 5e-6, "{}", p.tau_mec(J_T));
     }
 
     #[test]
     fn current_limit_clamps_and_releases() {
         let i_max = 50.0;
-        let mut motor = Motor::new(MotorParameters {
-            i_max,
-            ..Default::default()
-        });
+        let mut motor = Motor::new(MotorParameters { i_max, ..Default::default() });
         // i_ss = 24 V / 0.055 Ω ≈ 436 A, far beyond the limit.
         motor.step(24.0, 0.0, 10e-3);
         assert_eq!(motor.i_a(), i_max);
@@ -244,17 +225,11 @@ mod tests {
     fn validate_names_the_bad_parameter() {
         assert_eq!(MotorParameters::default().validate(), Ok(()));
 
-        let zero_r = MotorParameters {
-            R_a: 0.0,
-            ..Default::default()
-        };
+        let zero_r = MotorParameters { R_a: 0.0, ..Default::default() };
         let err = zero_r.validate().unwrap_err();
         assert!(err.contains("R_a") && err.contains('0'), "{err}");
 
-        let negative_limit = MotorParameters {
-            i_max: -1.0,
-            ..Default::default()
-        };
+        let negative_limit = MotorParameters { i_max: -1.0, ..Default::default() };
         let err = negative_limit.validate().unwrap_err();
         assert!(err.contains("i_max") && err.contains("-1"), "{err}");
     }

@@ -120,14 +120,7 @@ pub struct DrivingWheel {
 impl Default for DrivingWheel {
     /// Tables 3.5, A.5, A.6.
     fn default() -> Self {
-        Self {
-            R: 0.1,
-            m_w: 0.8,
-            h_w: 0.05,
-            s_w: 0.05,
-            I_wxx: 0.0022,
-            b1: 0.25,
-        }
+        Self { R: 0.1, m_w: 0.8, h_w: 0.05, s_w: 0.05, I_wxx: 0.0022, b1: 0.25 }
     }
 }
 
@@ -258,14 +251,7 @@ pub struct Base {
 impl Default for Base {
     /// Tables 3.7, A.5, A.6.
     fn default() -> Self {
-        Self {
-            m_b: 5.72,
-            I_bxx: 0.1480,
-            I_byy: 0.1902,
-            I_bzz: 0.3382,
-            d: 0.0,
-            h_b: 0.053,
-        }
+        Self { m_b: 5.72, I_bxx: 0.1480, I_byy: 0.1902, I_bzz: 0.3382, d: 0.0, h_b: 0.053 }
     }
 }
 
@@ -305,13 +291,7 @@ pub struct UpperVolume {
 impl Default for UpperVolume {
     /// Table 3.10 (eq. 3.7 corrected to two motors).
     fn default() -> Self {
-        Self {
-            M_m: 57.9,
-            x_m: 0.0123,
-            y_m: -0.0073,
-            z_m: 0.1229,
-            I_mzz: 3.78,
-        }
+        Self { M_m: 57.9, x_m: 0.0123, y_m: -0.0073, z_m: 0.1229, I_mzz: 3.78 }
     }
 }
 
@@ -366,13 +346,7 @@ pub struct Component {
 
 impl Component {
     const fn point(name: &'static str, m: f64, x: f64, y: f64) -> Self {
-        Self {
-            name,
-            m,
-            x,
-            y,
-            I_zz: 0.0,
-        }
+        Self { name, m, x, y, I_zz: 0.0 }
     }
 }
 
@@ -392,10 +366,7 @@ pub fn design_components() -> Vec<Component> {
         Component::point("reducer 2", 5.3, 0.01, -0.11),
         Component::point("PLC", 1.0, 0.0, 0.315),
         Component::point("charge plate", 2.2, 0.0, -0.335),
-        Component {
-            I_zz: 2.5,
-            ..Component::point("bearing structure", 23.0, 0.0, 0.0)
-        },
+        Component { I_zz: 2.5, ..Component::point("bearing structure", 23.0, 0.0, 0.0) },
     ]
 }
 
@@ -444,12 +415,7 @@ pub fn prototype_components() -> Vec<Component> {
         Component::point("PLC", 1.0, 0.0, 0.315),
     ];
     let listed = mass(&parts) + PROTOTYPE_BATTERY.0;
-    parts.push(Component::point(
-        "not itemised (motor drives, ...)",
-        M_m - listed,
-        x_m,
-        y_m,
-    ));
+    parts.push(Component::point("not itemised (motor drives, ...)", M_m - listed, x_m, y_m));
     // Battery where Σ m r = M_m r_m holds (eq. 3.8 solved for r_B).
     let (m_B, ..) = PROTOTYPE_BATTERY;
     let moment = |coordinate: fn(&Component) -> f64| -> f64 {
@@ -510,11 +476,7 @@ pub struct Hitch {
 impl Default for Hitch {
     /// Table A.6 (`z_L`), the rod on the logic centre.
     fn default() -> Self {
-        Self {
-            x_L: 0.0,
-            y_L: 0.0,
-            z_L: 0.4,
-        }
+        Self { x_L: 0.0, y_L: 0.0, z_L: 0.4 }
     }
 }
 
@@ -548,10 +510,7 @@ impl Transmission {
     /// The prototype's lines: eq. 6.9's friction, refined per wheel from the
     /// path tests; ratio and inertias as designed.
     pub fn prototype() -> Self {
-        let line = |friction| GearboxParameters {
-            friction,
-            ..Default::default()
-        };
+        let line = |friction| GearboxParameters { friction, ..Default::default() };
         Self {
             left: line(TransmissionFriction::EQ6_9_LEFT),
             right: line(TransmissionFriction::EQ6_9_RIGHT),
@@ -618,14 +577,7 @@ impl Default for BearingFriction {
     /// `v_t = v_sp = 0.001 rad/s`; with these `μ(0.0035 rad/s) = 0.101`,
     /// within 1.5 % of `μ_d`, so both values are taken as printed.
     fn default() -> Self {
-        Self {
-            R_arm: 0.048,
-            R_pin: 0.0125,
-            mu_d: 0.1,
-            mu_s: 0.2,
-            v_t: 0.001,
-            v_sp: 0.001,
-        }
+        Self { R_arm: 0.048, R_pin: 0.0125, mu_d: 0.1, mu_s: 0.2, v_t: 0.001, v_sp: 0.001 }
     }
 }
 
@@ -1015,12 +967,7 @@ mod tests {
     fn components_reproduce_table_3_10() {
         let parts = design_components();
         let [x, y] = mass_centre(&parts);
-        let z = parts
-            .iter()
-            .zip(DESIGN_Z)
-            .map(|(p, z)| p.m * z)
-            .sum::<f64>()
-            / mass(&parts);
+        let z = parts.iter().zip(DESIGN_Z).map(|(p, z)| p.m * z).sum::<f64>() / mass(&parts);
         let I_mzz = vertical_inertia(&parts, [x, y]);
         // Table 3.10 prints [1.23; −0.73; 12.29] cm and 3.78 kg·m².
         assert_eq!(format!("{:.2}", x * 100.0), "1.23");
@@ -1130,10 +1077,7 @@ mod tests {
     #[test]
     fn prototype_upper_volume_is_table_6_3_with_built_inertia() {
         let uv = UpperVolume::prototype();
-        assert_eq!(
-            (uv.M_m, uv.x_m, uv.y_m, uv.z_m),
-            (62.22, -4.3e-3, 5.1e-3, 332.8e-3)
-        );
+        assert_eq!((uv.M_m, uv.x_m, uv.y_m, uv.z_m), (62.22, -4.3e-3, 5.1e-3, 332.8e-3));
         // Eq. 6.8 prints 0.8 kg·m².
         assert_eq!(format!("{:.1}", prototype_battery_I_zz()), "0.8");
         assert_close(prototype_battery_I_zz(), 0.796725, 1e-12);
@@ -1143,16 +1087,10 @@ mod tests {
         let [x, y] = mass_centre(&parts);
         assert_close(x, -4.3e-3, 1e-12);
         assert_close(y, 5.1e-3, 1e-12);
-        let rest = parts
-            .iter()
-            .find(|p| p.name.starts_with("not itemised"))
-            .unwrap();
+        let rest = parts.iter().find(|p| p.name.starts_with("not itemised")).unwrap();
         assert_close(rest.m, 3.0, 1e-12);
         let battery = parts.iter().find(|p| p.name == "battery").unwrap();
-        assert!(
-            battery.x.abs() < 0.01 && battery.y.abs() < 0.001,
-            "{battery:?}"
-        );
+        assert!(battery.x.abs() < 0.01 && battery.y.abs() < 0.001, "{battery:?}");
 
         // Built: 0.489 + 0.797 (own) + motors 0.349 + reducers 0.129 +
         // scanners 0.261 + PLC 0.099 + battery offset ≈ 2.12 kg·m².
@@ -1166,14 +1104,8 @@ mod tests {
     fn prototype_set_changes_only_upper_volume_and_friction() {
         let p = Robot::prototype();
         assert_eq!(p.validate(), Ok(()));
-        assert_eq!(
-            p.transmission.left.friction,
-            TransmissionFriction::EQ6_9_LEFT
-        );
-        assert_eq!(
-            p.transmission.right.friction,
-            TransmissionFriction::EQ6_9_RIGHT
-        );
+        assert_eq!(p.transmission.left.friction, TransmissionFriction::EQ6_9_LEFT);
+        assert_eq!(p.transmission.right.friction, TransmissionFriction::EQ6_9_RIGHT);
         assert_eq!(p.n(), 25.0);
         let back_to_design = Robot {
             upper_volume: UpperVolume::default(),
@@ -1224,9 +1156,7 @@ mod tests {
             let text = robot.to_toml();
             assert_eq!(Robot::from_toml(&text), Ok(robot), "{text}");
         }
-        assert!(Robot::design()
-            .to_toml()
-            .contains("[transmission.left.friction]"));
+        assert!(Robot::design().to_toml().contains("[transmission.left.friction]"));
     }
 
     #[test]
@@ -1278,16 +1208,8 @@ mod tests {
         };
         check(|r| r.driving_wheel.R = 0.0, "driving_wheel.R ", "got 0");
         check(|r| r.base.m_b = -1.0, "base.m_b ", "-1");
-        check(
-            |r| r.upper_volume.x_m = f64::NAN,
-            "upper_volume.x_m ",
-            "NaN",
-        );
-        check(
-            |r| r.upper_volume.I_mzz = f64::INFINITY,
-            "upper_volume.I_mzz ",
-            "inf",
-        );
+        check(|r| r.upper_volume.x_m = f64::NAN, "upper_volume.x_m ", "NaN");
+        check(|r| r.upper_volume.I_mzz = f64::INFINITY, "upper_volume.I_mzz ", "inf");
         check(|r| r.castor.L1 = -0.2275, "castor.L1 ", "-0.2275");
         check(|r| r.hitch.z_L = f64::NAN, "hitch.z_L ", "NaN");
         check(|r| r.g = 0.0, "g ", "0");
@@ -1297,27 +1219,11 @@ mod tests {
             "transmission.right.friction.omega_t ",
             "0",
         );
-        check(
-            |r| r.transmission.right.n = 30.0,
-            "transmission.right.n = 30 ",
-            "25",
-        );
-        check(
-            |r| r.transmission.inertia.J_w = 0.0,
-            "transmission.inertia.J_w ",
-            "0",
-        );
+        check(|r| r.transmission.right.n = 30.0, "transmission.right.n = 30 ", "25");
+        check(|r| r.transmission.inertia.J_w = 0.0, "transmission.inertia.J_w ", "0");
         check(|r| r.bearing.v_sp = 0.0, "bearing.v_sp ", "0");
-        check(
-            |r| r.vertical_friction.c = -0.009,
-            "vertical_friction.c ",
-            "-0.009",
-        );
-        check(
-            |r| r.wheel_contact.v_d = 0.01,
-            "wheel_contact.v_d ",
-            "v_s = 0.01",
-        );
+        check(|r| r.vertical_friction.c = -0.009, "vertical_friction.c ", "-0.009");
+        check(|r| r.wheel_contact.v_d = 0.01, "wheel_contact.v_d ", "v_s = 0.01");
         check(|r| r.castor_contact.k = 0.0, "castor_contact.k ", "0");
     }
 }

@@ -183,10 +183,7 @@ impl TryFrom<ProfileSpec> for Profile {
 
 impl From<Profile> for ProfileSpec {
     fn from(profile: Profile) -> Self {
-        Self {
-            start: profile.start,
-            phases: profile.phases,
-        }
+        Self { start: profile.start, phases: profile.phases }
     }
 }
 
@@ -202,10 +199,7 @@ impl Profile {
             phase.validate().map_err(|e| format!("phases[{i}].{e}"))?;
         }
 
-        let hold = Phase {
-            duration: f64::INFINITY,
-            ..Default::default()
-        };
+        let hold = Phase { duration: f64::INFINITY, ..Default::default() };
         let mut segments = Vec::with_capacity(phases.len() + 1);
         let (mut t0, mut v0, mut omega0, mut pose0) = (0.0, 0.0, 0.0, start);
         for &phase in phases.iter().chain([&hold]) {
@@ -218,11 +212,7 @@ impl Profile {
             }
             segments.push(segment);
         }
-        Ok(Self {
-            start,
-            phases,
-            segments,
-        })
+        Ok(Self { start, phases, segments })
     }
 
     /// Test 2 (ch. 5): straight, 0 → 0.1 m/s at 0.25 m/s², 6 s cruise
@@ -330,10 +320,7 @@ impl Profile {
     /// chosen).
     #[inline]
     fn locate(&self, t: f64) -> (&Segment, f64) {
-        let k = self
-            .segments
-            .partition_point(|s| s.t0 <= t)
-            .saturating_sub(1);
+        let k = self.segments.partition_point(|s| s.t0 <= t).saturating_sub(1);
         let segment = &self.segments[k];
         (segment, (t - segment.t0).clamp(0.0, segment.phase.duration))
     }
@@ -362,15 +349,8 @@ struct Segment {
 
 impl Segment {
     fn new(t0: f64, v0: f64, omega0: f64, pose0: Pose, phase: Phase) -> Self {
-        let mut segment = Self {
-            t0,
-            phase,
-            v0,
-            omega0,
-            pose0,
-            panel: 0.0,
-            checkpoints: Vec::new(),
-        };
+        let mut segment =
+            Self { t0, phase, v0, omega0, pose0, panel: 0.0, checkpoints: Vec::new() };
         if !segment.is_arc() {
             let panels = segment.panels(phase.duration);
             let panel = phase.duration / panels as f64;
@@ -460,11 +440,7 @@ impl Segment {
                 sy += v * sin;
             }
         }
-        Pose {
-            x: from.x + half * sx,
-            y: from.y + half * sy,
-            psi: self.pose0.psi + self.turn(b),
-        }
+        Pose { x: from.x + half * sx, y: from.y + half * sy, psi: self.pose0.psi + self.turn(b) }
     }
 }
 
@@ -509,24 +485,13 @@ impl Default for StraightTest {
 
 impl StraightTest {
     /// Test 2 (ch. 5): `v_max = 0.1 m/s`, `a_max = 0.25 m/s²`, `Δt = 6 s`.
-    pub const TEST2: Self = Self {
-        v_max: 0.1,
-        a_max: 0.25,
-        j_max: 0.0,
-        t_rest: 1.0,
-        t_cruise: 6.0,
-    };
+    pub const TEST2: Self =
+        Self { v_max: 0.1, a_max: 0.25, j_max: 0.0, t_rest: 1.0, t_cruise: 6.0 };
     /// Test 3 (ch. 5): test 2 with `v_max = 1.0 m/s`.
-    pub const TEST3: Self = Self {
-        v_max: 1.0,
-        ..Self::TEST2
-    };
+    pub const TEST3: Self = Self { v_max: 1.0, ..Self::TEST2 };
     /// Third-degree profile (ch. 8.2; no numbers in the seed): test 3 with
     /// `j_max = 0.25 m/s³`.
-    pub const JERK_LIMITED: Self = Self {
-        j_max: 0.25,
-        ..Self::TEST3
-    };
+    pub const JERK_LIMITED: Self = Self { j_max: 0.25, ..Self::TEST3 };
 
     /// Checks that `v_max`, `a_max` are finite and `> 0` and `j_max`,
     /// `t_rest`, `t_cruise` are finite and `>= 0`; the error names the first
@@ -606,32 +571,16 @@ impl TurnTest {
         t_cruise: 4.5,
     };
     /// Test 6a (ch. 5): test 4 with `ω_max = 0.05 rad/s`.
-    pub const TEST6A: Self = Self {
-        omega_max: 0.05,
-        ..Self::TEST4
-    };
+    pub const TEST6A: Self = Self { omega_max: 0.05, ..Self::TEST4 };
     /// Test 6b (ch. 5): test 4 with `v_max = 0.5 m/s`.
-    pub const TEST6B: Self = Self {
-        v_max: 0.5,
-        ..Self::TEST4
-    };
+    pub const TEST6B: Self = Self { v_max: 0.5, ..Self::TEST4 };
     /// Test 6c (ch. 5): test 4 with `a_max = 2 m/s²`.
-    pub const TEST6C: Self = Self {
-        a_max: 2.0,
-        ..Self::TEST4
-    };
+    pub const TEST6C: Self = Self { a_max: 2.0, ..Self::TEST4 };
     /// Test 6d (ch. 5): test 4 with `alpha_max = 1.4 rad/s²`.
-    pub const TEST6D: Self = Self {
-        alpha_max: 1.4,
-        ..Self::TEST4
-    };
+    pub const TEST6D: Self = Self { alpha_max: 1.4, ..Self::TEST4 };
     /// Test 7 (ch. 5): spin in place, `v = 0`, `ω_max = 0.35 rad/s`,
     /// `alpha_max = 0.35 rad/s²`, 90° (chosen), no cruise.
-    pub const TEST7: Self = Self {
-        v_max: 0.0,
-        t_cruise: 0.0,
-        ..Self::TEST4
-    };
+    pub const TEST7: Self = Self { v_max: 0.0, t_cruise: 0.0, ..Self::TEST4 };
 
     /// Duration of the constant turn (phase 5), `|turn_angle|/ω_max −
     /// ω_max/alpha_max` [s]: the two `ω` ramps turn by `ω_max²/alpha_max`.
@@ -816,21 +765,13 @@ impl Builder {
 
     /// Holds `v` and `ω` for `duration` [s].
     fn hold(&mut self, duration: f64) {
-        self.push(Phase {
-            duration,
-            ..Default::default()
-        });
+        self.push(Phase { duration, ..Default::default() });
     }
 
     /// Ramps `v` to `to` at `a_max`, jerk-limited by `j_max` when `> 0`.
     fn ramp_v(&mut self, to: f64, a_max: f64, j_max: f64) {
         for (duration, v_dot, v_jerk) in ramp(to - self.v, a_max, j_max) {
-            self.push(Phase {
-                duration,
-                v_dot,
-                v_jerk,
-                ..Default::default()
-            });
+            self.push(Phase { duration, v_dot, v_jerk, ..Default::default() });
         }
         self.v = to;
     }
@@ -838,11 +779,7 @@ impl Builder {
     /// Ramps `ω` to `to` at `alpha_max`.
     fn ramp_omega(&mut self, to: f64, alpha_max: f64) {
         for (duration, omega_dot, _) in ramp(to - self.omega, alpha_max, 0.0) {
-            self.push(Phase {
-                duration,
-                omega_dot,
-                ..Default::default()
-            });
+            self.push(Phase { duration, omega_dot, ..Default::default() });
         }
         self.omega = to;
     }
@@ -882,11 +819,7 @@ fn ramp(delta: f64, a_max: f64, j_max: f64) -> Vec<(f64, f64, f64)> {
         vec![(d / a_max, s * a_max, 0.0)]
     } else if d >= a_max * a_max / j_max {
         let t_j = a_max / j_max;
-        vec![
-            (t_j, 0.0, s * j_max),
-            (d / a_max - t_j, s * a_max, 0.0),
-            (t_j, s * a_max, -s * j_max),
-        ]
+        vec![(t_j, 0.0, s * j_max), (d / a_max - t_j, s * a_max, 0.0), (t_j, s * a_max, -s * j_max)]
     } else {
         let a_peak = (d * j_max).sqrt();
         let t_j = a_peak / j_max;
@@ -924,22 +857,12 @@ mod tests {
     }
 
     fn stadium() -> Profile {
-        Lap {
-            width: 0.0,
-            ..Default::default()
-        }
-        .profile()
-        .unwrap()
+        Lap { width: 0.0, ..Default::default() }.profile().unwrap()
     }
 
     /// Corners of 0.5 m: `ω_max` holds the corner speed to 0.175 m/s.
     fn slow_corners() -> Profile {
-        Lap {
-            radius: 0.5,
-            ..Default::default()
-        }
-        .profile()
-        .unwrap()
+        Lap { radius: 0.5, ..Default::default() }.profile().unwrap()
     }
 
     /// Phase start times after the first, and the end.
@@ -984,11 +907,7 @@ mod tests {
                 let k3 = rates(t + h / 2.0, q.psi + h / 2.0 * k2[2]);
                 let k4 = rates(t + h, q.psi + h * k3[2]);
                 let step = |i: usize| h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-                q = Pose {
-                    x: q.x + step(0),
-                    y: q.y + step(1),
-                    psi: q.psi + step(2),
-                };
+                q = Pose { x: q.x + step(0), y: q.y + step(1), psi: q.psi + step(2) };
             }
             t0 += phase.duration;
         }
@@ -998,17 +917,10 @@ mod tests {
     #[test]
     fn gauss_legendre_8_is_exact_to_degree_15_only() {
         let moment = |k: i32| -> f64 {
-            GAUSS_LEGENDRE_8
-                .iter()
-                .map(|&(x, w)| w * (x.powi(k) + (-x).powi(k)))
-                .sum()
+            GAUSS_LEGENDRE_8.iter().map(|&(x, w)| w * (x.powi(k) + (-x).powi(k))).sum()
         };
         for k in 0..=15 {
-            let exact = if k % 2 == 0 {
-                2.0 / (k + 1) as f64
-            } else {
-                0.0
-            };
+            let exact = if k % 2 == 0 { 2.0 / (k + 1) as f64 } else { 0.0 };
             assert_close(moment(k), exact, 1e-15);
         }
         assert!((moment(16) - 2.0 / 17.0).abs() > 1e-6);
@@ -1040,15 +952,7 @@ mod tests {
             assert_close(profile.duration(), duration, 1e-12);
             assert_close(integral(&profile, 1e-3, |m| m.v), distance, 1e-6);
             let end = profile.pose(profile.duration());
-            assert_pose(
-                end,
-                Pose {
-                    x: distance,
-                    y: 0.0,
-                    psi: 0.0,
-                },
-                1e-12,
-            );
+            assert_pose(end, Pose { x: distance, y: 0.0, psi: 0.0 }, 1e-12);
             assert_eq!(profile.motion(profile.duration()), Motion::default());
         }
         let cruise = Profile::test2().motion(4.0);
@@ -1059,11 +963,7 @@ mod tests {
     #[test]
     fn test4_has_nine_phases_and_turns_90_degrees() {
         let profile = Profile::test4();
-        let accels: Vec<_> = profile
-            .phases()
-            .iter()
-            .map(|p| (p.v_dot, p.omega_dot))
-            .collect();
+        let accels: Vec<_> = profile.phases().iter().map(|p| (p.v_dot, p.omega_dot)).collect();
         let expected = [
             (0.0, 0.0),
             (0.25, 0.0),
@@ -1102,15 +1002,7 @@ mod tests {
             let t = t_a + t_turn * k as f64 / 10.0;
             let p = profile.pose(t);
             let psi = a.psi + 0.35 * (t - t_a);
-            assert_pose(
-                p,
-                Pose {
-                    x: cx + r * psi.sin(),
-                    y: cy - r * psi.cos(),
-                    psi,
-                },
-                1e-12,
-            );
+            assert_pose(p, Pose { x: cx + r * psi.sin(), y: cy - r * psi.cos(), psi }, 1e-12);
         }
     }
 
@@ -1119,24 +1011,10 @@ mod tests {
         // Simultaneous v and ω ramps with jerks: the general quadrature, on a
         // long clothoid-like phase too (20 s, 0 → 2 rad/s, 20 rad turned).
         let mixed = Profile::new(
-            Pose {
-                x: 1.0,
-                y: 2.0,
-                psi: -0.5,
-            },
+            Pose { x: 1.0, y: 2.0, psi: -0.5 },
             vec![
-                Phase {
-                    duration: 2.0,
-                    v_dot: 0.5,
-                    omega_dot: 0.3,
-                    v_jerk: -0.1,
-                    omega_jerk: 0.2,
-                },
-                Phase {
-                    duration: 20.0,
-                    omega_dot: 0.05,
-                    ..Default::default()
-                },
+                Phase { duration: 2.0, v_dot: 0.5, omega_dot: 0.3, v_jerk: -0.1, omega_jerk: 0.2 },
+                Phase { duration: 20.0, omega_dot: 0.05, ..Default::default() },
                 Phase {
                     duration: 1.5,
                     v_dot: -0.4,
@@ -1185,32 +1063,12 @@ mod tests {
     fn lap_closes_on_itself_within_its_limits() {
         for (name, lap) in [
             ("lap", Lap::default()),
-            (
-                "stadium",
-                Lap {
-                    width: 0.0,
-                    ..Default::default()
-                },
-            ),
-            (
-                "slow_corners",
-                Lap {
-                    radius: 0.5,
-                    ..Default::default()
-                },
-            ),
+            ("stadium", Lap { width: 0.0, ..Default::default() }),
+            ("slow_corners", Lap { radius: 0.5, ..Default::default() }),
         ] {
             let profile = lap.profile().unwrap();
             let end = profile.pose(profile.duration());
-            assert_pose(
-                end,
-                Pose {
-                    x: 0.0,
-                    y: 0.0,
-                    psi: TAU,
-                },
-                1e-9,
-            );
+            assert_pose(end, Pose { x: 0.0, y: 0.0, psi: TAU }, 1e-9);
             assert_eq!(profile.motion(profile.duration()).omega, 0.0);
             assert_close(profile.motion(profile.duration()).v, 0.0, 1e-15);
 
@@ -1224,15 +1082,7 @@ mod tests {
             }
         }
         assert_eq!(Lap::default().corner_speed(), 0.3);
-        assert_close(
-            Lap {
-                radius: 0.5,
-                ..Default::default()
-            }
-            .corner_speed(),
-            0.175,
-            1e-15,
-        );
+        assert_close(Lap { radius: 0.5, ..Default::default() }.corner_speed(), 0.175, 1e-15);
     }
 
     #[test]
@@ -1250,15 +1100,7 @@ mod tests {
         let t_ramp = 0.3 / 0.35;
         let entry = 1.0 + 0.3 / 0.25 + (2.0 - 0.18) / 0.3;
         let exit = entry + FRAC_PI_2 / 0.3 + t_ramp;
-        assert_pose(
-            profile.pose(entry),
-            Pose {
-                x: 2.0,
-                y: 0.0,
-                psi: 0.0,
-            },
-            1e-12,
-        );
+        assert_pose(profile.pose(entry), Pose { x: 2.0, y: 0.0, psi: 0.0 }, 1e-12);
         let p = profile.pose(exit);
         assert_close(p.psi, FRAC_PI_2, 1e-14);
         assert_close(p.x - 2.0, p.y, 1e-12);
@@ -1267,20 +1109,12 @@ mod tests {
 
     #[test]
     fn jerk_limited_acceleration_is_continuous_and_bounded() {
-        let triangular = StraightTest {
-            v_max: 0.1,
-            ..StraightTest::JERK_LIMITED
-        };
+        let triangular = StraightTest { v_max: 0.1, ..StraightTest::JERK_LIMITED };
         for (name, p, distance, duration) in [
             // Ramps of 1.0/0.25 + 0.25/0.25 = 5 s: 1.0 (6 + 5) m in 18 s.
             ("trapezoid", StraightTest::JERK_LIMITED, 11.0, 18.0),
             // Δv < a²/j: ramps of 2 sqrt(0.1/0.25) s, peak sqrt(0.1·0.25).
-            (
-                "triangle",
-                triangular,
-                0.1 * (6.0 + 2.0 * 0.4f64.sqrt()),
-                8.0 + 4.0 * 0.4f64.sqrt(),
-            ),
+            ("triangle", triangular, 0.1 * (6.0 + 2.0 * 0.4f64.sqrt()), 8.0 + 4.0 * 0.4f64.sqrt()),
         ] {
             let profile = p.profile().unwrap();
             assert_close(profile.duration(), duration, 1e-12);
@@ -1303,39 +1137,19 @@ mod tests {
             assert_close(profile.motion(profile.duration()).v, 0.0, 1e-15);
         }
         // The triangle peaks below a_max, at sqrt(0.1 · 0.25) m/s².
-        let peak = triangular
-            .profile()
-            .unwrap()
-            .motion(1.0 + 0.4f64.sqrt())
-            .v_dot;
+        let peak = triangular.profile().unwrap().motion(1.0 + 0.4f64.sqrt()).v_dot;
         assert_close(peak, (0.1f64 * 0.25).sqrt(), 1e-15);
     }
 
     #[test]
     fn tests_6_and_7_change_one_limit_of_test_4() {
         let t4 = TurnTest::TEST4;
-        assert_eq!(
-            TurnTest::TEST6A,
-            TurnTest {
-                omega_max: 0.05,
-                ..t4
-            }
-        );
+        assert_eq!(TurnTest::TEST6A, TurnTest { omega_max: 0.05, ..t4 });
         assert_eq!(TurnTest::TEST6B, TurnTest { v_max: 0.5, ..t4 });
         assert_eq!(TurnTest::TEST6C, TurnTest { a_max: 2.0, ..t4 });
-        assert_eq!(
-            TurnTest::TEST6D,
-            TurnTest {
-                alpha_max: 1.4,
-                ..t4
-            }
-        );
-        for profile in [
-            Profile::test6a(),
-            Profile::test6b(),
-            Profile::test6c(),
-            Profile::test6d(),
-        ] {
+        assert_eq!(TurnTest::TEST6D, TurnTest { alpha_max: 1.4, ..t4 });
+        for profile in [Profile::test6a(), Profile::test6b(), Profile::test6c(), Profile::test6d()]
+        {
             assert_close(profile.pose(profile.duration()).psi, FRAC_PI_2, 1e-14);
         }
         // Test 6b turns on a radius of 0.5/0.35 m.
@@ -1352,22 +1166,9 @@ mod tests {
         assert_close(spin.pose(spin.duration()).psi, FRAC_PI_2, 1e-14);
 
         // A negative angle turns right by the same amount.
-        let right = TurnTest {
-            turn_angle: -FRAC_PI_2,
-            ..t4
-        }
-        .profile()
-        .unwrap();
+        let right = TurnTest { turn_angle: -FRAC_PI_2, ..t4 }.profile().unwrap();
         let (l, r) = (Profile::test4().pose(30.0), right.pose(30.0));
-        assert_pose(
-            r,
-            Pose {
-                x: l.x,
-                y: -l.y,
-                psi: -l.psi,
-            },
-            1e-12,
-        );
+        assert_pose(r, Pose { x: l.x, y: -l.y, psi: -l.psi }, 1e-12);
     }
 
     #[test]
@@ -1381,24 +1182,11 @@ mod tests {
         // Ending in motion, v and ω are held: the path continues on its arc.
         let moving = Profile::new(
             Pose::default(),
-            vec![Phase {
-                duration: 2.0,
-                v_dot: 0.5,
-                omega_dot: 0.1,
-                ..Default::default()
-            }],
+            vec![Phase { duration: 2.0, v_dot: 0.5, omega_dot: 0.1, ..Default::default() }],
         )
         .unwrap();
         let held = moving.motion(5.0);
-        assert_eq!(
-            held,
-            Motion {
-                v: 1.0,
-                v_dot: 0.0,
-                omega: 0.2,
-                omega_dot: 0.0
-            }
-        );
+        assert_eq!(held, Motion { v: 1.0, v_dot: 0.0, omega: 0.2, omega_dot: 0.0 });
         let expected = moving.pose(2.0).advance(1.0, 0.2, 3.0);
         assert_pose(moving.pose(5.0), expected, 1e-14);
     }
@@ -1408,21 +1196,9 @@ mod tests {
         let profile = Profile::new(
             Pose::default(),
             vec![
-                Phase {
-                    duration: 1.0,
-                    v_dot: 1.0,
-                    ..Default::default()
-                },
-                Phase {
-                    duration: 0.0,
-                    v_dot: 100.0,
-                    ..Default::default()
-                },
-                Phase {
-                    duration: 1.0,
-                    v_dot: -1.0,
-                    ..Default::default()
-                },
+                Phase { duration: 1.0, v_dot: 1.0, ..Default::default() },
+                Phase { duration: 0.0, v_dot: 100.0, ..Default::default() },
+                Phase { duration: 1.0, v_dot: -1.0, ..Default::default() },
             ],
         )
         .unwrap();
@@ -1433,11 +1209,7 @@ mod tests {
 
     #[test]
     fn validation_names_the_bad_field() {
-        for p in [
-            StraightTest::TEST2,
-            StraightTest::TEST3,
-            StraightTest::JERK_LIMITED,
-        ] {
+        for p in [StraightTest::TEST2, StraightTest::TEST3, StraightTest::JERK_LIMITED] {
             assert_eq!(p.validate(), Ok(()));
         }
         for p in [
@@ -1452,48 +1224,21 @@ mod tests {
         }
         assert_eq!(Lap::default().validate(), Ok(()));
 
-        let phases = vec![
-            Phase::default(),
-            Phase {
-                duration: -1.0,
-                ..Default::default()
-            },
-        ];
+        let phases = vec![Phase::default(), Phase { duration: -1.0, ..Default::default() }];
         let err = Profile::new(Pose::default(), phases).unwrap_err();
-        assert!(
-            err.starts_with("phases[1].duration") && err.contains("-1"),
-            "{err}"
-        );
-        let nan_jerk = vec![Phase {
-            duration: 1.0,
-            v_jerk: f64::NAN,
-            ..Default::default()
-        }];
+        assert!(err.starts_with("phases[1].duration") && err.contains("-1"), "{err}");
+        let nan_jerk = vec![Phase { duration: 1.0, v_jerk: f64::NAN, ..Default::default() }];
         let err = Profile::new(Pose::default(), nan_jerk).unwrap_err();
         assert!(err.starts_with("phases[0].v_jerk"), "{err}");
-        let bad_start = Pose {
-            psi: f64::INFINITY,
-            ..Default::default()
-        };
-        assert!(Profile::new(bad_start, vec![])
-            .unwrap_err()
-            .starts_with("start.psi"));
+        let bad_start = Pose { psi: f64::INFINITY, ..Default::default() };
+        assert!(Profile::new(bad_start, vec![]).unwrap_err().starts_with("start.psi"));
 
         // 10° is less than the 0.35²/0.35 = 0.35 rad the ramps alone turn.
-        let small = TurnTest {
-            turn_angle: 10f64.to_radians(),
-            ..Default::default()
-        };
+        let small = TurnTest { turn_angle: 10f64.to_radians(), ..Default::default() };
         assert!(small.profile().unwrap_err().starts_with("turn_angle"));
-        let bad_jerk = StraightTest {
-            j_max: -1.0,
-            ..Default::default()
-        };
+        let bad_jerk = StraightTest { j_max: -1.0, ..Default::default() };
         assert!(bad_jerk.profile().unwrap_err().starts_with("j_max"));
-        let bad_width = Lap {
-            width: -2.0,
-            ..Default::default()
-        };
+        let bad_width = Lap { width: -2.0, ..Default::default() };
         assert!(bad_width.profile().unwrap_err().starts_with("width"));
     }
 
@@ -1509,22 +1254,8 @@ mod tests {
              [[phases]]\nduration = 3.0\n",
         )
         .unwrap();
-        assert_eq!(
-            user.start(),
-            Pose {
-                x: 0.0,
-                y: 0.0,
-                psi: 0.5
-            }
-        );
-        assert_eq!(
-            user.phases()[0],
-            Phase {
-                duration: 2.0,
-                v_dot: 0.25,
-                ..Default::default()
-            }
-        );
+        assert_eq!(user.start(), Pose { x: 0.0, y: 0.0, psi: 0.5 });
+        assert_eq!(user.phases()[0], Phase { duration: 2.0, v_dot: 0.25, ..Default::default() });
         assert_eq!(user.motion(4.0).v, 0.5);
 
         let typo = Profile::from_toml("[[phases]]\nduration = 1.0\nomega_dott = 1.0\n");
@@ -1532,10 +1263,7 @@ mod tests {
         let negative =
             Profile::from_toml("[[phases]]\nduration = 1.0\n[[phases]]\nduration = -2.0\n");
         let err = negative.unwrap_err();
-        assert!(
-            err.contains("phases[1].duration") && err.contains("-2"),
-            "{err}"
-        );
+        assert!(err.contains("phases[1].duration") && err.contains("-2"), "{err}");
 
         // The scenario parameters: missing keys keep the thesis values.
         let t6a: TurnTest = toml::from_str("omega_max = 0.05").unwrap();

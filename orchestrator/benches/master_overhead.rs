@@ -28,9 +28,7 @@ fn measure(system: &Path, out: &Path, record: bool, runs: usize) -> f64 {
             let mut execution = Execution::new(&plan, false).unwrap();
             let mut recorder = Recorder::create(&out.join("results.csv"), &names, false).unwrap();
             let began = Instant::now();
-            execution
-                .run(record.then_some(&mut recorder), &mut |_| {})
-                .unwrap();
+            execution.run(record.then_some(&mut recorder), &mut |_| {}).unwrap();
             recorder.finish().unwrap();
             began.elapsed().as_secs_f64() * 1e9 / STEPS as f64
         })
@@ -43,11 +41,7 @@ fn main() {
     let dir = tempfile::tempdir().unwrap();
     let fmus = fmu_dir();
     let (first_order, gain) = (fmus.join("FirstOrder.fmu"), fmus.join("Gain.fmu"));
-    assert!(
-        first_order.exists(),
-        "{} is missing: run `cargo xtask bench`",
-        first_order.display()
-    );
+    assert!(first_order.exists(), "{} is missing: run `cargo xtask bench`", first_order.display());
     let system = dir.path().join("system.toml");
     std::fs::write(
         &system,
@@ -82,10 +76,7 @@ variables = ["decay.y", "gain.y"]
 
     let python = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/venv/bin/python");
     if !python.exists() {
-        println!(
-            "FMPy loop: skipped ({} missing: run `cargo xtask test` once)",
-            python.display()
-        );
+        println!("FMPy loop: skipped ({} missing: run `cargo xtask test` once)", python.display());
         return;
     }
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/fmpy_loop.py");
@@ -95,11 +86,7 @@ variables = ["decay.y", "gain.y"]
         .arg(STEPS.to_string())
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let fmpy: f64 = String::from_utf8_lossy(&out.stdout).trim().parse().unwrap();
     println!("FMPy fixed-step loop (same FMUs, same order), no recording:  {fmpy:8.1} ns/step");
     println!(

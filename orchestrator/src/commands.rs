@@ -28,9 +28,8 @@ pub fn load(path: &Path, overrides: &Overrides) -> Result<System, SystemError> {
         e.step = step;
     }
     if let Some(a) = &overrides.algorithm {
-        e.algorithm = a
-            .parse()
-            .map_err(|m: String| SystemError::new(format!("--algorithm: {m}")))?;
+        e.algorithm =
+            a.parse().map_err(|m: String| SystemError::new(format!("--algorithm: {m}")))?;
     }
     if let Some(t) = overrides.threads {
         e.threads = t.max(1);
@@ -39,15 +38,9 @@ pub fn load(path: &Path, overrides: &Overrides) -> Result<System, SystemError> {
         let bad = || SystemError::new(format!("--set {text}: expected component.variable=value"));
         let (name, value) = text.split_once('=').ok_or_else(bad)?;
         let target = Endpoint::parse(name).ok_or_else(bad)?;
-        let component = system
-            .components
-            .iter_mut()
-            .find(|c| c.name == target.component)
-            .ok_or_else(|| {
-                SystemError::new(format!(
-                    "--set {text}: unknown component '{}'",
-                    target.component
-                ))
+        let component =
+            system.components.iter_mut().find(|c| c.name == target.component).ok_or_else(|| {
+                SystemError::new(format!("--set {text}: unknown component '{}'", target.component))
             })?;
         component.settings.push(Setting {
             variable: target.variable,
@@ -109,18 +102,10 @@ pub fn run(path: &Path, out: &Path, overrides: &Overrides, quiet: bool) -> Resul
     bar.finish_and_clear();
     let rows = recorder.finish()?;
     let report = result.map_err(|e| {
-        format!(
-            "{e} (rows up to the failure are in {})",
-            out.join("results.csv").display()
-        )
+        format!("{e} (rows up to the failure are in {})", out.join("results.csv").display())
     })?;
 
-    output::write_summary(
-        &out.join("summary.json"),
-        &system,
-        &report,
-        &plan.unconnected_inputs,
-    )?;
+    output::write_summary(&out.join("summary.json"), &system, &report, &plan.unconnected_inputs)?;
     output::draw_plots(out, &system.plots, &names, &rows)?;
     if !quiet {
         let wall = report.wall.as_secs_f64();

@@ -44,30 +44,15 @@ pub struct EnvelopeOptions {
     #[command(flatten)]
     pub model: ModelOptions,
     /// Cart masses [kg]; 0: no cart.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0,100,300",
-        value_name = "KG,.."
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0,100,300", value_name = "KG,..")]
     pub cart_mass: Vec<f64>,
     #[command(flatten)]
     pub cart: CartGeometry,
     /// Slope inclinations [deg].
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0,3,6",
-        value_name = "DEG,.."
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0,3,6", value_name = "DEG,..")]
     pub slope_deg: Vec<f64>,
     /// Static friction coefficients wheel-floor (eq. 4.3).
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0.4,0.6,0.8",
-        value_name = "MU,.."
-    )]
+    #[arg(long, value_delimiter = ',', default_value = "0.4,0.6,0.8", value_name = "MU,..")]
     pub mu: Vec<f64>,
     /// Cruise speed [m/s] of the limits at cruise and of the safe region.
     #[arg(long, default_value_t = 1.0, value_name = "M/S")]
@@ -128,18 +113,12 @@ impl Limit {
 /// module doc).
 pub fn bisect(mut safe: impl FnMut(f64) -> bool, tolerance: f64, cap: f64) -> Limit {
     if !safe(0.0) {
-        return Limit {
-            value: 0.0,
-            status: Status::UnsafeAtZero,
-        };
+        return Limit { value: 0.0, status: Status::UnsafeAtZero };
     }
     let (mut lo, mut hi) = (0.0, 1.0f64.min(cap));
     while safe(hi) {
         if hi >= cap {
-            return Limit {
-                value: cap,
-                status: Status::Capped,
-            };
+            return Limit { value: cap, status: Status::Capped };
         }
         lo = hi;
         hi = (2.0 * hi).min(cap);
@@ -152,10 +131,7 @@ pub fn bisect(mut safe: impl FnMut(f64) -> bool, tolerance: f64, cap: f64) -> Li
             hi = mid;
         }
     }
-    Limit {
-        value: lo,
-        status: Status::Found,
-    }
+    Limit { value: lo, status: Status::Found }
 }
 
 /// The robot's heading on the slope.
@@ -200,21 +176,13 @@ pub struct Problem {
 
 impl Problem {
     pub fn new(model: InverseModel, g: [f64; 3], cart: Option<Cart>, hitch: Hitch) -> Self {
-        Self {
-            model,
-            g,
-            cart,
-            hitch,
-            solves: Cell::new(0),
-        }
+        Self { model, g, cart, hitch, solves: Cell::new(0) }
     }
 
     /// Whether `m` is safe (with the cart's tow, if any).
     pub fn safe(&self, m: Motion) -> bool {
         self.solves.set(self.solves.get() + 1);
-        let tow = self
-            .cart
-            .map_or(Tow::default(), |c| c.tow(&m, self.g, &self.hitch));
+        let tow = self.cart.map_or(Tow::default(), |c| c.tow(&m, self.g, &self.hitch));
         self.model.solve(&m, self.g, &tow).safe
     }
 }
@@ -232,12 +200,7 @@ pub struct Limits {
 
 /// Searches every limit of the module doc.
 pub fn limits(p: &Problem, cruise: f64, radius: f64, tolerance: f64) -> Limits {
-    let m = |v, v_dot, omega, omega_dot| Motion {
-        v,
-        v_dot,
-        omega,
-        omega_dot,
-    };
+    let m = |v, v_dot, omega, omega_dot| Motion { v, v_dot, omega, omega_dot };
     let find = |ray: &dyn Fn(f64) -> Motion| bisect(|r| p.safe(ray(r)), tolerance, CAP);
     let sides = |ray: &dyn Fn(f64, f64) -> Motion| [1.0, -1.0].map(|side| find(&|r| ray(r, side)));
     Limits {
@@ -261,12 +224,8 @@ pub fn boundary(p: &Problem, cruise: f64, tolerance: f64, directions: usize) -> 
     let mut points = Vec::with_capacity(directions + 1);
     for k in 0..directions {
         let (s, c) = (TAU * k as f64 / directions as f64).sin_cos();
-        let ray = |r: f64| Motion {
-            v: cruise,
-            v_dot: r * c,
-            omega: r * s / cruise,
-            omega_dot: 0.0,
-        };
+        let ray =
+            |r: f64| Motion { v: cruise, v_dot: r * c, omega: r * s / cruise, omega_dot: 0.0 };
         let limit = bisect(|r| p.safe(ray(r)), tolerance, CAP);
         if limit.status == Status::UnsafeAtZero {
             return None;
@@ -343,21 +302,13 @@ fn check_list(
 pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
     let began = Instant::now();
     check_list("--cart-mass", &o.cart_mass, |m| m >= 0.0, ">= 0")?;
-    check_list(
-        "--slope-deg",
-        &o.slope_deg,
-        |s| (0.0..90.0).contains(&s),
-        "in [0, 90)",
-    )?;
+    check_list("--slope-deg", &o.slope_deg, |s| (0.0..90.0).contains(&s), "in [0, 90)")?;
     check_list("--mu", &o.mu, |mu| mu > 0.0, "> 0")?;
     check_list("--cruise", &[o.cruise], |v| v > 0.0, "> 0")?;
     check_list("--radius", &[o.radius], |r| r > 0.0, "> 0")?;
     check_list("--tolerance", &[o.tolerance], |t| t > 0.0, "> 0")?;
     if o.directions < 3 {
-        return Err(format!(
-            "--directions must be at least 3, got {}",
-            o.directions
-        ));
+        return Err(format!("--directions must be at least 3, got {}", o.directions));
     }
     let robot = load_robot(&o.model.robot)?;
 
@@ -365,16 +316,11 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
     let mut regions = Vec::new();
     let mut solves = 0;
     for &cart_mass in &o.cart_mass {
-        let cart = (cart_mass > 0.0)
-            .then(|| o.cart.cart(cart_mass))
-            .transpose()?;
+        let cart = (cart_mass > 0.0).then(|| o.cart.cart(cart_mass)).transpose()?;
         for &slope_deg in &o.slope_deg {
             for &mu in &o.mu {
                 let model = o.model.model(&robot, mu)?;
-                let slope = Slope {
-                    angle: slope_deg.to_radians(),
-                    fall_direction: 0.0,
-                };
+                let slope = Slope { angle: slope_deg.to_radians(), fall_direction: 0.0 };
                 let mut region = Vec::new();
                 for orientation in Orientation::ALL {
                     let g = slope.gravity(robot.g, orientation.heading_deg().to_radians());
@@ -385,13 +331,7 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
                         boundary(&problem, o.cruise, o.tolerance, o.directions),
                     ));
                     solves += problem.solves.get();
-                    rows.push(Row {
-                        cart_mass,
-                        slope_deg,
-                        mu,
-                        orientation,
-                        limits,
-                    });
+                    rows.push(Row { cart_mass, slope_deg, mu, orientation, limits });
                 }
                 regions.push(((cart_mass, slope_deg, mu), region));
             }
@@ -518,9 +458,7 @@ fn print_table(o: &EnvelopeOptions, robot: &str, rows: &[Row]) {
         "cart", "slope", "mu", "heading", "a_rest", "a_cruise", "braking", "yaw_acc", "a_lat",
         "v_turn",
     ];
-    let units = [
-        "kg", "deg", "", "", "m/s^2", "m/s^2", "m/s^2", "rad/s^2", "m/s^2", "m/s",
-    ];
+    let units = ["kg", "deg", "", "", "m/s^2", "m/s^2", "m/s^2", "rad/s^2", "m/s^2", "m/s"];
     let line = |cells: &[String]| {
         println!(
             "{:>6} {:>5} {:>4}  {:<8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}",
@@ -563,10 +501,7 @@ fn draw_region(path: &Path, region: &[(Orientation, Boundary)], cruise: f64) -> 
     let series: Vec<Series> = region
         .iter()
         .map(|(orientation, points)| match points {
-            Some(points) => Series {
-                name: orientation.name().to_owned(),
-                points: points.clone(),
-            },
+            Some(points) => Series { name: orientation.name().to_owned(), points: points.clone() },
             None => Series {
                 name: format!("{} (unsafe at {cruise} m/s cruise)", orientation.name()),
                 points: Vec::new(),

@@ -33,11 +33,7 @@ pub struct RunError {
 impl std::fmt::Display for RunError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match &self.component {
-            Some(c) => write!(
-                f,
-                "component '{c}' failed at t = {} s: {}",
-                self.time, self.message
-            ),
+            Some(c) => write!(f, "component '{c}' failed at t = {} s: {}", self.time, self.message),
             None => write!(f, "at t = {} s: {}", self.time, self.message),
         }
     }
@@ -116,11 +112,7 @@ pub struct Execution {
 }
 
 fn call_error(unit: &str, t: f64, e: CallError) -> RunError {
-    RunError {
-        component: Some(unit.to_owned()),
-        time: t,
-        message: e.to_string(),
-    }
+    RunError { component: Some(unit.to_owned()), time: t, message: e.to_string() }
 }
 
 impl Unit {
@@ -132,10 +124,7 @@ impl Unit {
             }
             _ => (&self.get_bool, self.get_real.len() + self.get_int.len()),
         };
-        base + list
-            .iter()
-            .position(|vr| *vr == v.vr)
-            .expect("slot of a fetched variable")
+        base + list.iter().position(|vr| *vr == v.vr).expect("slot of a fetched variable")
     }
 
     /// Sets the connected inputs to `input` (Real, Integer, Boolean order).
@@ -146,10 +135,7 @@ impl Unit {
             self.inst.set_real(&self.set_real, &input[..nr])?;
         }
         if ni > 0 {
-            let ints: Vec<i32> = input[nr..nr + ni]
-                .iter()
-                .map(|v| v.round() as i32)
-                .collect();
+            let ints: Vec<i32> = input[nr..nr + ni].iter().map(|v| v.round() as i32).collect();
             self.inst.set_integer(&self.set_int, &ints)?;
         }
         if !self.set_bool.is_empty() {
@@ -185,25 +171,18 @@ impl Unit {
     #[inline]
     fn advance(&mut self, input: &[f64], t: f64, h: f64) -> Result<(), RunError> {
         let began = Instant::now();
-        self.push(input)
-            .and_then(|_| self.inst.do_step(t, h))
-            .and_then(|_| self.fetch())
-            .map_err(|e| {
+        self.push(input).and_then(|_| self.inst.do_step(t, h)).and_then(|_| self.fetch()).map_err(
+            |e| {
                 // Say what the unit was given, so the failure can be reproduced.
                 let mut error = call_error(&self.name, t, e);
-                let given: Vec<String> = self
-                    .input_names
-                    .iter()
-                    .zip(input)
-                    .map(|(n, v)| format!("{n} = {v}"))
-                    .collect();
+                let given: Vec<String> =
+                    self.input_names.iter().zip(input).map(|(n, v)| format!("{n} = {v}")).collect();
                 if !given.is_empty() {
-                    error
-                        .message
-                        .push_str(&format!(" (inputs: {})", given.join(", ")));
+                    error.message.push_str(&format!(" (inputs: {})", given.join(", ")));
                 }
                 error
-            })?;
+            },
+        )?;
         self.busy += began.elapsed();
         Ok(())
     }
@@ -249,10 +228,8 @@ impl Execution {
         let at_start = |unit: &str, err: CallError| call_error(unit, e.start, err);
         let mut units = Vec::new();
         for (i, c) in plan.components.iter().enumerate() {
-            let mut inst = c
-                .fmu
-                .instantiate(&c.name, echo)
-                .map_err(|err| at_start(&c.name, err))?;
+            let mut inst =
+                c.fmu.instantiate(&c.name, echo).map_err(|err| at_start(&c.name, err))?;
             inst.setup_experiment(None, e.start, Some(e.stop))
                 .map_err(|err| at_start(&c.name, err))?;
             for (v, value) in &c.settings {
@@ -280,11 +257,8 @@ impl Execution {
             };
             let (set_real, set_int, set_bool) =
                 by_kind(&mut plan.links.iter().map(|l| l.to).filter(|v| v.component == i));
-            let fetched = plan
-                .links
-                .iter()
-                .map(|l| l.from)
-                .chain(plan.recorded.iter().map(|(v, _)| *v));
+            let fetched =
+                plan.links.iter().map(|l| l.from).chain(plan.recorded.iter().map(|(v, _)| *v));
             let (get_real, get_int, get_bool) = by_kind(&mut fetched.filter(|v| v.component == i));
             let n = get_real.len() + get_int.len() + get_bool.len();
             let input_names = set_real
@@ -292,10 +266,7 @@ impl Execution {
                 .chain(&set_int)
                 .chain(&set_bool)
                 .map(|vr| {
-                    let link = plan
-                        .links
-                        .iter()
-                        .find(|l| l.to.component == i && l.to.vr == *vr);
+                    let link = plan.links.iter().find(|l| l.to.component == i && l.to.vr == *vr);
                     link.map_or_else(|| format!("vr {vr}"), |l| plan.name_of(l.to))
                 })
                 .collect();
@@ -349,17 +320,10 @@ impl Execution {
             }
         }
         let inputs = sources.iter().map(|s| vec![0.0; s.len()]).collect();
-        let columns: Vec<(usize, usize)> = plan
-            .recorded
-            .iter()
-            .map(|(v, _)| (v.component, units[v.component].slot(*v)))
-            .collect();
+        let columns: Vec<(usize, usize)> =
+            plan.recorded.iter().map(|(v, _)| (v.component, units[v.component].slot(*v))).collect();
         let pool = (e.algorithm == Algorithm::Jacobi && e.threads > 1)
-            .then(|| {
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(e.threads)
-                    .build()
-            })
+            .then(|| rayon::ThreadPoolBuilder::new().num_threads(e.threads).build())
             .transpose()
             .map_err(|err| RunError {
                 component: None,
@@ -388,11 +352,7 @@ impl Execution {
             link_values: vec![f64::NAN; plan.links.len()],
             link_targets,
             link_names: plan.links.iter().map(|l| plan.name_of(l.to)).collect(),
-            output_names: plan
-                .links
-                .iter()
-                .map(|l| (l.from, plan.name_of(l.from)))
-                .collect(),
+            output_names: plan.links.iter().map(|l| (l.from, plan.name_of(l.from))).collect(),
         })
     }
 
@@ -410,9 +370,7 @@ impl Execution {
     fn initialize(&mut self) -> Result<(), RunError> {
         let t = self.start;
         for unit in &mut self.units {
-            unit.inst
-                .enter_initialization_mode()
-                .map_err(|e| call_error(&unit.name, t, e))?;
+            unit.inst.enter_initialization_mode().map_err(|e| call_error(&unit.name, t, e))?;
         }
         for step in std::mem::take(&mut self.init_order) {
             match step {
@@ -448,9 +406,7 @@ impl Execution {
             }
         }
         for unit in &mut self.units {
-            unit.inst
-                .exit_initialization_mode()
-                .map_err(|e| call_error(&unit.name, t, e))?;
+            unit.inst.exit_initialization_mode().map_err(|e| call_error(&unit.name, t, e))?;
         }
         for unit in &mut self.units {
             unit.fetch().map_err(|e| call_error(&unit.name, t, e))?;
@@ -484,23 +440,11 @@ impl Execution {
                 } else {
                     (unit.set_bool[position - nr - ni], VariableType::Boolean)
                 };
-                set_one(
-                    &mut unit.inst,
-                    VarRef {
-                        component: u,
-                        vr,
-                        kind,
-                    },
-                    value,
-                )
-                .map_err(|e| call_error(&unit.name, t, e))?;
+                set_one(&mut unit.inst, VarRef { component: u, vr, kind }, value)
+                    .map_err(|e| call_error(&unit.name, t, e))?;
                 let change = (value - self.link_values[link]).abs() / (1.0 + value.abs());
                 self.link_values[link] = value;
-                Ok(if change.is_nan() {
-                    f64::INFINITY
-                } else {
-                    change
-                })
+                Ok(if change.is_nan() { f64::INFINITY } else { change })
             }
         }
     }
@@ -551,10 +495,7 @@ impl Execution {
                         use rayon::prelude::*;
                         let (units, inputs) = (&mut self.units, &self.inputs);
                         pool.install(|| {
-                            units
-                                .par_iter_mut()
-                                .zip(inputs.par_iter())
-                                .try_for_each(work)
+                            units.par_iter_mut().zip(inputs.par_iter()).try_for_each(work)
                         })?
                     }
                     None => self.units.iter_mut().zip(&self.inputs).try_for_each(work)?,
@@ -602,23 +543,13 @@ impl Execution {
         }
         let end = self.start + self.steps as f64 * self.step;
         for unit in &mut self.units {
-            unit.inst
-                .terminate()
-                .map_err(|e| call_error(&unit.name, end, e))?;
+            unit.inst.terminate().map_err(|e| call_error(&unit.name, end, e))?;
         }
         Ok(RunReport {
             steps: self.steps,
             wall: began.elapsed(),
-            busy: self
-                .units
-                .iter()
-                .map(|u| (u.name.clone(), u.busy))
-                .collect(),
-            order: self
-                .order
-                .iter()
-                .map(|u| self.units[*u].name.clone())
-                .collect(),
+            busy: self.units.iter().map(|u| (u.name.clone(), u.busy)).collect(),
+            order: self.order.iter().map(|u| self.units[*u].name.clone()).collect(),
         })
     }
 }

@@ -55,14 +55,10 @@ pub enum InitStep {
 pub fn feedthrough(md: &ModelDescription, vr: u32) -> Vec<u32> {
     let vars = &md.model_variables.variables;
     let inputs = || {
-        vars.iter()
-            .filter(|v| v.causality == Causality::Input)
-            .map(|v| v.value_reference)
-            .collect()
+        vars.iter().filter(|v| v.causality == Causality::Input).map(|v| v.value_reference).collect()
     };
-    let Some(index) = vars
-        .iter()
-        .position(|v| v.value_reference == vr && v.causality == Causality::Output)
+    let Some(index) =
+        vars.iter().position(|v| v.value_reference == vr && v.causality == Causality::Output)
     else {
         return Vec::new();
     };

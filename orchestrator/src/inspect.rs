@@ -5,11 +5,7 @@ use std::fmt::Write;
 /// The report: identity, capability flags, default experiment, variables.
 pub fn report(md: &ModelDescription) -> String {
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "{} (FMI {}, guid {})",
-        md.model_name, md.fmi_version, md.guid
-    );
+    let _ = writeln!(out, "{} (FMI {}, guid {})", md.model_name, md.fmi_version, md.guid);
     if let Some(d) = &md.description {
         let _ = writeln!(out, "  {d}");
     }
@@ -22,20 +18,10 @@ pub fn report(md: &ModelDescription) -> String {
             ("canGetAndSetFMUstate", cs.can_get_and_set_fmu_state),
             ("canSerializeFMUstate", cs.can_serialize_fmu_state),
             ("canInterpolateInputs", cs.can_interpolate_inputs),
-            (
-                "providesDirectionalDerivative",
-                cs.provides_directional_derivative,
-            ),
-            (
-                "canBeInstantiatedOnlyOncePerProcess",
-                cs.can_be_instantiated_only_once_per_process,
-            ),
+            ("providesDirectionalDerivative", cs.provides_directional_derivative),
+            ("canBeInstantiatedOnlyOncePerProcess", cs.can_be_instantiated_only_once_per_process),
         ];
-        let _ = writeln!(
-            out,
-            "Co-Simulation, modelIdentifier {}",
-            cs.model_identifier
-        );
+        let _ = writeln!(out, "Co-Simulation, modelIdentifier {}", cs.model_identifier);
         for (name, on) in flags {
             let _ = writeln!(out, "  {name:<40} {on}");
         }
@@ -80,8 +66,5 @@ fn start(v: &ScalarVariable) -> String {
     if let Some(i) = v.integer.as_ref().or(v.enumeration.as_ref()) {
         return i.start.map_or(String::new(), |s| s.to_string());
     }
-    v.string
-        .as_ref()
-        .and_then(|s| s.start.clone())
-        .unwrap_or_default()
+    v.string.as_ref().and_then(|s| s.start.clone()).unwrap_or_default()
 }

@@ -43,10 +43,7 @@ pub fn load_profile(spec: &str) -> Result<Profile, String> {
         return Profile::from_toml(&text).map_err(|e| format!("profile file {spec}: {e}"));
     }
     let names: Vec<&str> = PROFILES.iter().map(|(name, _)| *name).collect();
-    Err(format!(
-        "unknown profile '{spec}': expected {} or a profile .toml file",
-        names.join(", ")
-    ))
+    Err(format!("unknown profile '{spec}': expected {} or a profile .toml file", names.join(", ")))
 }
 
 /// The robot set `design`, `prototype`, or a robot TOML file whose keys
@@ -61,9 +58,9 @@ pub fn load_robot(spec: &str) -> Result<Robot, String> {
                 std::fs::read_to_string(spec).map_err(|e| format!("robot file {spec}: {e}"))?;
             Robot::from_toml(&text).map_err(|e| format!("robot file {spec}: {e}"))
         }
-        _ => Err(format!(
-            "unknown robot '{spec}': expected design, prototype or a robot .toml file"
-        )),
+        _ => {
+            Err(format!("unknown robot '{spec}': expected design, prototype or a robot .toml file"))
+        }
     }
 }
 
@@ -84,11 +81,7 @@ fn check(flag: &str, value: f64, ok: bool, rule: &str) -> Result<(), String> {
 pub struct ModelOptions {
     /// design, prototype, or a robot TOML file (keys it leaves out keep the
     /// design robot's values).
-    #[arg(
-        long,
-        default_value = "design",
-        value_name = "design|prototype|FILE.toml"
-    )]
+    #[arg(long, default_value = "design", value_name = "design|prototype|FILE.toml")]
     pub robot: String,
     /// Margin kept below the friction circle: safe while the use is at most
     /// 1 - margin.
@@ -115,12 +108,7 @@ impl ModelOptions {
     /// coefficient `mu`.
     pub fn model(&self, robot: &Robot, mu: f64) -> Result<InverseModel, String> {
         check("--mu", mu, mu > 0.0, "> 0")?;
-        check(
-            "--margin",
-            self.margin,
-            (0.0..1.0).contains(&self.margin),
-            "in [0, 1)",
-        )?;
+        check("--margin", self.margin, (0.0..1.0).contains(&self.margin), "in [0, 1)")?;
         check("--tau-m-max", self.tau_m_max, self.tau_m_max >= 0.0, ">= 0")?;
         let mut model = InverseModel::new(robot);
         model.mu_s = mu;
@@ -140,32 +128,18 @@ pub struct CartGeometry {
     #[arg(long, default_value_t = 0.0, value_name = "KGM2")]
     pub cart_inertia: f64,
     /// Cart's mass centre ahead of the hitch [m] (negative: behind).
-    #[arg(
-        long,
-        default_value_t = 0.0,
-        value_name = "M",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, default_value_t = 0.0, value_name = "M", allow_negative_numbers = true)]
     pub cart_x: f64,
     /// Cart's mass centre left of the hitch [m].
-    #[arg(
-        long,
-        default_value_t = 0.0,
-        value_name = "M",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, default_value_t = 0.0, value_name = "M", allow_negative_numbers = true)]
     pub cart_y: f64,
 }
 
 impl CartGeometry {
     /// The cart of mass `mass` [kg], checked.
     pub fn cart(&self, mass: f64) -> Result<Cart, String> {
-        let cart = Cart {
-            m_L: mass,
-            I_Lzz: self.cart_inertia,
-            x_mL: self.cart_x,
-            y_mL: self.cart_y,
-        };
+        let cart =
+            Cart { m_L: mass, I_Lzz: self.cart_inertia, x_mL: self.cart_x, y_mL: self.cart_y };
         cart.validate().map_err(|e| {
             let flag = |field: &str| match field {
                 "cart.m_L" => "--cart-mass",
@@ -186,17 +160,9 @@ impl CartGeometry {
 
 /// The slope of the ground from the command line, in degrees.
 pub fn slope(angle_deg: f64, fall_direction_deg: f64) -> Result<Slope, String> {
-    check(
-        "--slope-deg",
-        angle_deg,
-        (0.0..90.0).contains(&angle_deg),
-        "in [0, 90)",
-    )?;
+    check("--slope-deg", angle_deg, (0.0..90.0).contains(&angle_deg), "in [0, 90)")?;
     check("--slope-direction-deg", fall_direction_deg, true, "")?;
-    Ok(Slope {
-        angle: angle_deg.to_radians(),
-        fall_direction: fall_direction_deg.to_radians(),
-    })
+    Ok(Slope { angle: angle_deg.to_radians(), fall_direction: fall_direction_deg.to_radians() })
 }
 
 /// `agvsim inverse`.
@@ -220,12 +186,7 @@ pub struct InverseOptions {
     #[arg(long, default_value_t = 0.0, value_name = "DEG")]
     pub slope_deg: f64,
     /// World heading the ground falls toward [deg] (0: world x).
-    #[arg(
-        long,
-        default_value_t = 0.0,
-        value_name = "DEG",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, default_value_t = 0.0, value_name = "DEG", allow_negative_numbers = true)]
     pub slope_direction_deg: f64,
     /// Sample interval [s]; the last sample is at the profile's end.
     #[arg(long, default_value_t = 0.01, value_name = "S")]
@@ -307,9 +268,7 @@ pub fn sample_times(duration: f64, dt: f64) -> Result<Vec<f64>, String> {
     check("--dt", dt, dt > 0.0, "> 0")?;
     let count = duration / dt;
     if count > 1e7 {
-        return Err(format!(
-            "--dt {dt} s gives {count:.0} samples over {duration} s: at most 1e7"
-        ));
+        return Err(format!("--dt {dt} s gives {count:.0} samples over {duration} s: at most 1e7"));
     }
     let mut times = Vec::with_capacity(count as usize + 2);
     for k in 0u64.. {
@@ -333,11 +292,7 @@ struct Extreme {
 
 impl Extreme {
     fn new(value: f64) -> Self {
-        Self {
-            value,
-            time: f64::NAN,
-            which: "",
-        }
+        Self { value, time: f64::NAN, which: "" }
     }
 
     fn max(&mut self, value: f64, time: f64, which: &'static str) {
@@ -426,10 +381,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
 /// The five plots of `agvsim inverse` from the rows of `inverse.csv`.
 fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
     let column = |name: &str| {
-        1 + COLUMNS
-            .iter()
-            .position(|c| *c == name)
-            .expect("the plots name columns of inverse.csv")
+        1 + COLUMNS.iter().position(|c| *c == name).expect("the plots name columns of inverse.csv")
     };
     let against_time = |names: &[(&str, &str)]| -> Vec<Series> {
         names
@@ -438,10 +390,7 @@ fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
             .collect()
     };
     let mut friction = against_time(&[("use_L", "left wheel"), ("use_R", "right wheel")]);
-    let (t0, t1) = (
-        rows.first().map_or(0.0, |r| r[0]),
-        rows.last().map_or(0.0, |r| r[0]),
-    );
+    let (t0, t1) = (rows.first().map_or(0.0, |r| r[0]), rows.last().map_or(0.0, |r| r[0]));
     friction.push(Series {
         name: format!("1 - margin = {use_limit}"),
         points: vec![(t0, use_limit), (t1, use_limit)],
@@ -452,11 +401,7 @@ fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
             "normal_forces.svg",
             time,
             "normal force [N]",
-            against_time(&[
-                ("f_c1z", "left wheel"),
-                ("f_c2z", "right wheel"),
-                ("f_t3z", "castor"),
-            ]),
+            against_time(&[("f_c1z", "left wheel"), ("f_c2z", "right wheel"), ("f_t3z", "castor")]),
         ),
         (
             "traction_forces.svg",
@@ -474,31 +419,16 @@ fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
             "wheel torque [N m]",
             against_time(&[("tau_L", "left wheel"), ("tau_R", "right wheel")]),
         ),
-        (
-            "friction_use.svg",
-            time,
-            "friction-circle use [1]",
-            friction,
-        ),
+        ("friction_use.svg", time, "friction-circle use [1]", friction),
         (
             "path.svg",
             "x [m]",
             "y [m]",
-            vec![Series::from_rows(
-                "nominal path",
-                rows,
-                column("x"),
-                column("y"),
-            )],
+            vec![Series::from_rows("nominal path", rows, column("x"), column("y"))],
         ),
     ];
     for (file, x_label, y_label, series) in &charts {
-        let chart = Chart {
-            x_label,
-            y_label,
-            series,
-            equal_scale: *file == "path.svg",
-        };
+        let chart = Chart { x_label, y_label, series, equal_scale: *file == "path.svg" };
         output::draw_chart(&dir.join(file), &chart)?;
     }
     Ok(())

@@ -36,13 +36,7 @@ struct Changes {
 
 impl From<Changes> for Overrides {
     fn from(c: Changes) -> Self {
-        Self {
-            stop: c.stop,
-            step: c.step,
-            algorithm: c.algorithm,
-            threads: c.threads,
-            set: c.set,
-        }
+        Self { stop: c.stop, step: c.step, algorithm: c.algorithm, threads: c.threads, set: c.set }
     }
 }
 
@@ -79,12 +73,9 @@ enum Command {
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
-        Command::Run {
-            system,
-            out,
-            quiet,
-            changes,
-        } => commands::run(&system, &out, &changes.into(), quiet),
+        Command::Run { system, out, quiet, changes } => {
+            commands::run(&system, &out, &changes.into(), quiet)
+        }
         Command::Check { system, changes } => commands::check(&system, &changes.into()),
         Command::Inspect { fmu } => fmi2::import::read_model_description(&fmu)
             .map(|md| print!("{}", orchestrator::inspect::report(&md)))

@@ -73,15 +73,8 @@ pub fn draw_plots(
                 .map(|e| column(e).map(|c| Series::from_rows(e.to_string(), rows, x, c)))
                 .collect::<Result<Vec<_>, _>>()
                 .map_err(|m| fail(&m))?;
-        let x_label =
-            p.x.as_ref()
-                .map_or("time [s]".to_owned(), |e| e.to_string());
-        let chart = Chart {
-            x_label: &x_label,
-            y_label: "",
-            series: &series,
-            equal_scale: false,
-        };
+        let x_label = p.x.as_ref().map_or("time [s]".to_owned(), |e| e.to_string());
+        let chart = Chart { x_label: &x_label, y_label: "", series: &series, equal_scale: false };
         draw_chart(&path, &chart).map_err(|m| format!("{}: {m}", p.at))?;
     }
     Ok(())
@@ -98,10 +91,7 @@ pub struct Series {
 impl Series {
     /// The series of columns `x` and `y` of `rows`.
     pub fn from_rows(name: impl Into<String>, rows: &[Vec<f64>], x: usize, y: usize) -> Self {
-        Self {
-            name: name.into(),
-            points: rows.iter().map(|r| (r[x], r[y])).collect(),
-        }
+        Self { name: name.into(), points: rows.iter().map(|r| (r[x], r[y])).collect() }
     }
 }
 
@@ -130,9 +120,7 @@ pub fn draw_chart(path: &Path, chart: &Chart) -> Result<(), String> {
             .iter()
             .flat_map(|s| s.points.iter().map(coordinate))
             .filter(|v| v.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(v), hi.max(v))
-            });
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
         if lo > hi {
             (0.0, 1.0)
         } else if lo == hi {
@@ -177,13 +165,10 @@ pub fn draw_chart(path: &Path, chart: &Chart) -> Result<(), String> {
             .peekable();
         // An empty series still gets its legend entry.
         let first: &[(f64, f64)] = runs.peek().copied().unwrap_or(&[]);
-        plot.draw_series(LineSeries::new(
-            first.iter().copied(),
-            color.stroke_width(2),
-        ))
-        .map_err(|e| fail(&e))?
-        .label(series.name.clone())
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2)));
+        plot.draw_series(LineSeries::new(first.iter().copied(), color.stroke_width(2)))
+            .map_err(|e| fail(&e))?
+            .label(series.name.clone())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2)));
         for run in runs.skip(1) {
             plot.draw_series(LineSeries::new(run.iter().copied(), color.stroke_width(2)))
                 .map_err(|e| fail(&e))?;

@@ -22,11 +22,7 @@ impl Recorder {
         csv.write_field("time")
             .and_then(|_| csv.write_record(names))
             .map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok(Self {
-            csv,
-            field: String::new(),
-            kept: keep.then(Vec::new),
-        })
+        Ok(Self { csv, field: String::new(), kept: keep.then(Vec::new) })
     }
 
     /// One row: the time and the recorded values, each as [`write_number`]
@@ -35,13 +31,9 @@ impl Recorder {
         for v in std::iter::once(&t).chain(values) {
             self.field.clear();
             write_number(&mut self.field, *v);
-            self.csv
-                .write_field(&self.field)
-                .map_err(|e| e.to_string())?;
+            self.csv.write_field(&self.field).map_err(|e| e.to_string())?;
         }
-        self.csv
-            .write_record(None::<&[u8]>)
-            .map_err(|e| e.to_string())?;
+        self.csv.write_record(None::<&[u8]>).map_err(|e| e.to_string())?;
         if let Some(rows) = &mut self.kept {
             rows.push(std::iter::once(t).chain(values.iter().copied()).collect());
         }

@@ -16,10 +16,7 @@ pub struct Location {
 impl Location {
     /// A value given on the command line (`--set`).
     pub fn command_line() -> Self {
-        Self {
-            file: PathBuf::from("--set"),
-            line: 0,
-        }
+        Self { file: PathBuf::from("--set"), line: 0 }
     }
 }
 
@@ -41,17 +38,11 @@ pub struct SystemError {
 
 impl SystemError {
     pub fn at(at: &Location, message: impl Into<String>) -> Self {
-        Self {
-            at: Some(at.clone()),
-            message: message.into(),
-        }
+        Self { at: Some(at.clone()), message: message.into() }
     }
 
     pub fn new(message: impl Into<String>) -> Self {
-        Self {
-            at: None,
-            message: message.into(),
-        }
+        Self { at: None, message: message.into() }
     }
 }
 
@@ -130,10 +121,8 @@ impl Endpoint {
     /// Parses `component.variable` (the variable may contain dots).
     pub fn parse(text: &str) -> Option<Self> {
         let (component, variable) = text.trim().split_once('.')?;
-        (!component.is_empty() && !variable.is_empty()).then(|| Self {
-            component: component.to_owned(),
-            variable: variable.to_owned(),
-        })
+        (!component.is_empty() && !variable.is_empty())
+            .then(|| Self { component: component.to_owned(), variable: variable.to_owned() })
     }
 }
 
@@ -170,9 +159,7 @@ impl std::str::FromStr for Algorithm {
         match s {
             "gauss-seidel" => Ok(Self::GaussSeidel),
             "jacobi" => Ok(Self::Jacobi),
-            other => Err(format!(
-                "unknown algorithm '{other}' (gauss-seidel or jacobi)"
-            )),
+            other => Err(format!("unknown algorithm '{other}' (gauss-seidel or jacobi)")),
         }
     }
 }
@@ -227,10 +214,7 @@ pub struct Recording {
 
 impl Default for Recording {
     fn default() -> Self {
-        Self {
-            variables: None,
-            every: 1,
-        }
+        Self { variables: None, every: 1 }
     }
 }
 

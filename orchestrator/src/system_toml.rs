@@ -117,13 +117,7 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
     let raw: RawSystem = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(0, |s| line_of(text, s.start));
         let message = e.message().to_owned();
-        SystemError::at(
-            &Location {
-                file: path.to_owned(),
-                line,
-            },
-            message,
-        )
+        SystemError::at(&Location { file: path.to_owned(), line }, message)
     })?;
     let at = |span: std::ops::Range<usize>| Location {
         file: path.to_owned(),
@@ -135,10 +129,7 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
     let default = Experiment::default();
     let algorithm = match e.algorithm {
         None => default.algorithm,
-        Some(a) => a
-            .get_ref()
-            .parse()
-            .map_err(|m: String| SystemError::at(&at(a.span()), m))?,
+        Some(a) => a.get_ref().parse().map_err(|m: String| SystemError::at(&at(a.span()), m))?,
     };
     let experiment = Experiment {
         start: e.start.unwrap_or(default.start),
@@ -160,10 +151,9 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
             Some(n) => positive(&n, &at(n.span()), "every")?,
         };
         let mut settings = Vec::new();
-        for (table, kind) in [
-            (c.parameters, SettingKind::Parameter),
-            (c.inputs, SettingKind::Input),
-        ] {
+        for (table, kind) in
+            [(c.parameters, SettingKind::Parameter), (c.inputs, SettingKind::Input)]
+        {
             for (variable, value) in table {
                 let location = at(value.span());
                 settings.push(Setting {
@@ -175,13 +165,7 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
             }
         }
         raw_connections.extend(c.connections);
-        components.push(Component {
-            name,
-            fmu: dir.join(c.fmu),
-            every,
-            settings,
-            at: location,
-        });
+        components.push(Component { name, fmu: dir.join(c.fmu), every, settings, at: location });
     }
     // In the order they are written.
     components.sort_by_key(|c| c.at.line);
@@ -219,52 +203,29 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
             Ok(Plot {
                 file: p.file.into(),
                 x: p.x.map(|x| endpoint(&x, &location)).transpose()?,
-                y: p.y
-                    .iter()
-                    .map(|y| endpoint(y, &location))
-                    .collect::<Result<_, _>>()?,
+                y: p.y.iter().map(|y| endpoint(y, &location)).collect::<Result<_, _>>()?,
                 at: location,
             })
         })
         .collect::<Result<_, SystemError>>()?;
 
-    Ok(System {
-        source: path.to_owned(),
-        components,
-        connections,
-        experiment,
-        recording,
-        plots,
-    })
+    Ok(System { source: path.to_owned(), components, connections, experiment, recording, plots })
 }
 
 /// The 1-based line of byte `offset` in `text`.
 fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())]
-        .bytes()
-        .filter(|&b| b == b'\n')
-        .count()
-        + 1
+    text[..offset.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1
 }
 
 fn positive(n: &Spanned<i64>, at: &Location, key: &str) -> Result<u64, SystemError> {
-    u64::try_from(*n.get_ref())
-        .ok()
-        .filter(|&v| v > 0)
-        .ok_or_else(|| {
-            SystemError::at(
-                at,
-                format!("{key} = {} must be a positive integer", n.get_ref()),
-            )
-        })
+    u64::try_from(*n.get_ref()).ok().filter(|&v| v > 0).ok_or_else(|| {
+        SystemError::at(at, format!("{key} = {} must be a positive integer", n.get_ref()))
+    })
 }
 
 fn endpoint(text: &str, at: &Location) -> Result<Endpoint, SystemError> {
     Endpoint::parse(text).ok_or_else(|| {
-        SystemError::at(
-            at,
-            format!("'{text}' is not of the form component.variable"),
-        )
+        SystemError::at(at, format!("'{text}' is not of the form component.variable"))
     })
 }
 
@@ -279,13 +240,9 @@ fn connection(raw: &RawConnection, at: Location) -> Result<Connection, SystemErr
             })?;
             (from, to, None, None, None)
         }
-        RawConnection::Table {
-            from,
-            to,
-            factor,
-            offset,
-            convert,
-        } => (from.as_str(), to.as_str(), *factor, *offset, *convert),
+        RawConnection::Table { from, to, factor, offset, convert } => {
+            (from.as_str(), to.as_str(), *factor, *offset, *convert)
+        }
     };
     Ok(Connection {
         from: endpoint(from, &at)?,
@@ -380,11 +337,7 @@ y = ["b.y"]
         // The connections written after [components.a] are the system's.
         assert_eq!(s.connections.len(), 2);
         assert_eq!(
-            (
-                s.connections[1].factor,
-                s.connections[1].offset,
-                s.connections[1].at.line
-            ),
+            (s.connections[1].factor, s.connections[1].offset, s.connections[1].at.line),
             (2.0, -1.0, 17)
         );
         assert_eq!(s.connections[0].to, Endpoint::parse("b.u").unwrap());
@@ -400,20 +353,11 @@ y = ["b.y"]
             e.to_string(),
             "s.toml:16: connection 'a.y => b.u' is not of the form \"a.x -> b.u\""
         );
-        let e = parse(
-            &TEXT.replace("every = 2\ninputs", "every = 0\ninputs"),
-            Path::new("s.toml"),
-        )
-        .unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "s.toml:12: every = 0 must be a positive integer"
-        );
+        let e = parse(&TEXT.replace("every = 2\ninputs", "every = 0\ninputs"), Path::new("s.toml"))
+            .unwrap_err();
+        assert_eq!(e.to_string(), "s.toml:12: every = 0 must be a positive integer");
         let e = parse(&TEXT.replace("stop = 2", "stopp = 2"), Path::new("s.toml")).unwrap_err();
-        assert!(
-            e.to_string().starts_with("s.toml:2: unknown field `stopp`"),
-            "{e}"
-        );
+        assert!(e.to_string().starts_with("s.toml:2: unknown field `stopp`"), "{e}");
     }
 
     #[test]

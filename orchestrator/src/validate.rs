@@ -91,19 +91,13 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
             settings: Vec::new(),
         });
     }
-    let lookup = Lookup {
-        system,
-        components: &components,
-    };
+    let lookup = Lookup { system, components: &components };
 
     let mut settings = vec![Vec::new(); components.len()];
     for (i, c) in system.components.iter().enumerate() {
         for s in &c.settings {
             let (v, sv) = lookup.variable(
-                &Endpoint {
-                    component: c.name.clone(),
-                    variable: s.variable.clone(),
-                },
+                &Endpoint { component: c.name.clone(), variable: s.variable.clone() },
                 &s.at,
             )?;
             let expected: &[Causality] = match s.kind {
@@ -167,15 +161,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
             ));
         }
         check_types(c, from.kind, to.kind)?;
-        links.push((
-            Link {
-                from,
-                to,
-                factor: c.factor,
-                offset: c.offset,
-            },
-            &c.at,
-        ));
+        links.push((Link { from, to, factor: c.factor, offset: c.offset }, &c.at));
     }
     let links: Vec<Link> = links.into_iter().map(|(l, _)| l).collect();
 
@@ -196,9 +182,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
     for (i, c) in components.iter().enumerate() {
         for v in &c.fmu.model_description().model_variables.variables {
             if v.causality == Causality::Input
-                && !links
-                    .iter()
-                    .any(|l| l.to.component == i && l.to.vr == v.value_reference)
+                && !links.iter().any(|l| l.to.component == i && l.to.vr == v.value_reference)
             {
                 unconnected_inputs.push(format!("{}.{}", c.name, v.name));
             }
@@ -220,11 +204,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
                     {
                         let kind = v.kind().expect("checked");
                         recorded.push((
-                            VarRef {
-                                component: i,
-                                vr: v.value_reference,
-                                kind,
-                            },
+                            VarRef { component: i, vr: v.value_reference, kind },
                             format!("{}.{}", c.name, v.name),
                         ));
                     }
@@ -240,14 +220,9 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
             }
         }
     }
-    if let Some((v, name)) = recorded
-        .iter()
-        .find(|(v, _)| v.kind == VariableType::String)
-    {
-        let at = &system
-            .component(&components[v.component].name)
-            .expect("planned from the system")
-            .at;
+    if let Some((v, name)) = recorded.iter().find(|(v, _)| v.kind == VariableType::String) {
+        let at =
+            &system.component(&components[v.component].name).expect("planned from the system").at;
         return Err(SystemError::at(
             at,
             format!("'{name}' is a String; only numbers and Booleans can be recorded"),
@@ -284,10 +259,7 @@ fn article(c: Causality) -> &'static str {
 /// Step, start and stop; returns the number of macro steps.
 fn check_experiment(system: &System) -> Result<u64, SystemError> {
     let e = &system.experiment;
-    let here = || Location {
-        file: system.source.clone(),
-        line: 0,
-    };
+    let here = || Location { file: system.source.clone(), line: 0 };
     if !(e.step.is_finite() && e.step > 0.0) {
         return Err(SystemError::at(
             &here(),
@@ -297,10 +269,7 @@ fn check_experiment(system: &System) -> Result<u64, SystemError> {
     if !(e.start.is_finite() && e.stop.is_finite() && e.stop > e.start) {
         return Err(SystemError::at(
             &here(),
-            format!(
-                "experiment: stop = {} s must be after start = {} s",
-                e.stop, e.start
-            ),
+            format!("experiment: stop = {} s must be after start = {} s", e.stop, e.start),
         ));
     }
     let span = e.stop - e.start;
@@ -326,18 +295,8 @@ impl Lookup<'_> {
         e: &Endpoint,
         at: &Location,
     ) -> Result<(VarRef, &ScalarVariable), SystemError> {
-        let Some(i) = self
-            .system
-            .components
-            .iter()
-            .position(|c| c.name == e.component)
-        else {
-            let known: Vec<&str> = self
-                .system
-                .components
-                .iter()
-                .map(|c| c.name.as_str())
-                .collect();
+        let Some(i) = self.system.components.iter().position(|c| c.name == e.component) else {
+            let known: Vec<&str> = self.system.components.iter().map(|c| c.name.as_str()).collect();
             return Err(SystemError::at(
                 at,
                 format!(
@@ -358,19 +317,9 @@ impl Lookup<'_> {
             )
         })?;
         let kind = sv.kind().ok_or_else(|| {
-            SystemError::at(
-                at,
-                format!("'{e}' has no type element in its model description"),
-            )
+            SystemError::at(at, format!("'{e}' has no type element in its model description"))
         })?;
-        Ok((
-            VarRef {
-                component: i,
-                vr: sv.value_reference,
-                kind,
-            },
-            sv,
-        ))
+        Ok((VarRef { component: i, vr: sv.value_reference, kind }, sv))
     }
 }
 
@@ -387,11 +336,7 @@ fn coerce(value: &Value, sv: &ScalarVariable) -> Result<Value, String> {
         (VariableType::String, Value::String(s)) => Value::String(s.clone()),
         (kind, value) => return Err(format!("{value} is not a value of a {kind:?} variable")),
     };
-    let (min, max) = match (
-        &v,
-        &sv.real,
-        sv.integer.as_ref().or(sv.enumeration.as_ref()),
-    ) {
+    let (min, max) = match (&v, &sv.real, sv.integer.as_ref().or(sv.enumeration.as_ref())) {
         (Value::Real(x), Some(r), _) => (r.min.filter(|m| x < m), r.max.filter(|m| x > m)),
         (Value::Integer(i), _, Some(a)) => (
             a.min.filter(|m| i < &(*m as i64)).map(f64::from),
@@ -431,19 +376,13 @@ fn check_types(c: &Connection, from: VariableType, to: VariableType) -> Result<(
         };
         return Err(SystemError::at(
             &c.at,
-            format!(
-                "'{}' is a {from:?} but '{}' is a {to:?}{hint}",
-                c.from, c.to
-            ),
+            format!("'{}' is a {from:?} but '{}' is a {to:?}{hint}", c.from, c.to),
         ));
     }
     if to != Real && (c.factor != 1.0 || c.offset != 0.0) {
         return Err(SystemError::at(
             &c.at,
-            format!(
-                "factor and offset apply to Real inputs only; '{}' is a {to:?}",
-                c.to
-            ),
+            format!("factor and offset apply to Real inputs only; '{}' is a {to:?}", c.to),
         ));
     }
     Ok(())
@@ -461,10 +400,7 @@ mod tests {
             factor,
             offset: 0.0,
             convert,
-            at: Location {
-                file: "s.toml".into(),
-                line: 3,
-            },
+            at: Location { file: "s.toml".into(), line: 3 },
         }
     }
 
@@ -483,11 +419,6 @@ mod tests {
         assert!(check_types(&link(false, 1.0), Real, Boolean).is_err());
         assert!(check_types(&link(false, 1.0), Boolean, Boolean).is_ok());
         let scaled = check_types(&link(false, 2.0), Integer, Integer).unwrap_err();
-        assert!(
-            scaled
-                .message
-                .contains("factor and offset apply to Real inputs only"),
-            "{scaled}"
-        );
+        assert!(scaled.message.contains("factor and offset apply to Real inputs only"), "{scaled}");
     }
 }

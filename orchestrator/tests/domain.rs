@@ -25,13 +25,7 @@ fn run_ok(args: &[&str]) -> String {
 fn inverse_along_test_4_starts_with_test_1_and_ends_turned_by_90_degrees() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let stdout = run_ok(&[
-        "inverse",
-        "--profile",
-        "test4",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let stdout = run_ok(&["inverse", "--profile", "test4", "--out", out.to_str().unwrap()]);
     assert!(stdout.contains("safe at every sample"), "{stdout}");
 
     let (header, rows) = read_csv(&out.join("inverse.csv"));
@@ -69,11 +63,7 @@ fn inverse_along_test_4_starts_with_test_1_and_ends_turned_by_90_degrees() {
     // Test 1's static normal forces (DESIGN section 8) at t = 0.
     let at = |name: &str, row: usize| column(&header, &rows, name)[row];
     for (name, value) in [("f_c1z", 296.26), ("f_c2z", 312.84), ("f_t3z", 30.71)] {
-        assert!(
-            (at(name, 0) - value).abs() < 0.02,
-            "{name} = {}",
-            at(name, 0)
-        );
+        assert!((at(name, 0) - value).abs() < 0.02, "{name} = {}", at(name, 0));
     }
     assert_eq!(at("castor_front", 0), 1.0);
 
@@ -86,13 +76,9 @@ fn inverse_along_test_4_starts_with_test_1_and_ends_turned_by_90_degrees() {
     assert!((at("psi", last) - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
     assert!(column(&header, &rows, "safe").iter().all(|s| *s == 1.0));
 
-    for svg in [
-        "normal_forces.svg",
-        "traction_forces.svg",
-        "torques.svg",
-        "friction_use.svg",
-        "path.svg",
-    ] {
+    for svg in
+        ["normal_forces.svg", "traction_forces.svg", "torques.svg", "friction_use.svg", "path.svg"]
+    {
         let text = std::fs::read_to_string(out.join(svg)).unwrap();
         assert!(text.contains("<svg") && text.contains("<polyline"), "{svg}");
     }
@@ -127,15 +113,8 @@ fn inverse_applies_the_slope_and_the_cart_of_the_command_line() {
 
     // Every row is the model's answer for that sample.
     let model = InverseModel::new(&robot);
-    let slope = Slope {
-        angle: 3f64.to_radians(),
-        fall_direction: 0.0,
-    };
-    let cart = Cart {
-        m_L: 100.0,
-        x_mL: -0.8,
-        ..Cart::default()
-    };
+    let slope = Slope { angle: 3f64.to_radians(), fall_direction: 0.0 };
+    let cart = Cart { m_L: 100.0, x_mL: -0.8, ..Cart::default() };
     let profile = Profile::test3();
     for row in 0..rows.len() {
         let t = at("time", row);
@@ -158,41 +137,22 @@ fn inverse_reads_a_profile_file() {
     )
     .unwrap();
     let out = dir.path().join("out");
-    run_ok(&[
-        "inverse",
-        "--profile",
-        profile.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    run_ok(&["inverse", "--profile", profile.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     let (header, rows) = read_csv(&out.join("inverse.csv"));
     let psi = column(&header, &rows, "psi");
     assert_eq!(rows.len(), 201);
-    assert!(
-        (psi[200] - (1.0 + 0.5 * 0.5 * 4.0)).abs() < 1e-12,
-        "{}",
-        psi[200]
-    );
+    assert!((psi[200] - (1.0 + 0.5 * 0.5 * 4.0)).abs() < 1e-12, "{}", psi[200]);
 }
 
 /// The rows of envelope.csv, by column name.
 fn envelope_csv(path: &Path) -> Vec<HashMap<String, String>> {
     let mut reader = csv::Reader::from_path(path).unwrap();
-    let header: Vec<String> = reader
-        .headers()
-        .unwrap()
-        .iter()
-        .map(str::to_owned)
-        .collect();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
     reader
         .records()
         .map(|r| {
             let r = r.unwrap();
-            header
-                .iter()
-                .cloned()
-                .zip(r.iter().map(str::to_owned))
-                .collect()
+            header.iter().cloned().zip(r.iter().map(str::to_owned)).collect()
         })
         .collect()
 }
@@ -212,10 +172,7 @@ fn the_envelope_limits_are_where_the_inverse_model_stops_being_safe() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(
-        stdout.contains("0.0001"),
-        "the tolerance is stated: {stdout}"
-    );
+    assert!(stdout.contains("0.0001"), "the tolerance is stated: {stdout}");
     let rows = envelope_csv(&out.join("envelope.csv"));
     let names: Vec<&str> = rows.iter().map(|r| r["orientation"].as_str()).collect();
     assert_eq!(names, ["uphill", "downhill", "across"]);
@@ -225,12 +182,7 @@ fn the_envelope_limits_are_where_the_inverse_model_stops_being_safe() {
     model.mu_s = 0.6;
     let flat = Slope::default().gravity(9.81, 0.0);
     let safe = |m: Motion| model.solve(&m, flat, &Tow::default()).safe;
-    let motion = |v, v_dot, omega, omega_dot| Motion {
-        v,
-        v_dot,
-        omega,
-        omega_dot,
-    };
+    let motion = |v, v_dot, omega, omega_dot| Motion { v, v_dot, omega, omega_dot };
     let row = &rows[0];
     let value = |name: &str| -> f64 { row[name].parse().unwrap() };
     let tol = value("tolerance");
@@ -253,12 +205,8 @@ fn the_envelope_limits_are_where_the_inverse_model_stops_being_safe() {
         ("braking_decel", &|r| motion(cruise, -r, 0.0, 0.0)),
         ("yaw_accel_left", &|r| motion(0.0, 0.0, 0.0, r)),
         ("yaw_accel_right", &|r| motion(0.0, 0.0, 0.0, -r)),
-        ("lateral_accel_left", &|r| {
-            motion(cruise, 0.0, r / cruise, 0.0)
-        }),
-        ("lateral_accel_right", &|r| {
-            motion(cruise, 0.0, -r / cruise, 0.0)
-        }),
+        ("lateral_accel_left", &|r| motion(cruise, 0.0, r / cruise, 0.0)),
+        ("lateral_accel_right", &|r| motion(cruise, 0.0, -r / cruise, 0.0)),
         ("turn_speed_left", &|r| motion(r, 0.0, r, 0.0)),
         ("turn_speed_right", &|r| motion(r, 0.0, -r, 0.0)),
     ];
@@ -266,16 +214,10 @@ fn the_envelope_limits_are_where_the_inverse_model_stops_being_safe() {
         let limit = value(name);
         assert!(limit > 0.1, "{name} = {limit}");
         assert!(safe(ray(limit)), "{name} = {limit} is unsafe");
-        assert!(
-            !safe(ray(limit + 2.0 * tol)),
-            "{name} = {limit} is not the limit"
-        );
+        assert!(!safe(ray(limit + 2.0 * tol)), "{name} = {limit} is not the limit");
     }
     let both = value("lateral_accel");
-    assert_eq!(
-        both,
-        value("lateral_accel_left").min(value("lateral_accel_right"))
-    );
+    assert_eq!(both, value("lateral_accel_left").min(value("lateral_accel_right")));
 }
 
 #[test]
@@ -309,49 +251,22 @@ fn an_unknown_profile_or_a_bad_robot_file_is_refused_by_name() {
 
     let failed = agvsim(&["inverse", "--profile", "test99", "--out", out]);
     assert!(!failed.status.success());
-    assert!(
-        stderr(&failed).contains("unknown profile 'test99'"),
-        "{}",
-        stderr(&failed)
-    );
+    assert!(stderr(&failed).contains("unknown profile 'test99'"), "{}", stderr(&failed));
 
     let robot = dir.path().join("bad_robot.toml");
     std::fs::write(&robot, "[driving_wheel]\nR = -0.1\n").unwrap();
     let robot = robot.to_str().unwrap();
     for args in [
-        vec![
-            "inverse",
-            "--profile",
-            "test4",
-            "--robot",
-            robot,
-            "--out",
-            out,
-        ],
+        vec!["inverse", "--profile", "test4", "--robot", robot, "--out", out],
         vec!["envelope", "--robot", robot, "--out", out],
     ] {
         let failed = agvsim(&args);
         assert!(!failed.status.success(), "{args:?}");
         let message = stderr(&failed);
-        assert!(
-            message.contains(robot) && message.contains("driving_wheel.R"),
-            "{message}"
-        );
+        assert!(message.contains(robot) && message.contains("driving_wheel.R"), "{message}");
     }
 
-    let failed = agvsim(&[
-        "inverse",
-        "--profile",
-        "test4",
-        "--robot",
-        "protoype",
-        "--out",
-        out,
-    ]);
+    let failed = agvsim(&["inverse", "--profile", "test4", "--robot", "protoype", "--out", out]);
     assert!(!failed.status.success());
-    assert!(
-        stderr(&failed).contains("unknown robot 'protoype'"),
-        "{}",
-        stderr(&failed)
-    );
+    assert!(stderr(&failed).contains("unknown robot 'protoype'"), "{}", stderr(&failed));
 }

@@ -38,10 +38,7 @@ fn refused(toml: &str, needle: &str) {
         };
         assert!(!out.status.success(), "{command} accepted a bad system");
         let message = stderr(&out);
-        assert!(
-            message.contains(needle),
-            "{command}: '{needle}' not in: {message}"
-        );
+        assert!(message.contains(needle), "{command}: '{needle}' not in: {message}");
     }
 }
 
@@ -59,14 +56,8 @@ fn unknown_components_and_variables_are_named_with_their_line() {
 
 #[test]
 fn connections_must_run_from_an_output_to_an_input_driven_once() {
-    refused(
-        &with(r#""a.y -> b.y""#, ""),
-        "'b.y' is an output, not an input",
-    );
-    refused(
-        &with(r#""a.u -> b.u""#, ""),
-        "'a.u' is an input, not an output",
-    );
+    refused(&with(r#""a.y -> b.y""#, ""), "'b.y' is an output, not an input");
+    refused(&with(r#""a.u -> b.u""#, ""), "'a.u' is an input, not an output");
     refused(
         &with("\"a.y -> b.u\", \"gear.tau_w -> b.u\"", ""),
         "input 'b.u' is driven twice (first at",
@@ -80,25 +71,16 @@ fn types_must_match_across_a_connection() {
         "'gear.stiction' is a Boolean but 'b.u' is a Real",
     );
     refused(
-        &with(
-            r#"{ from = "gear.stiction", to = "b.u", factor = 2.0 }"#,
-            "",
-        ),
+        &with(r#"{ from = "gear.stiction", to = "b.u", factor = 2.0 }"#, ""),
         "is a Boolean but",
     );
 }
 
 #[test]
 fn settings_must_be_parameters_or_inputs_within_their_range() {
-    refused(
-        &with("", "parameters = { y = 1.0 }"),
-        "system.toml:8: 'b.y' is not a parameter",
-    );
+    refused(&with("", "parameters = { y = 1.0 }"), "system.toml:8: 'b.y' is not a parameter");
     refused(&with("", "inputs = { k = 1.0 }"), "'b.k' is not an input");
-    refused(
-        &with("", "parameters = { k = -1.0 }"),
-        "system.toml:8: 'b.k': -1 is outside [0, inf]",
-    );
+    refused(&with("", "parameters = { k = -1.0 }"), "system.toml:8: 'b.k': -1 is outside [0, inf]");
     refused(
         &with("", "parameters = { k = true }"),
         "'b.k': true is not a value of a Real variable",
@@ -111,10 +93,7 @@ fn the_experiment_must_be_consistent() {
         &with("", "").replace("step = 0.1", "step = 0.3"),
         "experiment.step = 0.3 s does not divide stop - start = 1 s",
     );
-    refused(
-        &with("", "every = 3"),
-        "every = 3 does not divide the 10 macro steps",
-    );
+    refused(&with("", "every = 3"), "every = 3 does not divide the 10 macro steps");
     refused(
         &with("", "").replace("step = 0.1", "step = 0.1\nalgorithm = \"newton\""),
         "system.toml:4: unknown algorithm 'newton'",
@@ -124,14 +103,8 @@ fn the_experiment_must_be_consistent() {
 #[test]
 fn syntax_errors_unknown_keys_and_missing_files_are_reported() {
     refused(&with("", "colour = 3"), "system.toml:");
-    refused(
-        &with("", "").replace("[experiment]", "[experiment\n"),
-        "system.toml:1",
-    );
-    refused(
-        &with("", "").replace("{FirstOrder}", "/no/such.fmu"),
-        "component 'a': /no/such.fmu",
-    );
+    refused(&with("", "").replace("[experiment]", "[experiment\n"), "system.toml:1");
+    refused(&with("", "").replace("{FirstOrder}", "/no/such.fmu"), "component 'a': /no/such.fmu");
     let (_dir, path) = system(&with("", ""));
     let out = run(&path, &["--set", "nobody.k=1"]).0;
     assert!(
@@ -178,14 +151,8 @@ connections = ["src.y -> f.u"]
     let (out, dir) = run(&path, &[]);
     assert!(!out.status.success());
     let message = stderr(&out);
-    assert!(
-        message.contains("component 'f' failed at t = 0.5 s"),
-        "{message}"
-    );
-    assert!(
-        message.contains("failing on purpose at t = 0.5 s"),
-        "{message}"
-    );
+    assert!(message.contains("component 'f' failed at t = 0.5 s"), "{message}");
+    assert!(message.contains("failing on purpose at t = 0.5 s"), "{message}");
     let (header, rows) = read_csv(&dir.join("results.csv"));
     let t = column(&header, &rows, "time");
     assert_eq!(t, [0.0, 0.1, 0.2, 0.30000000000000004, 0.4, 0.5]);

@@ -44,11 +44,7 @@ fn error(algorithm: &str, h: f64) -> f64 {
         column(&header, &rows, "a.y"),
         column(&header, &rows, "b.y"),
     );
-    assert_eq!(
-        *t.last().unwrap(),
-        2.0,
-        "the run ends exactly at the stop time"
-    );
+    assert_eq!(*t.last().unwrap(), 2.0, "the run ends exactly at the stop time");
     t.iter()
         .zip(x1.iter().zip(&x2))
         .map(|(t, (x1, x2))| {
@@ -59,10 +55,7 @@ fn error(algorithm: &str, h: f64) -> f64 {
 }
 
 fn observed_orders(algorithm: &str) -> Vec<f64> {
-    let errors: Vec<f64> = [0.02, 0.01, 0.005]
-        .iter()
-        .map(|h| error(algorithm, *h))
-        .collect();
+    let errors: Vec<f64> = [0.02, 0.01, 0.005].iter().map(|h| error(algorithm, *h)).collect();
     errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
 }
 
@@ -105,10 +98,7 @@ fn a_multi_rate_component_holds_its_output_between_its_steps() {
     let x2 = column(&header, &rows, "b.y");
     assert_eq!(rows.len(), 41);
     for block in x2[1..].chunks(4) {
-        assert!(
-            block.iter().all(|v| *v == block[0]),
-            "held between steps: {block:?}"
-        );
+        assert!(block.iter().all(|v| *v == block[0]), "held between steps: {block:?}");
     }
     assert_ne!(x2[1], x2[5]);
 }

@@ -24,9 +24,7 @@ const STOP: f64 = 0.2;
 fn start(fmu: &Fmu, name: &str, values: &[(&str, f64)]) -> Result<Unit, String> {
     let md = fmu.model_description();
     let vr = |n: &str| {
-        md.variable(n)
-            .map(|v| v.value_reference)
-            .ok_or(format!("{} has no {n}", md.model_name))
+        md.variable(n).map(|v| v.value_reference).ok_or(format!("{} has no {n}", md.model_name))
     };
     let mut inst = fmu.instantiate(name, true).map_err(|e| e.to_string())?;
     let (names, starts): (Vec<&str>, Vec<f64>) = values.iter().copied().unzip();
@@ -38,12 +36,8 @@ fn start(fmu: &Fmu, name: &str, values: &[(&str, f64)]) -> Result<Unit, String> 
         inst.exit_initialization_mode()
     })()
     .map_err(|e| e.to_string())?;
-    let names = md
-        .model_variables
-        .variables
-        .iter()
-        .map(|v| (v.name.clone(), v.value_reference))
-        .collect();
+    let names =
+        md.model_variables.variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
     Ok(Unit { inst, names })
 }
 
@@ -63,22 +57,14 @@ impl Unit {
     }
     fn get(&mut self, name: &str) -> Result<f64, String> {
         let mut v = [0.0];
-        self.inst
-            .get_real(&[self.vr(name)], &mut v)
-            .map_err(|e| e.to_string())?;
+        self.inst.get_real(&[self.vr(name)], &mut v).map_err(|e| e.to_string())?;
         Ok(v[0])
     }
     fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
-        self.inst
-            .set_real(&[self.vr(name)], &[value])
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        self.inst.set_real(&[self.vr(name)], &[value]).map(|_| ()).map_err(|e| e.to_string())
     }
     fn step(&mut self, t: f64) -> Result<(), String> {
-        self.inst
-            .do_step(t, H)
-            .map(|_| ())
-            .map_err(|e| e.to_string())
+        self.inst.do_step(t, H).map(|_| ()).map_err(|e| e.to_string())
     }
 }
 
@@ -90,20 +76,15 @@ pub fn run(fmus: &Path) -> Result<(), String> {
     // The lifted wheel is J_eff; omega_t is widened to the stable bound at H.
     let omega_t = 0.1;
     let mut motor = start(&load("BldcMotor")?, "motor", &[("V_a", V_A)])?;
-    let mut gear = start(
-        &load("Gearbox")?,
-        "gear",
-        &[("J_eff", J), ("omega_t", omega_t)],
-    )?;
+    let mut gear = start(&load("Gearbox")?, "gear", &[("J_eff", J), ("omega_t", omega_t)])?;
 
     println!("BldcMotor + Gearbox: V_a = {V_A} V step; wheel held until {} ms, then free (lifted, J_tot = {J:.4} kg.m2)", RELEASE * 1e3);
     println!(
         "{:>8} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}",
         "t [ms]", "i_a [A]", "tau_m", "tau_f", "tau_w", "omega_m", "omega_w"
     );
-    let report = [
-        0.0, 1e-3, 2e-3, 5e-3, 0.01, 0.02, 0.021, 0.022, 0.025, 0.03, 0.04, 0.06, 0.1, 0.15, 0.2,
-    ];
+    let report =
+        [0.0, 1e-3, 2e-3, 5e-3, 0.01, 0.02, 0.021, 0.022, 0.025, 0.03, 0.04, 0.06, 0.1, 0.15, 0.2];
     let steps = (STOP / H).round() as u64;
     let mut omega_w = 0.0;
     let mut i_stall = 0.0;

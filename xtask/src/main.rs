@@ -13,15 +13,8 @@ use std::process::{Command, ExitCode};
 
 /// The unit crates, each a cdylib that becomes one FMU. The last three are
 /// test units for the orchestrator.
-const UNITS: &[&str] = &[
-    "bldc_motor",
-    "gearbox",
-    "trajectory",
-    "inverse_dynamics",
-    "first_order",
-    "gain",
-    "failing",
-];
+const UNITS: &[&str] =
+    &["bldc_motor", "gearbox", "trajectory", "inverse_dynamics", "first_order", "gain", "failing"];
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -54,9 +47,7 @@ fn root() -> PathBuf {
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
 }
 
 fn cargo() -> String {
@@ -64,14 +55,8 @@ fn cargo() -> String {
 }
 
 fn run(cmd: &mut Command) -> Result<(), String> {
-    let status = cmd
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("{cmd:?}: {e}"))?;
-    status
-        .success()
-        .then_some(())
-        .ok_or_else(|| format!("{cmd:?} failed ({status})"))
+    let status = cmd.current_dir(root()).status().map_err(|e| format!("{cmd:?}: {e}"))?;
+    status.success().then_some(()).ok_or_else(|| format!("{cmd:?} failed ({status})"))
 }
 
 /// Builds the units in release mode and packages them into `target/fmus`.
@@ -96,9 +81,7 @@ fn build_fmus() -> Result<PathBuf, String> {
 /// tests, then the Python (FMPy) tests against the same FMUs and binary.
 fn test() -> Result<(), String> {
     let fmus = build_fmus()?;
-    run(Command::new(cargo())
-        .args(["test", "--workspace"])
-        .env("AGVSIM_FMU_DIR", &fmus))?;
+    run(Command::new(cargo()).args(["test", "--workspace"]).env("AGVSIM_FMU_DIR", &fmus))?;
     run(Command::new(cargo()).args(["build", "--quiet", "-p", "orchestrator"]))?;
     let venv = target_dir().join("venv");
     let python = venv.join("bin").join("python");

@@ -7,16 +7,10 @@ use std::hint::black_box;
 
 fn do_step(c: &mut Criterion) {
     let fmu = Fmu::load(&fmi2::package::package_built_unit("bldc_motor").unwrap()).unwrap();
-    let vr = |name: &str| {
-        fmu.model_description()
-            .variable(name)
-            .unwrap()
-            .value_reference
-    };
+    let vr = |name: &str| fmu.model_description().variable(name).unwrap().value_reference;
     let mut inst = fmu.instantiate("bench", false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_real(&[vr("V_a"), vr("omega_m")], &[24.0, 100.0])
-        .unwrap();
+    inst.set_real(&[vr("V_a"), vr("omega_m")], &[24.0, 100.0]).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     let h = 1e-3;

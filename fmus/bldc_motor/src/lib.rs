@@ -19,11 +19,7 @@ pub struct BldcMotorFmu {
 
 impl Default for BldcMotorFmu {
     fn default() -> Self {
-        Self {
-            motor: Motor::new(MotorParameters::default()),
-            V_a: 0.0,
-            omega_m: 0.0,
-        }
+        Self { motor: Motor::new(MotorParameters::default()), V_a: 0.0, omega_m: 0.0 }
     }
 }
 
@@ -39,21 +35,12 @@ static VARIABLES: [V; 11] = [
         |m, v| m.omega_m = v,
     ),
     V::output("i_a", "A", "armature current (eq. 7.17)", |m| m.motor.i_a()),
-    V::output(
-        "tau_m",
-        "N.m",
-        "motor torque tau_m = K_m i_a (eq. 7.17)",
-        |m| m.motor.tau_m(),
-    ),
-    V::output("emf", "V", "back EMF E = K_w omega_m (eq. 7.17)", |m| {
-        m.motor.emf(m.omega_m)
-    })
-    .depends_on(&["omega_m"]),
-    V::boolean_output(
-        "limited",
-        "the current sits at the drive's limit i_max",
-        |m| m.motor.is_limited(),
-    ),
+    V::output("tau_m", "N.m", "motor torque tau_m = K_m i_a (eq. 7.17)", |m| m.motor.tau_m()),
+    V::output("emf", "V", "back EMF E = K_w omega_m (eq. 7.17)", |m| m.motor.emf(m.omega_m))
+        .depends_on(&["omega_m"]),
+    V::boolean_output("limited", "the current sits at the drive's limit i_max", |m| {
+        m.motor.is_limited()
+    }),
     V::parameter(
         "R_a",
         "Ohm",

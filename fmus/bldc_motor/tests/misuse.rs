@@ -11,11 +11,7 @@ use std::ptr::{null, null_mut};
 /// Asserts that `status` is fmi2Error and that `inst` logged an error
 /// whose message contains `needle`.
 fn refused(inst: &Instance, status: fmi2Status, needle: &str) {
-    assert_eq!(
-        status,
-        fmi2Status::ERROR,
-        "expected fmi2Error for '{needle}'"
-    );
+    assert_eq!(status, fmi2Status::ERROR, "expected fmi2Error for '{needle}'");
     let log = inst.take_log();
     assert!(
         log.iter().any(|r| r.status == fmi2Status::ERROR
@@ -45,11 +41,7 @@ fn calls_in_the_wrong_state_are_refused() {
         &|f, c| unsafe { (f.exit_initialization_mode)(c) },
         "not allowed in state Instantiated",
     );
-    case(
-        "terminate",
-        &|f, c| unsafe { (f.terminate)(c) },
-        "fmi2Terminate is not allowed",
-    );
+    case("terminate", &|f, c| unsafe { (f.terminate)(c) }, "fmi2Terminate is not allowed");
     case(
         "get",
         &|f, c| {
@@ -68,11 +60,7 @@ fn calls_in_the_wrong_state_are_refused() {
     );
     // After an error only a reset (or an FMU state) brings the instance back.
     let (f, c) = inst.raw();
-    refused(
-        &inst,
-        unsafe { (f.do_step)(c, 0.0, 1e-3, fmi2True) },
-        "not allowed in state Error",
-    );
+    refused(&inst, unsafe { (f.do_step)(c, 0.0, 1e-3, fmi2True) }, "not allowed in state Error");
     inst.reset().unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -86,29 +74,17 @@ fn unknown_value_references_and_wrong_types_are_refused() {
     let inst = running(&fmu, "vr", 0.0, 0.0);
     let (f, c) = inst.raw();
     let mut v = 0.0;
-    refused(
-        &inst,
-        unsafe { (f.get_real)(c, &999, 1, &mut v) },
-        "unknown value reference 999",
-    );
+    refused(&inst, unsafe { (f.get_real)(c, &999, 1, &mut v) }, "unknown value reference 999");
 
     let inst = running(&fmu, "vr-set", 0.0, 0.0);
     let (f, c) = inst.raw();
-    refused(
-        &inst,
-        unsafe { (f.set_real)(c, &1000, 1, &1.0) },
-        "unknown value reference 1000",
-    );
+    refused(&inst, unsafe { (f.set_real)(c, &1000, 1, &1.0) }, "unknown value reference 1000");
 
     let inst = running(&fmu, "type", 0.0, 0.0);
     let (f, c) = inst.raw();
     let mut b = 0;
     let v_a = vr(&fmu, "V_a");
-    refused(
-        &inst,
-        unsafe { (f.get_boolean)(c, &v_a, 1, &mut b) },
-        "'V_a', a Real variable",
-    );
+    refused(&inst, unsafe { (f.get_boolean)(c, &v_a, 1, &mut b) }, "'V_a', a Real variable");
 
     let inst = running(&fmu, "integer", 0.0, 0.0);
     let (f, c) = inst.raw();
@@ -129,11 +105,7 @@ fn non_finite_and_out_of_range_values_are_refused_and_change_nothing() {
         let (f, c) = inst.raw();
         // A valid value first in the same call must not be applied either.
         let vrs = [vr(&fmu, "omega_m"), v_a];
-        refused(
-            &inst,
-            unsafe { (f.set_real)(c, vrs.as_ptr(), 2, [5.0, bad].as_ptr()) },
-            needle,
-        );
+        refused(&inst, unsafe { (f.set_real)(c, vrs.as_ptr(), 2, [5.0, bad].as_ptr()) }, needle);
         inst.reset().unwrap();
     }
     let mut inst = fmu.instantiate("range", false).unwrap();
@@ -149,11 +121,7 @@ fn non_finite_and_out_of_range_values_are_refused_and_change_nothing() {
     inst.set_real(&[vr(&fmu, "R_a")], &[0.0]).unwrap();
     inst.enter_initialization_mode().unwrap();
     let (f, c) = inst.raw();
-    refused(
-        &inst,
-        unsafe { (f.exit_initialization_mode)(c) },
-        "R_a must be finite and > 0",
-    );
+    refused(&inst, unsafe { (f.exit_initialization_mode)(c) }, "R_a must be finite and > 0");
 }
 
 #[test]
@@ -186,11 +154,7 @@ fn null_pointers_are_refused() {
     let inst = running(&fmu, "null-vr", 0.0, 0.0);
     let (f, c) = inst.raw();
     let mut v = [0.0; 2];
-    refused(
-        &inst,
-        unsafe { (f.get_real)(c, null(), 2, v.as_mut_ptr()) },
-        "vr is NULL but n = 2",
-    );
+    refused(&inst, unsafe { (f.get_real)(c, null(), 2, v.as_mut_ptr()) }, "vr is NULL but n = 2");
 
     let inst = running(&fmu, "null-value", 0.0, 0.0);
     let (f, c) = inst.raw();
@@ -202,26 +166,16 @@ fn null_pointers_are_refused() {
 
     let inst = running(&fmu, "null-state", 0.0, 0.0);
     let (f, c) = inst.raw();
-    refused(
-        &inst,
-        unsafe { (f.get_fmu_state)(c, null_mut()) },
-        "output pointer is NULL",
-    );
+    refused(&inst, unsafe { (f.get_fmu_state)(c, null_mut()) }, "output pointer is NULL");
 
     // A null component has no logger to report to: fmi2Error alone.
     let (f, _) = inst.raw();
-    assert_eq!(
-        unsafe { (f.do_step)(null_mut(), 0.0, 1e-3, fmi2True) },
-        fmi2Status::ERROR
-    );
+    assert_eq!(unsafe { (f.do_step)(null_mut(), 0.0, 1e-3, fmi2True) }, fmi2Status::ERROR);
     unsafe { (f.free_instance)(null_mut()) };
     // n = 0 with null pointers is a valid empty call.
     let inst = running(&fmu, "empty", 0.0, 0.0);
     let (f, c) = inst.raw();
-    assert_eq!(
-        unsafe { (f.get_real)(c, null(), 0, null_mut()) },
-        fmi2Status::OK
-    );
+    assert_eq!(unsafe { (f.get_real)(c, null(), 0, null_mut()) }, fmi2Status::OK);
 }
 
 #[test]
@@ -262,11 +216,7 @@ fn bad_steps_are_refused() {
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     let (f, c) = inst.raw();
-    refused(
-        &inst,
-        unsafe { (f.do_step)(c, 0.0, 2e-3, fmi2True) },
-        "past stopTime",
-    );
+    refused(&inst, unsafe { (f.do_step)(c, 0.0, 2e-3, fmi2True) }, "past stopTime");
 }
 
 #[test]
@@ -282,9 +232,7 @@ fn instantiation_checks_the_guid_and_the_interface_type() {
         msg: fmi2String,
     ) {
         let sink = &*(env as *const std::sync::Mutex<Vec<String>>);
-        sink.lock()
-            .unwrap()
-            .push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
+        sink.lock().unwrap().push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
     }
     let callbacks = fmi2CallbackFunctions {
         logger: Some(unsafe {
@@ -321,10 +269,7 @@ fn instantiation_checks_the_guid_and_the_interface_type() {
     assert!(!c.is_null());
     unsafe { (f.free_instance)(c) };
     let logged = logged.lock().unwrap();
-    assert!(
-        logged[0].contains("does not match this binary's"),
-        "{logged:?}"
-    );
+    assert!(logged[0].contains("does not match this binary's"), "{logged:?}");
     assert!(logged[1].contains("Co-Simulation only"), "{logged:?}");
 }
 
@@ -337,21 +282,12 @@ fn foreign_states_garbage_bytes_and_unsupported_functions_are_refused() {
     let (f, c) = b.raw();
     // SAFETY of the test: the pointer is one the FMU itself must reject.
     let foreign: fmi2FMUstate = unsafe { std::mem::transmute_copy(&state) };
-    refused(
-        &b,
-        unsafe { (f.set_fmu_state)(c, foreign) },
-        "is not an FMU state of this instance",
-    );
+    refused(&b, unsafe { (f.set_fmu_state)(c, foreign) }, "is not an FMU state of this instance");
     a.free_fmu_state(state).unwrap();
 
     let mut d = running(&fmu, "bytes", 0.0, 0.0);
     let err = d.deserialize_fmu_state(b"not a state").err().unwrap();
-    assert!(
-        err.messages
-            .iter()
-            .any(|m| m.contains("not a serialized state of this FMU")),
-        "{err}"
-    );
+    assert!(err.messages.iter().any(|m| m.contains("not a serialized state of this FMU")), "{err}");
 
     for (name, call, needle) in [
         (
@@ -361,11 +297,7 @@ fn foreign_states_garbage_bytes_and_unsupported_functions_are_refused() {
             }) as fn(&Functions, fmi2Component) -> fmi2Status,
             "providesDirectionalDerivative = false",
         ),
-        (
-            "cancel",
-            |f, c| unsafe { (f.cancel_step)(c) },
-            "fmi2CancelStep is not supported",
-        ),
+        ("cancel", |f, c| unsafe { (f.cancel_step)(c) }, "fmi2CancelStep is not supported"),
         (
             "derivs",
             |f, c| unsafe { (f.set_real_input_derivatives)(c, null(), 0, null(), null()) },
@@ -390,10 +322,7 @@ fn status_queries_answer_what_they_can() {
     inst.do_step(0.0, 0.25).unwrap();
     let (f, c) = inst.raw();
     let mut t = 0.0;
-    assert_eq!(
-        unsafe { (f.get_real_status)(c, fmi2LastSuccessfulTime, &mut t) },
-        fmi2Status::OK
-    );
+    assert_eq!(unsafe { (f.get_real_status)(c, fmi2LastSuccessfulTime, &mut t) }, fmi2Status::OK);
     assert_eq!(t, 0.25);
     let mut terminated = 1;
     assert_eq!(
@@ -402,10 +331,7 @@ fn status_queries_answer_what_they_can() {
     );
     assert_eq!(terminated, fmi2False);
     let mut s = fmi2Status::OK;
-    assert_eq!(
-        unsafe { (f.get_status)(c, fmi2DoStepStatus, &mut s) },
-        fmi2Status::DISCARD
-    );
+    assert_eq!(unsafe { (f.get_status)(c, fmi2DoStepStatus, &mut s) }, fmi2Status::DISCARD);
 }
 
 #[test]
@@ -423,11 +349,7 @@ fn get_set_state_and_serialization_repeat_a_step_bit_for_bit() {
     let state = inst.get_fmu_state().unwrap();
     let bytes = inst.serialize_fmu_state(&state).unwrap();
     let first = step_and_read(&mut inst, 1e-3);
-    assert_ne!(
-        first,
-        step_and_read(&mut inst, 2e-3),
-        "the current still rises"
-    );
+    assert_ne!(first, step_and_read(&mut inst, 2e-3), "the current still rises");
 
     inst.set_fmu_state(&state).unwrap();
     assert_eq!(step_and_read(&mut inst, 1e-3), first);

@@ -39,10 +39,7 @@ unsafe fn with<M: CoSimModel>(
         instance.log.emit(fmi2Status::OK, "logCalls", function);
     }
     let outcome = catch_unwind(AssertUnwindSafe(|| call(&mut *instance))).unwrap_or_else(|panic| {
-        Err(format!(
-            "{function}: internal error: {}",
-            panic_message(&panic)
-        ))
+        Err(format!("{function}: internal error: {}", panic_message(&panic)))
     });
     match outcome {
         Ok(status) => status,
@@ -90,8 +87,7 @@ unsafe fn slice_mut<'a, T>(
 }
 
 unsafe fn out<'a, T>(ptr: *mut T, function: &str) -> Result<&'a mut T, String> {
-    ptr.as_mut()
-        .ok_or_else(|| format!("{function}: the output pointer is NULL"))
+    ptr.as_mut().ok_or_else(|| format!("{function}: the output pointer is NULL"))
 }
 
 unsafe fn text(s: fmi2String) -> Option<String> {
@@ -199,21 +195,13 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
 /// # Safety
 /// As [`with`].
 pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(
-        c,
-        "fmi2EnterInitializationMode",
-        Instance::enter_initialization_mode,
-    )
+    with::<M>(c, "fmi2EnterInitializationMode", Instance::enter_initialization_mode)
 }
 
 /// # Safety
 /// As [`with`].
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(
-        c,
-        "fmi2ExitInitializationMode",
-        Instance::exit_initialization_mode,
-    )
+    with::<M>(c, "fmi2ExitInitializationMode", Instance::exit_initialization_mode)
 }
 
 /// # Safety
@@ -251,9 +239,7 @@ pub unsafe fn set_real<M: CoSimModel>(
     value: *const fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2SetReal";
-    with::<M>(c, F, |inst| {
-        inst.set_real(slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?)
-    })
+    with::<M>(c, F, |inst| inst.set_real(slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?))
 }
 
 /// # Safety
@@ -318,9 +304,7 @@ pub unsafe fn unsupported<M: CoSimModel>(
     function: &'static str,
     why: &'static str,
 ) -> fmi2Status {
-    with::<M>(c, function, |_| {
-        Err(format!("{function} is not supported: {why}"))
-    })
+    with::<M>(c, function, |_| Err(format!("{function} is not supported: {why}")))
 }
 
 /// # Safety
@@ -443,6 +427,5 @@ pub fn static_text(
     cell: &'static OnceLock<CString>,
     make: impl FnOnce() -> String,
 ) -> *const c_char {
-    cell.get_or_init(|| CString::new(make().replace('\0', "")).unwrap_or_default())
-        .as_ptr()
+    cell.get_or_init(|| CString::new(make().replace('\0', "")).unwrap_or_default()).as_ptr()
 }

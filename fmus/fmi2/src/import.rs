@@ -113,11 +113,7 @@ struct Loaded {
 /// Where unpacked FMUs are kept: `$AGVSIM_CACHE`, else
 /// `$XDG_CACHE_HOME/agvsim/fmus`, else `~/.cache/agvsim/fmus`.
 pub fn cache_root() -> std::path::PathBuf {
-    let var = |name| {
-        std::env::var_os(name)
-            .filter(|v| !v.is_empty())
-            .map(std::path::PathBuf::from)
-    };
+    let var = |name| std::env::var_os(name).filter(|v| !v.is_empty()).map(std::path::PathBuf::from);
     var("AGVSIM_CACHE")
         .or_else(|| var("XDG_CACHE_HOME").map(|d| d.join("agvsim").join("fmus")))
         .or_else(|| var("HOME").map(|d| d.join(".cache").join("agvsim").join("fmus")))
@@ -172,9 +168,7 @@ fn unpack(path: &Path) -> Result<std::path::PathBuf, String> {
         .map_err(|e| format!("cache {}: {e}", root.display()))?;
     let mut archive = zip::ZipArchive::new(std::io::BufReader::new(file))
         .map_err(|e| format!("not a zip archive ({e})"))?;
-    archive
-        .extract(partial.path())
-        .map_err(|e| format!("cannot unzip ({e})"))?;
+    archive.extract(partial.path()).map_err(|e| format!("cannot unzip ({e})"))?;
     match std::fs::rename(partial.path(), &dir) {
         Ok(()) => Ok(dir),
         // Another run renamed the same content into place first.
@@ -193,10 +187,7 @@ impl Fmu {
             .as_ref()
             .ok_or_else(|| at(&"not a Co-Simulation FMU (no <CoSimulation> element)"))?
             .model_identifier;
-        let binary = dir
-            .join("binaries")
-            .join(crate::package::PLATFORM)
-            .join(format!("{id}.so"));
+        let binary = dir.join("binaries").join(crate::package::PLATFORM).join(format!("{id}.so"));
         if !binary.exists() {
             return Err(at(&format!(
                 "no binary for {} (expected binaries/{}/{id}.so)",
@@ -233,11 +224,8 @@ impl Fmu {
     /// `echo`, every message the instance logs is also printed to stderr
     /// with the instance name.
     pub fn instantiate(&self, name: &str, echo: bool) -> Result<Instance, CallError> {
-        let sink = Box::new(LogSink {
-            name: name.to_owned(),
-            echo,
-            records: Mutex::new(Vec::new()),
-        });
+        let sink =
+            Box::new(LogSink { name: name.to_owned(), echo, records: Mutex::new(Vec::new()) });
         let callbacks = Box::new(fmi2CallbackFunctions {
             // SAFETY: see the module doc on calling a fixed-argument logger
             // through the variadic type.
@@ -349,21 +337,12 @@ unsafe extern "C" fn host_logger(
     let Some(sink) = (environment as *const LogSink).as_ref() else {
         return;
     };
-    let record = LogRecord {
-        status,
-        category: text(category),
-        message: text(message).replace("%%", "%"),
-    };
+    let record =
+        LogRecord { status, category: text(category), message: text(message).replace("%%", "%") };
     if sink.echo {
-        eprintln!(
-            "[{}] {:?} {}: {}",
-            sink.name, record.status, record.category, record.message
-        );
+        eprintln!("[{}] {:?} {}: {}", sink.name, record.status, record.category, record.message);
     }
-    sink.records
-        .lock()
-        .unwrap_or_else(|p| p.into_inner())
-        .push(record);
+    sink.records.lock().unwrap_or_else(|p| p.into_inner()).push(record);
 }
 
 extern "C" {
@@ -392,11 +371,7 @@ pub struct CallError {
 
 impl std::fmt::Display for CallError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{}: {} returned {:?}",
-            self.instance, self.function, self.status
-        )?;
+        write!(f, "{}: {} returned {:?}", self.instance, self.function, self.status)?;
         if !self.messages.is_empty() {
             write!(f, ": {}", self.messages.join("; "))?;
         }
@@ -453,13 +428,7 @@ impl Instance {
             instance: self.log.name.clone(),
             function,
             status,
-            messages: records
-                .iter()
-                .rev()
-                .take(4)
-                .rev()
-                .map(|r| r.message.clone())
-                .collect(),
+            messages: records.iter().rev().take(4).rev().map(|r| r.message.clone()).collect(),
         })
     }
 
@@ -492,17 +461,11 @@ impl Instance {
     }
 
     pub fn enter_initialization_mode(&mut self) -> CallResult<fmi2Status> {
-        self.call(
-            "fmi2EnterInitializationMode",
-            self.fmu.0.functions.enter_initialization_mode,
-        )
+        self.call("fmi2EnterInitializationMode", self.fmu.0.functions.enter_initialization_mode)
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult<fmi2Status> {
-        self.call(
-            "fmi2ExitInitializationMode",
-            self.fmu.0.functions.exit_initialization_mode,
-        )
+        self.call("fmi2ExitInitializationMode", self.fmu.0.functions.exit_initialization_mode)
     }
 
     pub fn terminate(&mut self) -> CallResult<fmi2Status> {
@@ -641,10 +604,8 @@ impl Instance {
         values: &[&str],
     ) -> CallResult<fmi2Status> {
         assert_eq!(vrs.len(), values.len(), "one value per value reference");
-        let owned: Vec<CString> = values
-            .iter()
-            .map(|v| CString::new(v.replace('\0', "")).unwrap_or_default())
-            .collect();
+        let owned: Vec<CString> =
+            values.iter().map(|v| CString::new(v.replace('\0', "")).unwrap_or_default()).collect();
         let ptrs: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: both buffers hold vrs.len() elements; the strings outlive the call.
         let s = unsafe {
@@ -708,8 +669,7 @@ impl Instance {
                 &mut state,
             )
         };
-        self.check("fmi2DeSerializeFMUstate", s)
-            .map(|_| FmuState(state))
+        self.check("fmi2DeSerializeFMUstate", s).map(|_| FmuState(state))
     }
 }
 

@@ -44,25 +44,13 @@ pub mod allowed {
         }
         mask
     }
-    pub const ANY: u8 = of(&[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
+    pub const ANY: u8 =
+        of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
     pub const INSTANTIATED: u8 = of(&[Instantiated]);
     pub const INITIALIZATION: u8 = of(&[InitializationMode]);
     pub const STEP_COMPLETE: u8 = of(&[StepComplete]);
     pub const TERMINATE: u8 = of(&[StepComplete, StepFailed]);
-    pub const GET: u8 = of(&[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        Terminated,
-        Error,
-    ]);
+    pub const GET: u8 = of(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
     pub const SET: u8 = of(&[Instantiated, InitializationMode, StepComplete]);
     pub const STATUS: u8 = of(&[StepComplete, StepFailed, Terminated]);
 }
@@ -184,19 +172,14 @@ impl<M: CoSimModel> Instance<M> {
         if self.state.bit() & mask != 0 {
             Ok(())
         } else {
-            Err(format!(
-                "{function} is not allowed in state {:?}",
-                self.state
-            ))
+            Err(format!("{function} is not allowed in state {:?}", self.state))
         }
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
         self.require("fmi2SetupExperiment", allowed::INSTANTIATED)?;
         if !start.is_finite() {
-            return Err(format!(
-                "fmi2SetupExperiment: startTime = {start} is not finite"
-            ));
+            return Err(format!("fmi2SetupExperiment: startTime = {start} is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
@@ -244,9 +227,7 @@ impl<M: CoSimModel> Instance<M> {
     pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
         self.require("fmi2DoStep", allowed::STEP_COMPLETE)?;
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "fmi2DoStep: communicationStepSize = {h} is not a positive step"
-            ));
+            return Err(format!("fmi2DoStep: communicationStepSize = {h} is not a positive step"));
         }
         let tolerance = 1e-9 * t.abs().max(h);
         if !t.is_finite() || (t - self.time).abs() > tolerance {
@@ -257,10 +238,7 @@ impl<M: CoSimModel> Instance<M> {
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(h) {
-                return Err(format!(
-                    "fmi2DoStep: t + h = {} s is past stopTime = {stop} s",
-                    t + h
-                ));
+                return Err(format!("fmi2DoStep: t + h = {} s is past stopTime = {stop} s", t + h));
             }
         }
         self.warnings.clear();
@@ -272,11 +250,7 @@ impl<M: CoSimModel> Instance<M> {
             return OK;
         }
         for w in &self.warnings {
-            self.log.emit(
-                fmi2Status::WARNING,
-                "logStatusWarning",
-                &format!("t = {t} s: {w}"),
-            );
+            self.log.emit(fmi2Status::WARNING, "logStatusWarning", &format!("t = {t} s: {w}"));
         }
         Ok(fmi2Status::WARNING)
     }
@@ -292,11 +266,7 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     fn wrong_type(function: &str, v: &Variable<M>, vr: fmi2ValueReference) -> String {
-        format!(
-            "{function}: value reference {vr} is '{}', a {} variable",
-            v.name,
-            v.type_name()
-        )
+        format!("{function}: value reference {vr} is '{}', a {} variable", v.name, v.type_name())
     }
 
     /// Which variables a set may change in the current state (the
@@ -310,10 +280,7 @@ impl<M: CoSimModel> Instance<M> {
                 "{function}: parameter '{}' is fixed; set it before fmi2ExitInitializationMode",
                 v.name
             )),
-            _ => Err(format!(
-                "{function}: '{}' is an {:?} and cannot be set",
-                v.name, v.causality
-            )),
+            _ => Err(format!("{function}: '{}' is an {:?} and cannot be set", v.name, v.causality)),
         }
     }
 
@@ -342,10 +309,7 @@ impl<M: CoSimModel> Instance<M> {
             }
             self.check_settable(F, v)?;
             if !value.is_finite() {
-                return Err(format!(
-                    "{F}: '{}' = {value} is not a finite number",
-                    v.name
-                ));
+                return Err(format!("{F}: '{}' = {value} is not a finite number", v.name));
             }
             if v.min.is_some_and(|min| *value < min) || v.max.is_some_and(|max| *value > max) {
                 return Err(format!(
@@ -407,11 +371,7 @@ impl<M: CoSimModel> Instance<M> {
         self.require(function, mask)?;
         match vrs.first() {
             None => OK,
-            Some(vr) => Err(Self::wrong_type(
-                function,
-                self.variable(function, *vr)?,
-                *vr,
-            )),
+            Some(vr) => Err(Self::wrong_type(function, self.variable(function, *vr)?, *vr)),
         }
     }
 
@@ -427,12 +387,9 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     fn saved_index(&self, function: &str, state: fmi2FMUstate) -> Result<usize, String> {
-        self.saved
-            .iter()
-            .position(|s| std::ptr::eq(&**s, state as *const Snapshot<M>))
-            .ok_or_else(|| {
-                format!("{function}: {state:?} is not an FMU state of this instance (or was freed)")
-            })
+        self.saved.iter().position(|s| std::ptr::eq(&**s, state as *const Snapshot<M>)).ok_or_else(
+            || format!("{function}: {state:?} is not an FMU state of this instance (or was freed)"),
+        )
     }
 
     /// Stores `snapshot` in `*slot`: over the state already there if the
@@ -475,11 +432,7 @@ impl<M: CoSimModel> Instance<M> {
 
     /// The header that ties serialized bytes to this model and interface.
     fn serial_header(&self) -> String {
-        format!(
-            "agvsim-fmi2-state/1 {} {}",
-            M::INFO.model_identifier,
-            self.guid
-        )
+        format!("agvsim-fmi2-state/1 {} {}", M::INFO.model_identifier, self.guid)
     }
 
     pub fn serialize_fmu_state(&self, state: fmi2FMUstate) -> Result<Vec<u8>, String> {
@@ -495,9 +448,7 @@ impl<M: CoSimModel> Instance<M> {
         let (header, snapshot): (String, Snapshot<M>) = postcard::from_bytes(bytes)
             .map_err(|e| format!("{F}: not a serialized state of this FMU ({e})"))?;
         if header != self.serial_header() {
-            return Err(format!(
-                "{F}: the bytes are a state of '{header}', not of this FMU"
-            ));
+            return Err(format!("{F}: the bytes are a state of '{header}', not of this FMU"));
         }
         self.store(F, slot, snapshot)
     }

@@ -129,15 +129,7 @@ impl<M> Variable<M> {
         description: &'static str,
         get: fn(&M) -> f64,
     ) -> Self {
-        Self::real(
-            name,
-            unit,
-            description,
-            Causality::Output,
-            Variability::Continuous,
-            get,
-            None,
-        )
+        Self::real(name, unit, description, Causality::Output, Variability::Continuous, get, None)
     }
 
     /// A discrete Boolean output.
@@ -229,18 +221,9 @@ pub fn guid<M: CoSimModel>() -> String {
 
 /// Log categories the glue uses (FMI 2.0 ch. 2.1.5 recommends these names).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logStatusWarning",
-        "Warnings: the step went on, but check the result",
-    ),
-    (
-        "logStatusError",
-        "Errors: a call was refused or the model failed",
-    ),
-    (
-        "logCalls",
-        "Every fmi2 call with its arguments (debug logging)",
-    ),
+    ("logStatusWarning", "Warnings: the step went on, but check the result"),
+    ("logStatusError", "Errors: a call was refused or the model failed"),
+    ("logCalls", "Every fmi2 call with its arguments (debug logging)"),
 ];
 
 /// Checks a variable table: unique names, known units, outputs without and
@@ -272,16 +255,11 @@ pub fn check_table<M: CoSimModel>() -> Result<(), String> {
             }
             Causality::Parameter | Causality::Input | Causality::Output => {}
             other => {
-                return Err(format!(
-                    "{at} has causality {other:?}; use parameter, input or output"
-                ))
+                return Err(format!("{at} has causality {other:?}; use parameter, input or output"))
             }
         }
         for dep in v.depends_on {
-            if !vars
-                .iter()
-                .any(|w| w.name == *dep && w.causality == Causality::Input)
-            {
+            if !vars.iter().any(|w| w.name == *dep && w.causality == Causality::Input) {
                 return Err(format!("{at} depends on '{dep}', which is not an input"));
             }
         }
@@ -294,19 +272,12 @@ pub fn model_description<M: CoSimModel>() -> Result<ModelDescription, String> {
     check_table::<M>()?;
     let vars = M::variables();
     let default = M::default();
-    let mut units: Vec<&str> = vars
-        .iter()
-        .map(|v| v.unit)
-        .filter(|u| !u.is_empty())
-        .collect();
+    let mut units: Vec<&str> = vars.iter().map(|v| v.unit).filter(|u| !u.is_empty()).collect();
     units.sort_unstable();
     units.dedup();
 
-    let model_variables = vars
-        .iter()
-        .enumerate()
-        .map(|(vr, v)| scalar_variable(vr as u32, v, &default))
-        .collect();
+    let model_variables =
+        vars.iter().enumerate().map(|(vr, v)| scalar_variable(vr as u32, v, &default)).collect();
 
     // 1-based indices, as ModelStructure counts.
     let index_of = |name: &str| vars.iter().position(|w| w.name == name).unwrap() as u32 + 1;
@@ -324,11 +295,7 @@ pub fn model_description<M: CoSimModel>() -> Result<ModelDescription, String> {
     // may depend on parameters too, so no dependency list is claimed.
     let initial_unknowns: Vec<Unknown> = outputs
         .iter()
-        .map(|o| Unknown {
-            index: o.index,
-            dependencies: None,
-            dependencies_kind: None,
-        })
+        .map(|o| Unknown { index: o.index, dependencies: None, dependencies_kind: None })
         .collect();
     let non_empty = |u: Vec<Unknown>| (!u.is_empty()).then_some(Unknowns { unknowns: u });
 
@@ -356,10 +323,7 @@ pub fn model_description<M: CoSimModel>() -> Result<ModelDescription, String> {
             ..CoSimulation::default()
         }),
         unit_definitions: (!units.is_empty()).then(|| schema::UnitDefinitions {
-            units: units
-                .iter()
-                .filter_map(|u| crate::units::definition(u))
-                .collect(),
+            units: units.iter().filter_map(|u| crate::units::definition(u)).collect(),
         }),
         type_definitions: None,
         log_categories: Some(LogCategories {
@@ -377,9 +341,7 @@ pub fn model_description<M: CoSimModel>() -> Result<ModelDescription, String> {
             tolerance: None,
             step_size: Some(step),
         }),
-        model_variables: ModelVariables {
-            variables: model_variables,
-        },
+        model_variables: ModelVariables { variables: model_variables },
         model_structure: ModelStructure {
             outputs: non_empty(outputs),
             derivatives: None,

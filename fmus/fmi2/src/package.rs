@@ -23,10 +23,7 @@ pub fn package_library(library: &Path, out_dir: &Path) -> Result<PathBuf, String
         .co_simulation
         .as_ref()
         .ok_or_else(|| {
-            format!(
-                "{}: the description has no CoSimulation element",
-                library.display()
-            )
+            format!("{}: the description has no CoSimulation element", library.display())
         })?
         .model_identifier
         .clone();
@@ -82,8 +79,7 @@ fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::
     }
     let file = zip.finish()?;
     // A temporary file is private (0600); an .fmu is for everyone to read.
-    file.as_file()
-        .set_permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644))?;
+    file.as_file().set_permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644))?;
     file.persist(path)?;
     Ok(())
 }
@@ -95,19 +91,14 @@ fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::
 /// `target/<profile>/deps/` (`cargo build` also copies it one level up).
 pub fn package_built_unit(crate_name: &str) -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
-    let deps = exe
-        .parent()
-        .ok_or_else(|| format!("{} has no directory", exe.display()))?;
+    let deps = exe.parent().ok_or_else(|| format!("{} has no directory", exe.display()))?;
     let profile_dir = deps.parent().unwrap_or(deps);
     let name = format!("lib{crate_name}.so");
     let library = [deps.join(&name), profile_dir.join(&name)]
         .into_iter()
         .find(|l| l.exists())
         .ok_or_else(|| {
-            format!(
-                "{name} is not built in {} (crate-type must include cdylib)",
-                deps.display()
-            )
+            format!("{name} is not built in {} (crate-type must include cdylib)", deps.display())
         })?;
     package_library(&library, &profile_dir.join("test-fmus"))
 }
@@ -123,11 +114,8 @@ pub fn documentation_html<M: CoSimModel>() -> String {
             Access::Real(get, _) => get(&default).to_string(),
             Access::Boolean(get, _) => get(&default).to_string(),
         };
-        let default_cell = if v.causality == Causality::Output {
-            "(calculated)".into()
-        } else {
-            value
-        };
+        let default_cell =
+            if v.causality == Causality::Output { "(calculated)".into() } else { value };
         let range = match (v.min, v.max) {
             (None, None) => String::new(),
             (min, max) => format!(
@@ -166,7 +154,5 @@ pub fn documentation_html<M: CoSimModel>() -> String {
 
 /// Escapes text for HTML element content.
 fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }

@@ -18,35 +18,19 @@ pub struct ModelDescription {
     pub model_name: String,
     #[serde(rename = "@guid")]
     pub guid: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     #[serde(rename = "@author", default, skip_serializing_if = "Option::is_none")]
     pub author: Option<String>,
     #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
     pub version: Option<String>,
-    #[serde(
-        rename = "@copyright",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@copyright", default, skip_serializing_if = "Option::is_none")]
     pub copyright: Option<String>,
     #[serde(rename = "@license", default, skip_serializing_if = "Option::is_none")]
     pub license: Option<String>,
-    #[serde(
-        rename = "@generationTool",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@generationTool", default, skip_serializing_if = "Option::is_none")]
     pub generation_tool: Option<String>,
-    #[serde(
-        rename = "@generationDateAndTime",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@generationDateAndTime", default, skip_serializing_if = "Option::is_none")]
     pub generation_date_and_time: Option<String>,
     #[serde(
         rename = "@variableNamingConvention",
@@ -54,48 +38,20 @@ pub struct ModelDescription {
         skip_serializing_if = "Option::is_none"
     )]
     pub variable_naming_convention: Option<String>,
-    #[serde(
-        rename = "@numberOfEventIndicators",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@numberOfEventIndicators", default, skip_serializing_if = "Option::is_none")]
     pub number_of_event_indicators: Option<u32>,
 
-    #[serde(
-        rename = "ModelExchange",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "ModelExchange", default, skip_serializing_if = "Option::is_none")]
     pub model_exchange: Option<ModelExchange>,
-    #[serde(
-        rename = "CoSimulation",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "CoSimulation", default, skip_serializing_if = "Option::is_none")]
     pub co_simulation: Option<CoSimulation>,
-    #[serde(
-        rename = "UnitDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "Option::is_none")]
     pub unit_definitions: Option<UnitDefinitions>,
-    #[serde(
-        rename = "TypeDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "TypeDefinitions", default, skip_serializing_if = "Option::is_none")]
     pub type_definitions: Option<TypeDefinitions>,
-    #[serde(
-        rename = "LogCategories",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "LogCategories", default, skip_serializing_if = "Option::is_none")]
     pub log_categories: Option<LogCategories>,
-    #[serde(
-        rename = "DefaultExperiment",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "Option::is_none")]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
     pub model_variables: ModelVariables,
@@ -184,18 +140,7 @@ pub struct BaseUnit {
 
 impl Default for BaseUnit {
     fn default() -> Self {
-        Self {
-            kg: 0,
-            m: 0,
-            s: 0,
-            a: 0,
-            k: 0,
-            mol: 0,
-            cd: 0,
-            rad: 0,
-            factor: 1.0,
-            offset: 0.0,
-        }
+        Self { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 }
     }
 }
 
@@ -234,11 +179,7 @@ pub struct TypeDefinitions {
 pub struct SimpleType {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     #[serde(rename = "Real", default, skip_serializing_if = "Option::is_none")]
     pub real: Option<RealAttributes>,
@@ -248,11 +189,7 @@ pub struct SimpleType {
     pub boolean: Option<Empty>,
     #[serde(rename = "String", default, skip_serializing_if = "Option::is_none")]
     pub string: Option<Empty>,
-    #[serde(
-        rename = "Enumeration",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "Enumeration", default, skip_serializing_if = "Option::is_none")]
     pub enumeration: Option<EnumerationType>,
 }
 
@@ -324,11 +261,7 @@ pub struct EnumerationItem {
     pub name: String,
     #[serde(rename = "@value")]
     pub value: i32,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
 }
 
@@ -342,11 +275,7 @@ pub struct LogCategories {
 pub struct LogCategory {
     #[serde(rename = "@name")]
     pub name: String,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
 }
 
@@ -378,11 +307,7 @@ pub struct ScalarVariable {
     pub name: String,
     #[serde(rename = "@valueReference")]
     pub value_reference: u32,
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@description", default, skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     #[serde(rename = "@causality", default)]
     pub causality: Causality,
@@ -404,11 +329,7 @@ pub struct ScalarVariable {
     pub boolean: Option<BooleanVariable>,
     #[serde(rename = "String", default, skip_serializing_if = "Option::is_none")]
     pub string: Option<StringVariable>,
-    #[serde(
-        rename = "Enumeration",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "Enumeration", default, skip_serializing_if = "Option::is_none")]
     pub enumeration: Option<IntegerAttributes>,
 }
 
@@ -449,11 +370,7 @@ impl ScalarVariable {
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct BooleanVariable {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
     pub declared_type: Option<String>,
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<bool>,
@@ -461,11 +378,7 @@ pub struct BooleanVariable {
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct StringVariable {
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
+    #[serde(rename = "@declaredType", default, skip_serializing_if = "Option::is_none")]
     pub declared_type: Option<String>,
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,
@@ -563,10 +476,7 @@ where
 {
     let text = String::deserialize(d)?;
     text.split_whitespace()
-        .map(|item| {
-            item.parse()
-                .map_err(|e| serde::de::Error::custom(format!("'{item}': {e}")))
-        })
+        .map(|item| item.parse().map_err(|e| serde::de::Error::custom(format!("'{item}': {e}"))))
         .collect::<Result<Vec<T>, _>>()
         .map(Some)
 }
@@ -602,16 +512,12 @@ impl ModelDescription {
         let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
             .expect("static root name is a valid XML name");
         ser.indent(' ', 2);
-        self.serialize(ser)
-            .expect("a model description always serializes");
+        self.serialize(ser).expect("a model description always serializes");
         format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
     }
 
     /// The variable named `name`.
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
-        self.model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
+        self.model_variables.variables.iter().find(|v| v.name == name)
     }
 }

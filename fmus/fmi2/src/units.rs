@@ -6,18 +6,7 @@ use crate::schema::{BaseUnit, Unit};
 
 /// Exponents of `kg, m, s, A, rad` (the only base units our units use).
 const fn si(kg: i32, m: i32, s: i32, a: i32, rad: i32) -> BaseUnit {
-    BaseUnit {
-        kg,
-        m,
-        s,
-        a,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad,
-        factor: 1.0,
-        offset: 0.0,
-    }
+    BaseUnit { kg, m, s, a, k: 0, mol: 0, cd: 0, rad, factor: 1.0, offset: 0.0 }
 }
 
 /// Every unit a variable table may name.
@@ -45,14 +34,11 @@ pub const SI_UNITS: &[(&str, BaseUnit)] = &[
 
 /// The `Unit` definition of `name`, or `None` if it is not in [`SI_UNITS`].
 pub fn definition(name: &str) -> Option<Unit> {
-    SI_UNITS
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(n, base)| Unit {
-            name: (*n).to_owned(),
-            base_unit: Some(*base),
-            display_units: Vec::new(),
-        })
+    SI_UNITS.iter().find(|(n, _)| *n == name).map(|(n, base)| Unit {
+        name: (*n).to_owned(),
+        base_unit: Some(*base),
+        display_units: Vec::new(),
+    })
 }
 
 #[cfg(test)]

@@ -47,9 +47,7 @@ unsafe extern "C" fn logger(
 ) {
     let sink = &*(env as *const Mutex<Vec<(fmi2Status, String, String)>>);
     let text = |s: fmi2String| CStr::from_ptr(s).to_string_lossy().into_owned();
-    sink.lock()
-        .unwrap()
-        .push((status, text(category), text(msg)));
+    sink.lock().unwrap().push((status, text(category), text(msg)));
 }
 
 #[test]
@@ -87,19 +85,10 @@ fn a_panicking_step_is_an_error_not_a_crash() {
                 0,
             );
             assert!(!c.is_null());
-            assert_eq!(
-                export::setup_experiment::<Fragile>(c, 0, 0.0, 0.0),
-                fmi2Status::OK
-            );
+            assert_eq!(export::setup_experiment::<Fragile>(c, 0, 0.0, 0.0), fmi2Status::OK);
             assert_eq!(export::set_real::<Fragile>(c, &0, 1, &u), fmi2Status::OK);
-            assert_eq!(
-                export::enter_initialization_mode::<Fragile>(c),
-                fmi2Status::OK
-            );
-            assert_eq!(
-                export::exit_initialization_mode::<Fragile>(c),
-                fmi2Status::OK
-            );
+            assert_eq!(export::enter_initialization_mode::<Fragile>(c), fmi2Status::OK);
+            assert_eq!(export::exit_initialization_mode::<Fragile>(c), fmi2Status::OK);
             c
         };
         let bad = start(c"bad", -1.0);
@@ -126,18 +115,12 @@ fn a_panicking_step_is_an_error_not_a_crash() {
         // The other instance steps on.
         assert_eq!(export::do_step::<Fragile>(good, 0.0, 0.1), fmi2Status::OK);
         let mut y = 0.0;
-        assert_eq!(
-            export::get_real::<Fragile>(good, &1, 1, &mut y),
-            fmi2Status::OK
-        );
+        assert_eq!(export::get_real::<Fragile>(good, &1, 1, &mut y), fmi2Status::OK);
         assert_eq!(y, 6.0);
 
         // Reset recovers the failed one.
         assert_eq!(export::reset::<Fragile>(bad), fmi2Status::OK);
-        assert_eq!(
-            export::set_real::<Fragile>(bad, &0, 1, &1.0),
-            fmi2Status::OK
-        );
+        assert_eq!(export::set_real::<Fragile>(bad, &0, 1, &1.0), fmi2Status::OK);
         assert_eq!(
             export::get_real::<Fragile>(bad, null(), 0, std::ptr::null_mut()),
             fmi2Status::ERROR,

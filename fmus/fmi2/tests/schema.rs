@@ -80,58 +80,23 @@ fn a_foreign_description_is_read_with_what_the_orchestrator_needs() {
     let h = md.variable("h").unwrap();
     assert_eq!(
         (h.causality, h.variability, h.initial),
-        (
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Exact)
-        )
+        (Causality::Output, Variability::Continuous, Some(Initial::Exact))
     );
     let real = h.real.as_ref().unwrap();
     assert_eq!(
-        (
-            real.declared_type.as_deref(),
-            real.start,
-            real.min,
-            real.nominal
-        ),
+        (real.declared_type.as_deref(), real.start, real.min, real.nominal),
         (Some("Position"), Some(1.0), Some(0.0), Some(1.0))
     );
-    assert_eq!(
-        md.variable("der(h)")
-            .unwrap()
-            .real
-            .as_ref()
-            .unwrap()
-            .derivative,
-        Some(2)
-    );
+    assert_eq!(md.variable("der(h)").unwrap().real.as_ref().unwrap().derivative, Some(2));
     assert_eq!(md.variable("g").unwrap().unit(), Some("m/s2"));
+    assert_eq!(md.variable("mode").unwrap().kind(), Some(VariableType::Enumeration));
+    assert_eq!(md.variable("count").unwrap().kind(), Some(VariableType::Integer));
+    assert_eq!(md.variable("flag").unwrap().boolean.as_ref().unwrap().start, Some(true));
     assert_eq!(
-        md.variable("mode").unwrap().kind(),
-        Some(VariableType::Enumeration)
-    );
-    assert_eq!(
-        md.variable("count").unwrap().kind(),
-        Some(VariableType::Integer)
-    );
-    assert_eq!(
-        md.variable("flag").unwrap().boolean.as_ref().unwrap().start,
-        Some(true)
-    );
-    assert_eq!(
-        md.variable("label")
-            .unwrap()
-            .string
-            .as_ref()
-            .unwrap()
-            .start
-            .as_deref(),
+        md.variable("label").unwrap().string.as_ref().unwrap().start.as_deref(),
         Some("ball")
     );
-    assert_eq!(
-        md.variable("time").unwrap().causality,
-        Causality::Independent
-    );
+    assert_eq!(md.variable("time").unwrap().causality, Causality::Independent);
 
     let outputs = &md.model_structure.outputs.as_ref().unwrap().unknowns;
     assert_eq!(outputs[0].dependencies, Some(vec![]));
@@ -140,10 +105,7 @@ fn a_foreign_description_is_read_with_what_the_orchestrator_needs() {
         outputs[1].dependencies_kind,
         Some(vec!["dependent".to_owned(), "fixed".to_owned()])
     );
-    assert_eq!(
-        md.model_structure.derivatives.as_ref().unwrap().unknowns[0].dependencies,
-        None
-    );
+    assert_eq!(md.model_structure.derivatives.as_ref().unwrap().unknowns[0].dependencies, None);
 }
 
 #[test]
@@ -156,15 +118,9 @@ fn written_descriptions_read_back_unchanged() {
 #[test]
 fn other_fmi_versions_and_broken_xml_are_refused_with_a_reason() {
     let fmi3 = FOREIGN.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
-    assert!(ModelDescription::from_xml(&fmi3)
-        .unwrap_err()
-        .0
-        .contains("only FMI 2.0"));
+    assert!(ModelDescription::from_xml(&fmi3).unwrap_err().0.contains("only FMI 2.0"));
     let broken = FOREIGN.replace("</ModelVariables>", "");
     assert!(ModelDescription::from_xml(&broken).is_err());
     let bad_index = FOREIGN.replace("dependencies=\"2  7\"", "dependencies=\"2 x\"");
-    assert!(ModelDescription::from_xml(&bad_index)
-        .unwrap_err()
-        .0
-        .contains("'x'"));
+    assert!(ModelDescription::from_xml(&bad_index).unwrap_err().0.contains("'x'"));
 }

@@ -40,50 +40,24 @@ impl Default for GearboxFmu {
 type V = Variable<GearboxFmu>;
 
 static VARIABLES: [V; 11] = [
-    V::input(
-        "tau_m",
-        "N.m",
-        "motor torque",
-        |m| m.tau_m,
-        |m, v| m.tau_m = v,
-    ),
-    V::input(
-        "omega_w",
-        "rad/s",
-        "wheel speed",
-        |m| m.omega_w,
-        |m, v| m.omega_w = v,
-    ),
-    V::output(
-        "tau_w",
-        "N.m",
-        "torque delivered to the wheel, n (tau_m - tau_f)",
-        |m| m.gearbox.tau_w(m.tau_m, m.omega_w),
-    )
+    V::input("tau_m", "N.m", "motor torque", |m| m.tau_m, |m, v| m.tau_m = v),
+    V::input("omega_w", "rad/s", "wheel speed", |m| m.omega_w, |m, v| m.omega_w = v),
+    V::output("tau_w", "N.m", "torque delivered to the wheel, n (tau_m - tau_f)", |m| {
+        m.gearbox.tau_w(m.tau_m, m.omega_w)
+    })
     .depends_on(&["tau_m", "omega_w"]),
-    V::output(
-        "omega_m",
-        "rad/s",
-        "motor speed, n omega_w (eq. 4.17)",
-        |m| m.gearbox.omega_m(m.omega_w),
-    )
+    V::output("omega_m", "rad/s", "motor speed, n omega_w (eq. 4.17)", |m| {
+        m.gearbox.omega_m(m.omega_w)
+    })
     .depends_on(&["omega_w"]),
-    V::output(
-        "tau_f",
-        "N.m",
-        "transmission friction at the motor side (eq. 6.6)",
-        |m| m.gearbox.tau_f(m.gearbox.omega_m(m.omega_w)),
-    )
+    V::output("tau_f", "N.m", "transmission friction at the motor side (eq. 6.6)", |m| {
+        m.gearbox.tau_f(m.gearbox.omega_m(m.omega_w))
+    })
     .depends_on(&["omega_w"]),
     V::boolean_output(
         "stiction",
         "the motor speed is inside the stiction zone |omega_m| < omega_t",
-        |m| {
-            m.gearbox
-                .params
-                .friction
-                .in_stiction_zone(m.gearbox.omega_m(m.omega_w))
-        },
+        |m| m.gearbox.params.friction.in_stiction_zone(m.gearbox.omega_m(m.omega_w)),
     )
     .depends_on(&["omega_w"]),
     V::parameter(

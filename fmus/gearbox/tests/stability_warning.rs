@@ -6,12 +6,7 @@ use fmi2::import::{Fmu, Instance};
 
 fn gearbox(omega_t: f64) -> Instance {
     let fmu = Fmu::load(&fmi2::package::package_built_unit("gearbox").unwrap()).unwrap();
-    let vr = |name: &str| {
-        fmu.model_description()
-            .variable(name)
-            .unwrap()
-            .value_reference
-    };
+    let vr = |name: &str| fmu.model_description().variable(name).unwrap().value_reference;
     let mut inst = fmu.instantiate("gear", false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
     inst.set_real(&[vr("omega_t")], &[omega_t]).unwrap();

@@ -81,11 +81,7 @@ impl InverseDynamicsFmu {
     /// Table A.3 solved for the inputs and parameters.
     pub fn solution(&self) -> Solution {
         let g = self.slope.gravity(self.model.g, self.psi);
-        let hitch = Hitch {
-            x_L: self.model.x_L,
-            y_L: self.model.y_L,
-            z_L: self.model.z_L,
-        };
+        let hitch = Hitch { x_L: self.model.x_L, y_L: self.model.y_L, z_L: self.model.z_L };
         let tow = self.cart.tow(&self.motion, g, &hitch);
         self.model.solve(&self.motion, g, &tow)
     }
@@ -565,10 +561,7 @@ mod tests {
     use super::*;
 
     fn variable(name: &str) -> &'static V {
-        VARIABLES
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
+        VARIABLES.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
     }
 
     fn get(m: &InverseDynamicsFmu, name: &str) -> f64 {
@@ -619,16 +612,8 @@ mod tests {
     #[test]
     fn at_rest_the_forces_are_test_1s() {
         let m = with(&[]);
-        assert!(
-            (get(&m, "Fz_L") - 296.26).abs() < 0.02,
-            "{}",
-            get(&m, "Fz_L")
-        );
-        assert!(
-            (get(&m, "Fz_R") - 312.84).abs() < 0.02,
-            "{}",
-            get(&m, "Fz_R")
-        );
+        assert!((get(&m, "Fz_L") - 296.26).abs() < 0.02, "{}", get(&m, "Fz_L"));
+        assert!((get(&m, "Fz_R") - 312.84).abs() < 0.02, "{}", get(&m, "Fz_R"));
         assert!((get(&m, "Fz_castor") - 30.71).abs() < 0.02);
         assert!(get_bool(&m, "castor_front"));
         assert!(get_bool(&m, "safe"));
@@ -641,12 +626,7 @@ mod tests {
     #[test]
     fn outputs_equal_the_library_for_the_same_motion() {
         let mut m = with(&[]);
-        let motion = Motion {
-            v: 0.8,
-            v_dot: 0.25,
-            omega: 0.35,
-            omega_dot: -0.2,
-        };
+        let motion = Motion { v: 0.8, v_dot: 0.25, omega: 0.35, omega_dot: -0.2 };
         for (name, value) in [
             ("v", motion.v),
             ("v_dot", motion.v_dot),
@@ -695,10 +675,7 @@ mod tests {
         // against gravity with positive torques; facing -x (psi = pi) with
         // negative ones, the same in size.
         let angle = 0.1f64.atan();
-        let mut m = with(&[
-            ("slope_angle", angle),
-            ("slope_direction", std::f64::consts::PI),
-        ]);
+        let mut m = with(&[("slope_angle", angle), ("slope_direction", std::f64::consts::PI)]);
         let up = (get(&m, "tau_L"), get(&m, "tau_R"));
         set(&mut m, "psi", std::f64::consts::PI);
         let down = (get(&m, "tau_L"), get(&m, "tau_R"));
@@ -706,11 +683,7 @@ mod tests {
         assert!((up.0 + down.0).abs() < 1e-9 && (up.1 + down.1).abs() < 1e-9);
         let s = library().solve(
             &Motion::default(),
-            Slope {
-                angle,
-                fall_direction: std::f64::consts::PI,
-            }
-            .gravity(9.81, 0.0),
+            Slope { angle, fall_direction: std::f64::consts::PI }.gravity(9.81, 0.0),
             &Default::default(),
         );
         assert_eq!(up, (s.tau_L, s.tau_R));
@@ -746,11 +719,8 @@ mod tests {
     #[test]
     fn gear_ratio_and_rotor_inertias_update_the_spin_inertia() {
         let m = with(&[("n", 30.0), ("J_mot", 2e-4)]);
-        let expected = TransmissionInertia {
-            J_mot: 2e-4,
-            ..TransmissionInertia::default()
-        }
-        .J_tot(30.0);
+        let expected =
+            TransmissionInertia { J_mot: 2e-4, ..TransmissionInertia::default() }.J_tot(30.0);
         assert_eq!(m.model.J_spin, expected);
         assert_eq!(m.model.n, 30.0);
     }

@@ -9,10 +9,7 @@ fn fmu() -> Fmu {
 }
 
 fn vr(fmu: &Fmu, name: &str) -> u32 {
-    fmu.model_description()
-        .variable(name)
-        .unwrap()
-        .value_reference
+    fmu.model_description().variable(name).unwrap().value_reference
 }
 
 fn real(fmu: &Fmu, inst: &mut Instance, name: &str) -> f64 {
@@ -30,8 +27,7 @@ fn boolean(fmu: &Fmu, inst: &mut Instance, name: &str) -> bool {
 fn started(fmu: &Fmu, bearing_friction: bool) -> Instance {
     let mut inst = fmu.instantiate("inv", false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_boolean(&[vr(fmu, "bearing_friction")], &[bearing_friction])
-        .unwrap();
+    inst.set_boolean(&[vr(fmu, "bearing_friction")], &[bearing_friction]).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     inst
@@ -48,8 +44,7 @@ fn test_1_at_rest_then_a_hard_start_on_the_rear_castor() {
     assert!(boolean(&fmu, &mut inst, "safe"));
 
     inst.do_step(0.0, 1e-3).unwrap();
-    inst.set_real(&[vr(&fmu, "v"), vr(&fmu, "v_dot")], &[0.5, 2.0])
-        .unwrap();
+    inst.set_real(&[vr(&fmu, "v"), vr(&fmu, "v_dot")], &[0.5, 2.0]).unwrap();
     assert!(!boolean(&fmu, &mut inst, "castor_front"));
     assert!(real(&fmu, &mut inst, "Fz_castor") > 0.0);
 }
@@ -61,8 +56,7 @@ fn the_boolean_parameter_switches_the_bearing_friction() {
         let mut inst = started(&fmu, bearing);
         inst.set_real(&[vr(&fmu, "v")], &[0.5]).unwrap();
         let mut on = [false];
-        inst.get_boolean(&[vr(&fmu, "bearing_friction")], &mut on)
-            .unwrap();
+        inst.get_boolean(&[vr(&fmu, "bearing_friction")], &mut on).unwrap();
         assert_eq!(on[0], bearing);
         real(&fmu, &mut inst, "tau_L")
     };

@@ -98,11 +98,7 @@ pub fn profile(test: &TurnTest) -> Result<Profile, String> {
     // TurnTest's checks of every other parameter: it checks the turn last,
     // and the ramps' own angle always passes.
     let ramps = test.omega_max * test.omega_max / test.alpha_max;
-    TurnTest {
-        turn_angle: ramps,
-        ..*test
-    }
-    .validate()?;
+    TurnTest { turn_angle: ramps, ..*test }.validate()?;
     if test.v_max > 0.0 {
         StraightTest {
             v_max: test.v_max,
@@ -113,10 +109,7 @@ pub fn profile(test: &TurnTest) -> Result<Profile, String> {
         }
         .profile()
     } else {
-        let rest = Phase {
-            duration: 2.0 * (test.t_rest + test.t_cruise),
-            ..Default::default()
-        };
+        let rest = Phase { duration: 2.0 * (test.t_rest + test.t_cruise), ..Default::default() };
         Profile::new(Default::default(), vec![rest])
     }
 }
@@ -471,14 +464,8 @@ mod tests {
             (&[("a_max", 2.0)], Profile::test6c()),
             (&[("alpha_max", 1.4)], Profile::test6d()),
             (&[("v_max", 0.0), ("t_cruise", 0.0)], Profile::test7()),
-            (
-                &[("turn_angle", 0.0), ("v_max", 0.1), ("t_cruise", 3.0)],
-                Profile::test2(),
-            ),
-            (
-                &[("turn_angle", 0.0), ("v_max", 1.0), ("t_cruise", 3.0)],
-                Profile::test3(),
-            ),
+            (&[("turn_angle", 0.0), ("v_max", 0.1), ("t_cruise", 3.0)], Profile::test2()),
+            (&[("turn_angle", 0.0), ("v_max", 1.0), ("t_cruise", 3.0)], Profile::test3()),
         ];
         for (params, expected) in cases {
             let m = at(params, 0.0);

@@ -9,10 +9,7 @@ fn fmu() -> Fmu {
 }
 
 fn vr(fmu: &Fmu, name: &str) -> u32 {
-    fmu.model_description()
-        .variable(name)
-        .unwrap()
-        .value_reference
+    fmu.model_description().variable(name).unwrap().value_reference
 }
 
 fn read(fmu: &Fmu, inst: &mut Instance, names: &[&str]) -> Vec<f64> {

@@ -35,22 +35,13 @@ pub fn system(toml: &str) -> (tempfile::TempDir, PathBuf) {
 
 /// Runs `agvsim` with `args`.
 pub fn agvsim(args: &[&str]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_agvsim"))
-        .args(args)
-        .output()
-        .unwrap()
+    std::process::Command::new(env!("CARGO_BIN_EXE_agvsim")).args(args).output().unwrap()
 }
 
 /// Runs `agvsim run system --out dir/out --quiet` plus `extra`.
 pub fn run(system: &Path, extra: &[&str]) -> (Output, PathBuf) {
     let out = system.parent().unwrap().join("out");
-    let mut args = vec![
-        "run",
-        system.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ];
+    let mut args = vec!["run", system.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"];
     args.extend_from_slice(extra);
     (agvsim(args.as_slice()), out)
 }
@@ -58,16 +49,9 @@ pub fn run(system: &Path, extra: &[&str]) -> (Output, PathBuf) {
 /// The header and rows of a results.csv.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut reader = csv::Reader::from_path(path).unwrap();
-    let header = reader
-        .headers()
-        .unwrap()
-        .iter()
-        .map(str::to_owned)
-        .collect();
-    let rows = reader
-        .records()
-        .map(|r| r.unwrap().iter().map(|f| f.parse().unwrap()).collect())
-        .collect();
+    let header = reader.headers().unwrap().iter().map(str::to_owned).collect();
+    let rows =
+        reader.records().map(|r| r.unwrap().iter().map(|f| f.parse().unwrap()).collect()).collect();
     (header, rows)
 }
 

@@ -14,18 +14,14 @@ pub fn fmu() -> Fmu {
 
 /// The value reference of `name`.
 pub fn vr(fmu: &Fmu, name: &str) -> u32 {
-    fmu.model_description()
-        .variable(name)
-        .unwrap()
-        .value_reference
+    fmu.model_description().variable(name).unwrap().value_reference
 }
 
 /// An instance in step mode at t = 0 with V_a and omega_m set.
 pub fn running(fmu: &Fmu, name: &str, v_a: f64, omega_m: f64) -> Instance {
     let mut inst = fmu.instantiate(name, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_real(&[vr(fmu, "V_a"), vr(fmu, "omega_m")], &[v_a, omega_m])
-        .unwrap();
+    inst.set_real(&[vr(fmu, "V_a"), vr(fmu, "omega_m")], &[v_a, omega_m]).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     inst

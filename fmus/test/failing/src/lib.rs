@@ -16,10 +16,7 @@ pub struct Failing {
 
 impl Default for Failing {
     fn default() -> Self {
-        Self {
-            u: 0.0,
-            t_fail: 1.0,
-        }
+        Self { u: 0.0, t_fail: 1.0 }
     }
 }
 
@@ -55,9 +52,7 @@ impl CoSimModel for Failing {
         // A tiny tolerance, so that a master accumulating h still reaches
         // t_fail itself.
         if t + h > t_fail + 1e-12 * t_fail.abs().max(1.0) {
-            return Err(format!(
-                "failing on purpose at t = {t} s (t_fail = {t_fail} s)"
-            ));
+            return Err(format!("failing on purpose at t = {t} s (t_fail = {t_fail} s)"));
         }
         Ok(())
     }
@@ -90,10 +85,7 @@ mod tests {
 
     #[test]
     fn output_passes_the_input_through() {
-        let m = Failing {
-            u: 2.5,
-            ..Failing::default()
-        };
+        let m = Failing { u: 2.5, ..Failing::default() };
         let fmi2::Access::Real(get_y, None) = VARIABLES[1].access else {
             panic!("y is a Real output");
         };

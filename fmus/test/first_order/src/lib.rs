@@ -31,14 +31,7 @@ pub struct FirstOrder {
 
 impl Default for FirstOrder {
     fn default() -> Self {
-        Self {
-            x: 1.0,
-            u: 0.0,
-            k: 1.0,
-            g: 0.0,
-            x0: 1.0,
-            initialized: false,
-        }
+        Self { x: 1.0, u: 0.0, k: 1.0, g: 0.0, x0: 1.0, initialized: false }
     }
 }
 
@@ -53,21 +46,8 @@ static VARIABLES: [V; 5] = [
             m.x0
         }
     }),
-    V::parameter(
-        "k",
-        "",
-        "decay rate [1/s] in x' = -k x + g u",
-        |m| m.k,
-        |m, v| m.k = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "g",
-        "",
-        "input gain [1/s] in x' = -k x + g u",
-        |m| m.g,
-        |m, v| m.g = v,
-    ),
+    V::parameter("k", "", "decay rate [1/s] in x' = -k x + g u", |m| m.k, |m, v| m.k = v).min(0.0),
+    V::parameter("g", "", "input gain [1/s] in x' = -k x + g u", |m| m.g, |m, v| m.g = v),
     V::parameter("x0", "", "initial state x(0)", |m| m.x0, |m, v| m.x0 = v),
 ];
 
@@ -122,13 +102,7 @@ mod tests {
     }
 
     fn model(k: f64, g: f64, x0: f64, u: f64) -> FirstOrder {
-        FirstOrder {
-            k,
-            g,
-            x0,
-            u,
-            ..FirstOrder::default()
-        }
+        FirstOrder { k, g, x0, u, ..FirstOrder::default() }
     }
 
     #[test]
@@ -156,12 +130,7 @@ mod tests {
         one.do_step(0.0, 2.0 * h, &mut Vec::new()).unwrap();
         let x_ss = g * u / k;
         let exact = x_ss + (x0 - x_ss) * (-k * 2.0 * h).exp();
-        assert!(
-            (y(&two) - y(&one)).abs() < 1e-15,
-            "{} vs {}",
-            y(&two),
-            y(&one)
-        );
+        assert!((y(&two) - y(&one)).abs() < 1e-15, "{} vs {}", y(&two), y(&one));
         assert!((y(&two) - exact).abs() < 1e-15, "{} vs {exact}", y(&two));
     }
 

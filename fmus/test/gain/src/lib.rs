@@ -26,10 +26,7 @@ type V = Variable<Gain>;
 
 static VARIABLES: [V; 3] = [
     V::input("u", "", "input", |m| m.u, |m, v| m.u = v),
-    V::output("y", "", "output y = K u (direct feedthrough)", |m| {
-        m.K * m.u
-    })
-    .depends_on(&["u"]),
+    V::output("y", "", "output y = K u (direct feedthrough)", |m| m.K * m.u).depends_on(&["u"]),
     V::parameter("K", "", "gain", |m| m.K, |m, v| m.K = v),
 ];
 

@@ -24,7 +24,8 @@
 //! R_m  upper-volume mass centre, at t_m^b = [x_m, y_m, z_m] in R_b.
 //! R_1  left wheel centre at [0, +b1, 0] in R_a;  R_2  right wheel at [0, −b1, 0].
 //! R_3  castor joint, at x = −L1 from the base mass centre (see below).
-//! R_L  tow point (rod tip), at t_L^b = [x_L, y_L, z_L] in R_b.
+//! R_L  tow point (rod tip): x_L, y_L from R_b (A.4's t_L^b), but z_L above
+//!      the ground, not above R_b (see [`Hitch::z_L`]).
 //! ```
 //!
 //! "Forward" is +x: table 3.10's mass centre `x_m0 = +1.23 cm` is "in the

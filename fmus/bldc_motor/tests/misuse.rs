@@ -235,25 +235,7 @@ fn instantiation_checks_the_guid_and_the_interface_type() {
         sink.lock().unwrap().push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
     }
     let callbacks = fmi2CallbackFunctions {
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(
-                    *mut std::ffi::c_void,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                ),
-                unsafe extern "C" fn(
-                    *mut std::ffi::c_void,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(logger)
-        }),
+        logger: fmi2::import::logger(logger),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

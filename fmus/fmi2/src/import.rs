@@ -227,21 +227,7 @@ impl Fmu {
         let sink =
             Box::new(LogSink { name: name.to_owned(), echo, records: Mutex::new(Vec::new()) });
         let callbacks = Box::new(fmi2CallbackFunctions {
-            // SAFETY: see the module doc on calling a fixed-argument logger
-            // through the variadic type.
-            logger: Some(unsafe {
-                std::mem::transmute::<
-                    HostLogger,
-                    unsafe extern "C" fn(
-                        fmi2ComponentEnvironment,
-                        fmi2String,
-                        fmi2Status,
-                        fmi2String,
-                        fmi2String,
-                        ...
-                    ),
-                >(host_logger)
-            }),
+            logger: logger(host_logger),
             allocateMemory: Some(allocate),
             freeMemory: Some(free),
             stepFinished: None,
@@ -317,8 +303,31 @@ impl LogSink {
     }
 }
 
-type HostLogger =
+/// A logger with the five fixed arguments of `fmi2CallbackLogger`.
+pub type FixedArgumentLogger =
     unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+
+/// `f` as the standard's variadic logger type, for a host written in Rust
+/// (see the module doc: stable Rust cannot define a variadic function; on
+/// x86-64 System V a callee that ignores the variadic part is called
+/// correctly through the variadic type, as ctypes hosts rely on too).
+pub fn logger(f: FixedArgumentLogger) -> fmi2CallbackLogger {
+    // SAFETY: the two types differ only in the trailing `...`, which the
+    // callee never reads; the calling convention is the same.
+    Some(unsafe {
+        std::mem::transmute::<
+            FixedArgumentLogger,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(f)
+    })
+}
 
 unsafe extern "C" fn host_logger(
     environment: fmi2ComponentEnvironment,

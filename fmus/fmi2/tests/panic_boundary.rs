@@ -54,21 +54,7 @@ unsafe extern "C" fn logger(
 fn a_panicking_step_is_an_error_not_a_crash() {
     let log: Mutex<Vec<(fmi2Status, String, String)>> = Mutex::new(Vec::new());
     let callbacks = fmi2CallbackFunctions {
-        // SAFETY: a fixed-argument logger called through the variadic type
-        // (see fmi2::import).
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String),
-                unsafe extern "C" fn(
-                    *mut c_void,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(logger)
-        }),
+        logger: fmi2::import::logger(logger),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

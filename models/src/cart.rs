@@ -14,11 +14,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Cart {
-    /// Mass `m_L` [kg] and vertical inertia about its mass centre `I_Lzz`
+    /// Mass `m_L` \[kg\] and vertical inertia about its mass centre `I_Lzz`
     /// [kg m^2].
     pub m_L: f64,
     pub I_Lzz: f64,
-    /// Mass centre from the hitch, `x_mL` forward and `y_mL` left [m].
+    /// Mass centre from the hitch, `x_mL` forward and `y_mL` left \[m\].
     pub x_mL: f64,
     pub y_mL: f64,
 }

@@ -13,15 +13,15 @@
 //!
 //! ```text
 //! n      unit normal of the ground plane, pointing out of the ground
-//! δ      penetration [m]: depth of the wheel's deepest point below the plane,
+//! δ      penetration \[m\]: depth of the wheel's deepest point below the plane,
 //!        along n; δ > 0 in contact, δ <= 0 apart
 //! δ'     dδ/dt [m/s]: > 0 while penetrating deeper (approaching), < 0 while
 //!        separating; δ' = −(v_wheel − v_ground)·n at the contact point
 //! v      slip [m/s]: velocity of the wheel's material point at the contact
 //!        relative to the ground, in the tangent plane, as [v_1, v_2] in any
 //!        orthonormal tangent basis (e.g. longitudinal slip, lateral slide)
-//! F_n    normal force [N] on the wheel, along +n (the ground gets −F_n n)
-//! F_f    friction force [N] on the wheel, in the same tangent basis as v
+//! F_n    normal force \[N\] on the wheel, along +n (the ground gets −F_n n)
+//! F_f    friction force \[N\] on the wheel, in the same tangent basis as v
 //! ```
 //!
 //! # Normal force (eq. 3.1–3.3)
@@ -61,7 +61,7 @@
 //! N/m^1.1` (castor). For test 1's forces (DESIGN §8):
 //!
 //! ```text
-//! contact              F_n [N]   δ [mm]   k_eq = e F_n/δ [N/m]
+//! contact              F_n \[N\]   δ [mm]   k_eq = e F_n/δ [N/m]
 //! left driving wheel   296.26    0.4080   7.99e5
 //! right driving wheel  312.84    0.4287   8.03e5
 //! front castor          30.71    0.4639   7.28e4
@@ -200,15 +200,15 @@ pub fn step(x: f64, x0: f64, h0: f64, x1: f64, h1: f64) -> f64 {
 
 impl Contact {
     /// Damping coefficient `c(δ) = STEP(δ, 0, 0, d, c_max)` [N·s/m] at
-    /// penetration `delta` [m] (eq. 3.3): 0 at first touch, `c_max` from `δ =
+    /// penetration `delta` \[m\] (eq. 3.3): 0 at first touch, `c_max` from `δ =
     /// d` on.
     #[inline]
     pub fn damping(&self, delta: f64) -> f64 {
         step(delta, 0.0, 0.0, self.d, self.c_max)
     }
 
-    /// Normal force `F_n` [N] on the wheel (eq. 3.1): `max(0, k δ^e + c(δ)
-    /// δ')` for penetration `delta > 0` [m] and its rate `delta_dot` [m/s]
+    /// Normal force `F_n` \[N\] on the wheel (eq. 3.1): `max(0, k δ^e + c(δ)
+    /// δ')` for penetration `delta > 0` \[m\] and its rate `delta_dot` [m/s]
     /// (positive while penetrating deeper), 0 for `delta <= 0`. Never
     /// negative; NaN in, NaN out.
     #[inline]
@@ -225,8 +225,8 @@ impl Contact {
         }
     }
 
-    /// Static penetration `δ = (F_n/k)^(1/e)` [m] that carries the normal
-    /// force `F_n` [N] at rest (eq. 3.1 with `δ' = 0`); 0 for `F_n <= 0`.
+    /// Static penetration `δ = (F_n/k)^(1/e)` \[m\] that carries the normal
+    /// force `F_n` \[N\] at rest (eq. 3.1 with `δ' = 0`); 0 for `F_n <= 0`.
     #[inline]
     pub fn static_penetration(&self, F_n: f64) -> f64 {
         if F_n <= 0.0 {
@@ -236,7 +236,7 @@ impl Contact {
         }
     }
 
-    /// Friction coefficient `μ(v)` [1] at the signed slip speed `v` [m/s]
+    /// Friction coefficient `μ(v)` \[1\] at the signed slip speed `v` [m/s]
     /// (ch. 3.1.2, Adams's curve, see the module doc): odd, 0 at 0, `μ_s` at
     /// `v_s`, `μ_d` from `v_d` on. The friction force is `−μ(v) F_n`.
     #[inline]
@@ -276,9 +276,9 @@ impl Contact {
         (0.0..=1.0).contains(&m).then(|| 2.0 * self.v_s * (m.asin() / 3.0).sin())
     }
 
-    /// Friction force `F_f = −μ(|v|) F_n v/|v|` [N] on the wheel for the slip
+    /// Friction force `F_f = −μ(|v|) F_n v/|v|` \[N\] on the wheel for the slip
     /// `slip = v` [m/s] of its contact point and the normal force `F_n >= 0`
-    /// [N] (ch. 3.1.2), in the tangent basis of `slip`. Opposite to the slip,
+    /// \[N\] (ch. 3.1.2), in the tangent basis of `slip`. Opposite to the slip,
     /// of magnitude `μ(|v|) F_n`, exactly zero at zero slip.
     #[inline]
     pub fn friction_force(&self, slip: [f64; 2], F_n: f64) -> [f64; 2] {
@@ -292,7 +292,7 @@ impl VerticalFriction {
     /// Vertical friction torque `T_z = −c ω f_cz` [N·m] on a driving wheel
     /// about the ground normal (test 5b, DESIGN §8), for its yaw rate
     /// `omega` [rad/s] relative to the ground and its normal force `f_cz`
-    /// [N]: it opposes the rotation.
+    /// \[N\]: it opposes the rotation.
     #[inline]
     pub fn torque(&self, omega: f64, f_cz: f64) -> f64 {
         -self.mu_v(omega) * f_cz
@@ -627,7 +627,7 @@ mod tests {
         cm_contact(k, 10.0, 0.7, 0.3, 0.01, 0.1)
     }
 
-    /// RECONSTRUCTION, not a seed law: radius [m] of the disc with the area of
+    /// RECONSTRUCTION, not a seed law: radius \[m\] of the disc with the area of
     /// the flat patch of a cylinder (radius `R`, length `L`) pressed `delta`
     /// into a plane.
     fn patch_radius(R: f64, L: f64, delta: f64) -> f64 {

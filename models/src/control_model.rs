@@ -71,16 +71,16 @@ pub const J_B_PRINTED: f64 = 0.30;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ControlModel {
-    /// Mass `M` [kg] of the body.
+    /// Mass `M` \[kg\] of the body.
     pub M: f64,
     /// Vertical inertia `J` [kg·m²] about the vertical axis through the body's
     /// mass centre, here also the logic centre.
     pub J: f64,
-    /// Wheel radius `R` [m].
+    /// Wheel radius `R` \[m\].
     pub R: f64,
-    /// Half track `b1` [m].
+    /// Half track `b1` \[m\].
     pub b1: f64,
-    /// Gear ratio `n` [1].
+    /// Gear ratio `n` \[1\].
     pub n: f64,
     /// Gearbox inertia at its input shaft `J_GB = J_rid` [kg·m²].
     pub J_GB: f64,

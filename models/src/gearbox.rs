@@ -131,7 +131,7 @@ impl TransmissionFriction {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct GearboxParameters {
-    /// Gear ratio `n` [1] (eq. 4.17).
+    /// Gear ratio `n` \[1\] (eq. 4.17).
     pub n: f64,
     /// Friction at the motor side (eq. 6.6).
     pub friction: TransmissionFriction,
@@ -158,7 +158,7 @@ impl GearboxParameters {
     }
 
     /// Smallest `omega_t` [rad/s] that keeps the stiction zone monotone under
-    /// explicit coupling with communication step `h` [s]: `h n² f_coul / J_eff`
+    /// explicit coupling with communication step `h` \[s\]: `h n² f_coul / J_eff`
     /// (see the module doc).
     pub fn min_stable_omega_t(&self, h: f64) -> f64 {
         h * self.n * self.n * self.friction.f_coul / self.J_eff

@@ -72,9 +72,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Slope {
-    /// Inclination of the plane [rad].
+    /// Inclination of the plane \[rad\].
     pub angle: f64,
-    /// World heading of the downhill direction [rad] (0 = world x).
+    /// World heading of the downhill direction \[rad\] (0 = world x).
     pub fall_direction: f64,
 }
 
@@ -92,7 +92,7 @@ impl Slope {
     }
 
     /// Gravity `g = [g1, g2, g3]` in the robot frame for heading `psi`
-    /// [rad] (ch. 4.1 item 6): the along-slope part turns with the robot.
+    /// \[rad\] (ch. 4.1 item 6): the along-slope part turns with the robot.
     pub fn gravity(&self, g: f64, psi: f64) -> [f64; 3] {
         let along = g * self.angle.sin();
         let (s, c) = (self.fall_direction - psi).sin_cos();
@@ -105,9 +105,9 @@ impl Slope {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Tow {
-    /// Force on the robot [N], forward component.
+    /// Force on the robot \[N\], forward component.
     pub f_tLx: f64,
-    /// Force on the robot [N], leftward component.
+    /// Force on the robot \[N\], leftward component.
     pub f_tLy: f64,
     /// Vertical torque on the robot [N m].
     pub tau_tLz: f64,
@@ -118,8 +118,8 @@ pub struct Tow {
 /// arithmetic.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct InverseModel {
-    /// Robot base: mass [kg], vertical inertia [kg m^2], mass centre `d`
-    /// ahead of the logic centre and `h_b` below the wheel axis [m].
+    /// Robot base: mass \[kg\], vertical inertia [kg m^2], mass centre `d`
+    /// ahead of the logic centre and `h_b` below the wheel axis \[m\].
     pub m_b: f64,
     pub I_bzz: f64,
     pub d: f64,
@@ -137,10 +137,10 @@ pub struct InverseModel {
     pub x_m: f64,
     pub y_m: f64,
     pub z_m: f64,
-    /// Castor distance from the logic centre along the longitudinal axis [m].
+    /// Castor distance from the logic centre along the longitudinal axis \[m\].
     pub L1: f64,
     /// Hitch: ahead of and left of the base's mass centre, and its height
-    /// above the ground (see the module doc) [m].
+    /// above the ground (see the module doc) \[m\].
     pub x_L: f64,
     pub y_L: f64,
     pub z_L: f64,
@@ -164,7 +164,7 @@ pub struct InverseModel {
     pub tau_m_max: f64,
 }
 
-/// The 23 unknowns of eq. 4.24 (forces [N], torques [N m], robot frame).
+/// The 23 unknowns of eq. 4.24 (forces \[N\], torques [N m], robot frame).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Forces {
     /// Ground on the left / right wheel at the contact point.

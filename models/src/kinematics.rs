@@ -77,9 +77,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DriveGeometry {
-    /// Driving-wheel radius `R` [m] (table 3.5, table A.6 `h_a = R`).
+    /// Driving-wheel radius `R` \[m\] (table 3.5, table A.6 `h_a = R`).
     pub R: f64,
-    /// Half the distance between the wheel centres `b1` [m] (table A.6).
+    /// Half the distance between the wheel centres `b1` \[m\] (table A.6).
     pub b1: f64,
 }
 
@@ -154,17 +154,17 @@ impl Wheels {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Pose {
-    /// `x = q_1` [m].
+    /// `x = q_1` \[m\].
     pub x: f64,
-    /// `y = q_2` [m].
+    /// `y = q_2` \[m\].
     pub y: f64,
-    /// Heading `psi = q_3` [rad], counter-clockwise, not wrapped.
+    /// Heading `psi = q_3` \[rad\], counter-clockwise, not wrapped.
     pub psi: f64,
 }
 
 impl Pose {
-    /// The pose after an arc of length `s` [m] that turns the heading by
-    /// `dpsi` [rad]: the chord form of the module doc, exact for any arc,
+    /// The pose after an arc of length `s` \[m\] that turns the heading by
+    /// `dpsi` \[rad\]: the chord form of the module doc, exact for any arc,
     /// straight line (`dpsi = 0`) or spin in place (`s = 0`).
     #[inline]
     pub fn along_arc(self, s: f64, dpsi: f64) -> Self {
@@ -174,7 +174,7 @@ impl Pose {
         Self { x: self.x + chord * cos, y: self.y + chord * sin, psi: self.psi + dpsi }
     }
 
-    /// The pose after `h` [s] at constant speed `v` [m/s] and yaw rate
+    /// The pose after `h` \[s\] at constant speed `v` [m/s] and yaw rate
     /// `omega` [rad/s]: eq. 5.2 integrated exactly (the arc `s = v h`,
     /// `Δψ = omega h`). Being exact, the result does not depend on how `h` is
     /// split into steps.

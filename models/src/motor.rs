@@ -29,15 +29,15 @@ pub const J_T: f64 = 8.077e-4;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct MotorParameters {
-    /// Armature resistance `R_a` [Ω].
+    /// Armature resistance `R_a` \[Ω\].
     pub R_a: f64,
-    /// Armature inductance `L_a` [H].
+    /// Armature inductance `L_a` \[H\].
     pub L_a: f64,
     /// Torque constant `K_m` [N·m/A].
     pub K_m: f64,
     /// Speed (back-EMF) constant `K_w` [V·s/rad].
     pub K_w: f64,
-    /// Current limit of the drive `i_max` [A]; `0.0` means no limit.
+    /// Current limit of the drive `i_max` \[A\]; `0.0` means no limit.
     pub i_max: f64,
 }
 
@@ -59,12 +59,12 @@ impl MotorParameters {
         crate::non_negative("i_max", self.i_max)
     }
 
-    /// Electrical time constant `τ_arm = L_a / R_a` [s] (thesis eq. 7.19).
+    /// Electrical time constant `τ_arm = L_a / R_a` \[s\] (thesis eq. 7.19).
     pub fn tau_arm(&self) -> f64 {
         self.L_a / self.R_a
     }
 
-    /// Mechanical time constant `τ_mec = J_t R_a / (K_w K_m)` [s] for the
+    /// Mechanical time constant `τ_mec = J_t R_a / (K_w K_m)` \[s\] for the
     /// total inertia `J_t` [kg·m²] at the motor shaft (thesis eq. 7.19).
     pub fn tau_mec(&self, J_t: f64) -> f64 {
         J_t * self.R_a / (self.K_w * self.K_m)
@@ -78,7 +78,7 @@ impl MotorParameters {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Motor {
     pub params: MotorParameters,
-    /// Armature current `i_a` [A].
+    /// Armature current `i_a` \[A\].
     i_a: f64,
     /// `h R_a / L_a` of the last step: the key of the cached `decay`. It
     /// covers `h`, `R_a` and `L_a`, so changing the public `params` is safe.
@@ -99,7 +99,7 @@ impl Motor {
         }
     }
 
-    /// Armature current `i_a` [A].
+    /// Armature current `i_a` \[A\].
     #[inline]
     pub fn i_a(&self) -> f64 {
         self.i_a
@@ -111,7 +111,7 @@ impl Motor {
         self.params.K_m * self.i_a
     }
 
-    /// Back EMF `E = K_w omega_m` [V] at motor speed `omega_m` [rad/s].
+    /// Back EMF `E = K_w omega_m` \[V\] at motor speed `omega_m` [rad/s].
     #[inline]
     pub fn emf(&self, omega_m: f64) -> f64 {
         self.params.K_w * omega_m
@@ -122,7 +122,7 @@ impl Motor {
         self.params.i_max > 0.0 && self.i_a.abs() >= self.params.i_max
     }
 
-    /// Advances the current over `h` [s] with `V_a` [V] and `omega_m` [rad/s]
+    /// Advances the current over `h` \[s\] with `V_a` \[V\] and `omega_m` [rad/s]
     /// held, by the exact solution of the RL circuit:
     ///
     /// ```text

@@ -98,14 +98,14 @@ pub const G: f64 = 9.81;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DrivingWheel {
-    /// Radius `R` [m] (table 3.5 `r_w = 10 cm`; table A.6 `h_a = R`).
+    /// Radius `R` \[m\] (table 3.5 `r_w = 10 cm`; table A.6 `h_a = R`).
     pub R: f64,
-    /// Mass `m_w` [kg] (table 3.5, A.5).
+    /// Mass `m_w` \[kg\] (table 3.5, A.5).
     pub m_w: f64,
-    /// Width `h_w` [m] (table 3.5): the height `h` of the cylinder whose
+    /// Width `h_w` \[m\] (table 3.5): the height `h` of the cylinder whose
     /// formulas give the inertias.
     pub h_w: f64,
-    /// Length `s_w` [m] of the contact cylinder (table 3.5): the footprint that
+    /// Length `s_w` \[m\] of the contact cylinder (table 3.5): the footprint that
     /// sets the vertical friction torque in the Adams contact (ch. 3.3).
     pub s_w: f64,
     /// Radial inertia `I_wxx` [kg·m²] about the x and z axes through the wheel
@@ -113,7 +113,7 @@ pub struct DrivingWheel {
     /// and radial labels are swapped, DESIGN §8): 0.0022; table 3.5 gives the
     /// unrounded cylinder value 21.67 kg·cm².
     pub I_wxx: f64,
-    /// Half track `b1` [m]: distance of each wheel from the logic centre
+    /// Half track `b1` \[m\]: distance of each wheel from the logic centre
     /// (table A.6, eq. 4.8).
     pub b1: f64,
 }
@@ -153,16 +153,16 @@ pub enum CastorSide {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Castor {
-    /// Mass `m_c` [kg] (table 3.6).
+    /// Mass `m_c` \[kg\] (table 3.6).
     pub m_c: f64,
-    /// Wheel radius `r_c` [m] (table 3.6).
+    /// Wheel radius `r_c` \[m\] (table 3.6).
     pub r_c: f64,
-    /// Wheel width `h_c` [m] (table 3.6), the cylinder height of the inertia
+    /// Wheel width `h_c` \[m\] (table 3.6), the cylinder height of the inertia
     /// formulas.
     pub h_c: f64,
-    /// Length `s_c` [m] of the contact cylinder (table 3.6).
+    /// Length `s_c` \[m\] of the contact cylinder (table 3.6).
     pub s_c: f64,
-    /// Trail `b_c` [m]: horizontal distance of the wheel centre behind the
+    /// Trail `b_c` \[m\]: horizontal distance of the wheel centre behind the
     /// vertical swivel axis (table 3.6 "arm").
     pub b_c: f64,
     /// Horizontal radial inertia `J_cx` [kg·m²] (table 3.6: 0.27 kg·cm²).
@@ -172,7 +172,7 @@ pub struct Castor {
     /// Vertical inertia `J_cz` [kg·m²] (table 3.6: 0.3 kg·cm², the radial value
     /// raised 10 % for the swivel arm).
     pub I_czz: f64,
-    /// Distance `L1` [m] of each castor's joint from the base mass centre along
+    /// Distance `L1` \[m\] of each castor's joint from the base mass centre along
     /// the longitudinal axis (table A.6); see the module doc for the sign.
     pub L1: f64,
 }
@@ -209,7 +209,7 @@ impl Castor {
         crate::positive("L1", self.L1)
     }
 
-    /// Table A.3's signed `L1` [m] for the sub-model with the castor on
+    /// Table A.3's signed `L1` \[m\] for the sub-model with the castor on
     /// `side`: `+L1` rear, `−L1` front (ch. 4.4).
     pub fn L1_signed(&self, side: CastorSide) -> f64 {
         match side {
@@ -218,7 +218,7 @@ impl Castor {
         }
     }
 
-    /// Longitudinal position `x_3 = −L1_signed` [m] of the castor joint from
+    /// Longitudinal position `x_3 = −L1_signed` \[m\] of the castor joint from
     /// the base mass centre (positive forward).
     pub fn x(&self, side: CastorSide) -> f64 {
         -self.L1_signed(side)
@@ -230,7 +230,7 @@ impl Castor {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Base {
-    /// Mass `m_b` [kg] (table A.5: 5.72; table 3.7 rounds to 5.7; test 1
+    /// Mass `m_b` \[kg\] (table A.5: 5.72; table 3.7 rounds to 5.7; test 1
     /// reproduces with 5.72).
     pub m_b: f64,
     /// Longitudinal inertia `J_bx` [kg·m²] about the base mass centre (table
@@ -241,10 +241,10 @@ pub struct Base {
     /// Vertical inertia `I_bzz` [kg·m²] (table 3.7: 3382 kg·cm²; table A.5
     /// rounds to 0.338).
     pub I_bzz: f64,
-    /// Forward offset `d` [m] of the base mass centre from the logic centre
+    /// Forward offset `d` \[m\] of the base mass centre from the logic centre
     /// (eq. 4.8, table A.6).
     pub d: f64,
-    /// Depth `h_b` [m] of the base mass centre below the axle (A.4 `t_b^a =
+    /// Depth `h_b` \[m\] of the base mass centre below the axle (A.4 `t_b^a =
     /// [d, 0, −h_b]`, table A.6); its height above the ground is `R − h_b`.
     pub h_b: f64,
 }
@@ -274,14 +274,14 @@ impl Base {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct UpperVolume {
-    /// Mass `M_m` [kg] (eq. 3.7 with both motors, table 3.10).
+    /// Mass `M_m` \[kg\] (eq. 3.7 with both motors, table 3.10).
     pub M_m: f64,
-    /// Forward offset `x_m` [m] of its mass centre from the base mass centre
+    /// Forward offset `x_m` \[m\] of its mass centre from the base mass centre
     /// (table 3.10: 1.23 cm; table A.6 rounds to 0.012).
     pub x_m: f64,
-    /// Leftward offset `y_m` [m] (table 3.10: −0.73 cm; A.6 rounds to −0.007).
+    /// Leftward offset `y_m` \[m\] (table 3.10: −0.73 cm; A.6 rounds to −0.007).
     pub y_m: f64,
-    /// Height `z_m` [m] above the base mass centre (table 3.10: 12.29 cm; A.6
+    /// Height `z_m` \[m\] above the base mass centre (table 3.10: 12.29 cm; A.6
     /// rounds to 0.123). See the module doc on heights.
     pub z_m: f64,
     /// Vertical inertia `I_mzz` [kg·m²] about its own mass centre (eq. 3.9,
@@ -335,11 +335,11 @@ impl UpperVolume {
 pub struct Component {
     /// What it is (table 3.9 wording).
     pub name: &'static str,
-    /// Mass `m` [kg].
+    /// Mass `m` \[kg\].
     pub m: f64,
-    /// Forward position `x` [m] in `R_a`.
+    /// Forward position `x` \[m\] in `R_a`.
     pub x: f64,
-    /// Leftward position `y` [m] in `R_a`.
+    /// Leftward position `y` \[m\] in `R_a`.
     pub y: f64,
     /// Vertical inertia `I_zz` [kg·m²] about its own mass centre.
     pub I_zz: f64,
@@ -371,7 +371,7 @@ pub fn design_components() -> Vec<Component> {
     ]
 }
 
-/// Prototype battery `M_B` [kg] and its footprint `L × P` [m] (ch. 6.2).
+/// Prototype battery `M_B` \[kg\] and its footprint `L × P` \[m\] (ch. 6.2).
 const PROTOTYPE_BATTERY: (f64, f64, f64) = (27.0, 0.540, 0.250);
 
 /// Vertical inertia `I_zB = M_B (L² + P²)/12` [kg·m²] of the prototype's
@@ -431,12 +431,12 @@ pub fn prototype_components() -> Vec<Component> {
     parts
 }
 
-/// Total mass `Σ m_i` [kg] (eq. 3.7).
+/// Total mass `Σ m_i` \[kg\] (eq. 3.7).
 pub fn mass(parts: &[Component]) -> f64 {
     parts.iter().map(|p| p.m).sum()
 }
 
-/// Horizontal mass centre `[x, y] = Σ m_i [x_i, y_i] / Σ m_i` [m] (eq. 3.8).
+/// Horizontal mass centre `[x, y] = Σ m_i [x_i, y_i] / Σ m_i` \[m\] (eq. 3.8).
 pub fn mass_centre(parts: &[Component]) -> [f64; 2] {
     let m = mass(parts);
     [
@@ -446,7 +446,7 @@ pub fn mass_centre(parts: &[Component]) -> [f64; 2] {
 }
 
 /// Vertical inertia `Σ (I_zz,i + m_i d_i²)` [kg·m²] about the vertical axis
-/// through `axis = [x, y]` [m] (eq. 3.9, parallel-axis theorem).
+/// through `axis = [x, y]` \[m\] (eq. 3.9, parallel-axis theorem).
 pub fn vertical_inertia(parts: &[Component], axis: [f64; 2]) -> f64 {
     parts
         .iter()
@@ -461,13 +461,13 @@ pub fn vertical_inertia(parts: &[Component], axis: [f64; 2]) -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Hitch {
-    /// Forward position `x_L` [m] of the rod axis from the base mass centre
+    /// Forward position `x_L` \[m\] of the rod axis from the base mass centre
     /// (A.4 `t_L^b`; ch. 4.5 measures it from the logic centre, the same point
     /// while `d = 0`). Not given: 0, the rod on the logic centre (ch. 4.5).
     pub x_L: f64,
-    /// Leftward position `y_L` [m]; not given: 0.
+    /// Leftward position `y_L` \[m\]; not given: 0.
     pub y_L: f64,
-    /// Height `z_L` [m] of the rod tip above the ground (table A.6's value).
+    /// Height `z_L` \[m\] of the rod tip above the ground (table A.6's value).
     /// The thesis measures it from the base mass centre, `R - h_b` = 47 mm
     /// higher; from the ground, `z_L` is the arm of the tow force about the
     /// wheels' contact line, so a tow at `z_L = 0` moves no load (ch. 4.5).
@@ -519,7 +519,7 @@ impl Transmission {
         }
     }
 
-    /// Gear ratio `n` [1] of both lines (eq. 4.17).
+    /// Gear ratio `n` \[1\] of both lines (eq. 4.17).
     pub fn n(&self) -> f64 {
         self.left.n
     }
@@ -558,13 +558,13 @@ impl Transmission {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct BearingFriction {
-    /// Friction arm `R_arm` [m]: radius of the reducer bearings' ball centres.
+    /// Friction arm `R_arm` \[m\]: radius of the reducer bearings' ball centres.
     pub R_arm: f64,
-    /// Pin radius `R_pin` [m]: radius of the reducer shaft.
+    /// Pin radius `R_pin` \[m\]: radius of the reducer shaft.
     pub R_pin: f64,
-    /// Dynamic coefficient `μ_d = μ̂_1` [1].
+    /// Dynamic coefficient `μ_d = μ̂_1` \[1\].
     pub mu_d: f64,
-    /// Static coefficient `μ_s = μ̂_2` [1].
+    /// Static coefficient `μ_s = μ̂_2` \[1\].
     pub mu_s: f64,
     /// Tanh velocity scale `v_t` [rad/s].
     pub v_t: f64,
@@ -594,7 +594,7 @@ impl BearingFriction {
         crate::positive("v_sp", self.v_sp)
     }
 
-    /// Friction coefficient `μ` [1] at wheel speed `theta_dot` [rad/s] (eq.
+    /// Friction coefficient `μ` \[1\] at wheel speed `theta_dot` [rad/s] (eq.
     /// 4.5); odd in `theta_dot`.
     pub fn mu(&self, theta_dot: f64) -> f64 {
         let mu_1 = self.mu_d * (theta_dot / self.v_t).tanh();
@@ -605,7 +605,7 @@ impl BearingFriction {
     }
 
     /// Friction torque `T` [N·m] (eq. 4.4) at wheel speed `theta_dot` [rad/s]
-    /// with the joint's axial and radial reactions [N] (their magnitudes are
+    /// with the joint's axial and radial reactions \[N\] (their magnitudes are
     /// used); it has the sign of `theta_dot`, i.e. it is the torque that
     /// opposes the rotation.
     pub fn torque(&self, theta_dot: f64, F_axial: f64, F_radial: f64) -> f64 {
@@ -637,7 +637,7 @@ impl VerticalFriction {
         crate::non_negative("c", self.c)
     }
 
-    /// Friction arm `μ_v = c ω` [m] at yaw rate `omega` [rad/s].
+    /// Friction arm `μ_v = c ω` \[m\] at yaw rate `omega` [rad/s].
     pub fn mu_v(&self, omega: f64) -> f64 {
         self.c * omega
     }
@@ -653,16 +653,16 @@ impl VerticalFriction {
 pub struct Contact {
     /// Spring stiffness `k` [N/m^e].
     pub k: f64,
-    /// Spring exponent `e` [1].
+    /// Spring exponent `e` \[1\].
     pub e: f64,
     /// Maximum damping coefficient `c_max` [N·s/m].
     pub c_max: f64,
-    /// Damping ramp-up distance `d` [m]: the penetration at which damping
+    /// Damping ramp-up distance `d` \[m\]: the penetration at which damping
     /// reaches `c_max`.
     pub d: f64,
-    /// Static friction coefficient `μ_s` [1].
+    /// Static friction coefficient `μ_s` \[1\].
     pub mu_s: f64,
-    /// Dynamic friction coefficient `μ_d` [1].
+    /// Dynamic friction coefficient `μ_d` \[1\].
     pub mu_d: f64,
     /// Stiction transition velocity `v_s` [m/s]: slip speed of peak friction
     /// `μ_s`.
@@ -855,19 +855,19 @@ impl Robot {
         within("castor_contact", self.castor_contact.validate())
     }
 
-    /// Total mass `M = M_m + m_b + 2 m_w` [kg] of the robot without cart: the
+    /// Total mass `M = M_m + m_b + 2 m_w` \[kg\] of the robot without cart: the
     /// four parts of the Newton–Euler model (ch. 4.2, table A.3); the castors
     /// are not in it (test 1: 65.2 kg, against Adams's 65.6 kg with them).
     pub fn M(&self) -> f64 {
         self.upper_volume.M_m + self.base.m_b + 2.0 * self.driving_wheel.m_w
     }
 
-    /// Mass [kg] with the two merged castors: the Adams model's total (test 1).
+    /// Mass \[kg\] with the two merged castors: the Adams model's total (test 1).
     pub fn M_with_castors(&self) -> f64 {
         self.M() + 2.0 * self.castor.m_c
     }
 
-    /// Mass centre [m] of the four parts of [`Self::M`] in `R_a` (eq. 4.8 and
+    /// Mass centre \[m\] of the four parts of [`Self::M`] in `R_a` (eq. 4.8 and
     /// A.4: base at `[d, 0, −h_b]`, upper volume at `[d + x_m, y_m, z_m −
     /// h_b]`, wheels at `[0, ±b1, 0]`).
     pub fn mass_centre(&self) -> [f64; 3] {
@@ -906,7 +906,7 @@ impl Robot {
         self.J() - self.M() * (x * x + y * y)
     }
 
-    /// Gear ratio `n` [1] (eq. 4.17).
+    /// Gear ratio `n` \[1\] (eq. 4.17).
     pub fn n(&self) -> f64 {
         self.transmission.n()
     }
@@ -952,7 +952,7 @@ mod tests {
     use super::*;
     use crate::testing::assert_close;
 
-    /// Table 3.9's heights [m], in the order of `design_components`.
+    /// Table 3.9's heights \[m\], in the order of `design_components`.
     const DESIGN_Z: [f64; 10] = [0.175, 0.175, 0.07, 0.07, 0.13, 0.0, 0.0, 0.225, 0.0, 0.168];
 
     #[test]

@@ -123,7 +123,7 @@ pub struct Motion {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Phase {
-    /// Duration `T` [s].
+    /// Duration `T` \[s\].
     pub duration: f64,
     /// Longitudinal acceleration at the phase's start [m/s²]; constant when
     /// `v_jerk = 0`.
@@ -294,12 +294,12 @@ impl Profile {
         &self.phases
     }
 
-    /// Total duration of the phases [s].
+    /// Total duration of the phases \[s\].
     pub fn duration(&self) -> f64 {
         self.segments.last().map_or(0.0, |s| s.t0)
     }
 
-    /// The reference motion at time `t` [s]: at rest before `t = 0`, held
+    /// The reference motion at time `t` \[s\]: at rest before `t = 0`, held
     /// after the end.
     #[inline]
     pub fn motion(&self, t: f64) -> Motion {
@@ -307,7 +307,7 @@ impl Profile {
         segment.motion(tau)
     }
 
-    /// The nominal pose at time `t` [s] (eq. 5.2; see the module doc for its
+    /// The nominal pose at time `t` \[s\] (eq. 5.2; see the module doc for its
     /// accuracy): the start pose before `t = 0`.
     #[inline]
     pub fn pose(&self, t: f64) -> Pose {
@@ -334,14 +334,14 @@ fn thesis(profile: Result<Profile, String>) -> Profile {
 /// A phase with its start state, ready to evaluate.
 #[derive(Debug, Clone, PartialEq)]
 struct Segment {
-    /// Start time [s].
+    /// Start time \[s\].
     t0: f64,
     phase: Phase,
     /// `v` [m/s] and `ω` [rad/s] at the start.
     v0: f64,
     omega0: f64,
     pose0: Pose,
-    /// Quadrature panel length [s] (see the module doc); unused on an arc.
+    /// Quadrature panel length \[s\] (see the module doc); unused on an arc.
     panel: f64,
     /// Poses at `τ = k panel`, `k = 0, 1, …`; empty when the path is an arc.
     checkpoints: Vec<Pose>,
@@ -401,14 +401,14 @@ impl Segment {
         }
     }
 
-    /// Distance driven since the start [m].
+    /// Distance driven since the start \[m\].
     #[inline]
     fn distance(&self, tau: f64) -> f64 {
         let p = &self.phase;
         tau * (self.v0 + tau * (p.v_dot / 2.0 + tau * p.v_jerk / 6.0))
     }
 
-    /// Heading turned since the start [rad].
+    /// Heading turned since the start \[rad\].
     #[inline]
     fn turn(&self, tau: f64) -> f64 {
         let p = &self.phase;
@@ -470,9 +470,9 @@ pub struct StraightTest {
     pub a_max: f64,
     /// Jerk limit `|v''|` [m/s³]; `0.0` means trapezoidal (acceleration steps).
     pub j_max: f64,
-    /// Duration of the rest phase at each end [s].
+    /// Duration of the rest phase at each end \[s\].
     pub t_rest: f64,
-    /// Duration of the cruise phase `Δt` [s].
+    /// Duration of the cruise phase `Δt` \[s\].
     pub t_cruise: f64,
 }
 
@@ -543,11 +543,11 @@ pub struct TurnTest {
     pub omega_max: f64,
     /// Yaw acceleration and deceleration `|ω'|` [rad/s²].
     pub alpha_max: f64,
-    /// Total turn [rad], the integral of `ω`; negative turns right.
+    /// Total turn \[rad\], the integral of `ω`; negative turns right.
     pub turn_angle: f64,
-    /// Duration of phases 1 and 9 [s].
+    /// Duration of phases 1 and 9 \[s\].
     pub t_rest: f64,
-    /// Duration of phases 3 and 7 [s].
+    /// Duration of phases 3 and 7 \[s\].
     pub t_cruise: f64,
 }
 
@@ -583,7 +583,7 @@ impl TurnTest {
     pub const TEST7: Self = Self { v_max: 0.0, t_cruise: 0.0, ..Self::TEST4 };
 
     /// Duration of the constant turn (phase 5), `|turn_angle|/ω_max −
-    /// ω_max/alpha_max` [s]: the two `ω` ramps turn by `ω_max²/alpha_max`.
+    /// ω_max/alpha_max` \[s\]: the two `ω` ramps turn by `ω_max²/alpha_max`.
     pub fn t_turn(&self) -> f64 {
         turn_hold(self.turn_angle, self.omega_max, self.alpha_max)
     }
@@ -649,13 +649,13 @@ pub struct Lap {
     pub omega_max: f64,
     /// Yaw acceleration and deceleration `|ω'|` [rad/s²].
     pub alpha_max: f64,
-    /// Length of the first and third straights [m].
+    /// Length of the first and third straights \[m\].
     pub length: f64,
-    /// Length of the second and fourth straights [m]; `0` makes a stadium.
+    /// Length of the second and fourth straights \[m\]; `0` makes a stadium.
     pub width: f64,
-    /// Radius of the constant-`ω` part of each corner [m].
+    /// Radius of the constant-`ω` part of each corner \[m\].
     pub radius: f64,
-    /// Duration of the rest phase at each end [s].
+    /// Duration of the rest phase at each end \[s\].
     pub t_rest: f64,
 }
 
@@ -742,7 +742,7 @@ impl Lap {
 }
 
 /// Duration of the constant-`ω` part of a turn by `angle` at peak yaw rate
-/// `omega` with ramps at `alpha`: `|angle/omega| − |omega|/alpha` [s].
+/// `omega` with ramps at `alpha`: `|angle/omega| − |omega|/alpha` \[s\].
 fn turn_hold(angle: f64, omega: f64, alpha: f64) -> f64 {
     (angle / omega).abs() - omega.abs() / alpha
 }
@@ -763,7 +763,7 @@ impl Builder {
         }
     }
 
-    /// Holds `v` and `ω` for `duration` [s].
+    /// Holds `v` and `ω` for `duration` \[s\].
     fn hold(&mut self, duration: f64) {
         self.push(Phase { duration, ..Default::default() });
     }
@@ -784,7 +784,7 @@ impl Builder {
         self.omega = to;
     }
 
-    /// A turn by `angle` [rad] from `ω = 0`: ramp to `omega` (same sign),
+    /// A turn by `angle` \[rad\] from `ω = 0`: ramp to `omega` (same sign),
     /// hold, ramp back to 0, all at `alpha_max`, at the current `v`.
     fn corner(&mut self, angle: f64, omega: f64, alpha_max: f64) {
         self.ramp_omega(omega, alpha_max);
@@ -793,7 +793,7 @@ impl Builder {
         self.ramp_omega(0.0, alpha_max);
     }
 
-    /// A straight of `length` [m] from the current `v` to `to`, peaking at
+    /// A straight of `length` \[m\] from the current `v` to `to`, peaking at
     /// `v_max` or lower when too short; needs `|to² − v²| <= 2 a_max length`.
     fn straight(&mut self, length: f64, to: f64, v_max: f64, a_max: f64) {
         let from = self.v;

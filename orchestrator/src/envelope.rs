@@ -23,6 +23,8 @@
 //!
 //! The turning limits are searched both ways (left and right) and the
 //! smaller is the limit; the CSV has both.
+// The clap help texts (doc comments) give units in brackets, like [kg].
+#![allow(rustdoc::broken_intra_doc_links)]
 use crate::inverse_run::{load_robot, CartGeometry, ModelOptions};
 use crate::output::{self, Chart, Series};
 use crate::recorder::write_number;

@@ -25,7 +25,7 @@ use std::time::{Duration, Instant};
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunError {
     pub component: Option<String>,
-    /// [s]
+    /// \[s\]
     pub time: f64,
     pub message: String,
 }

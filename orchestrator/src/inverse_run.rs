@@ -5,6 +5,8 @@
 //!
 //! Also the pieces the domain commands share: the robot set, the profile,
 //! the cart and the safety settings from the command line.
+// The clap help texts (doc comments) give units in brackets, like [kg].
+#![allow(rustdoc::broken_intra_doc_links)]
 use crate::output::{self, Chart, Series};
 use crate::recorder::Recorder;
 use agv_models::cart::Cart;

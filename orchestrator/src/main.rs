@@ -1,4 +1,6 @@
 //! `agvsim`: the command line of the orchestrator.
+// The clap help texts (doc comments) give units in brackets, like [kg].
+#![allow(rustdoc::broken_intra_doc_links)]
 use clap::{Parser, Subcommand};
 use orchestrator::commands::{self, Overrides};
 use std::path::PathBuf;

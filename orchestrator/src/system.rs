@@ -175,11 +175,11 @@ impl fmt::Display for Algorithm {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Experiment {
-    /// [s]
+    /// \[s\]
     pub start: f64,
-    /// [s]
+    /// \[s\]
     pub stop: f64,
-    /// Macro (communication) step [s].
+    /// Macro (communication) step \[s\].
     pub step: f64,
     pub algorithm: Algorithm,
     /// Worker threads for Jacobi (1 = serial).

@@ -4,7 +4,7 @@
 //! [experiment]
 //! start = 0.0
 //! stop = 25.0
-//! step = 0.001                  # macro step [s]
+//! step = 0.001                  # macro step \[s\]
 //! algorithm = "gauss-seidel"    # or "jacobi"; threads = N for Jacobi
 //!
 //! [components.motor_L]

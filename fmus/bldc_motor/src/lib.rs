@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct BldcMotorFmu {
     motor: Motor,
-    /// Armature voltage `V_a` [V].
+    /// Armature voltage `V_a` \[V\].
     V_a: f64,
     /// Motor shaft speed `omega_m` [rad/s].
     omega_m: f64,

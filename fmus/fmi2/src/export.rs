@@ -142,7 +142,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
     if !c.is_null() {
         // Dropping only frees memory; a panic here would be a bug in std.
@@ -151,7 +151,7 @@ pub unsafe fn free_instance<M: CoSimModel>(c: fmi2Component) {
 }
 
 /// # Safety
-/// As [`with`]; `categories` holds `n` C strings.
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed; `categories` holds `n` C strings.
 pub unsafe fn set_debug_logging<M: CoSimModel>(
     c: fmi2Component,
     on: fmi2Boolean,
@@ -180,7 +180,7 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn setup_experiment<M: CoSimModel>(
     c: fmi2Component,
     stop_defined: fmi2Boolean,
@@ -193,31 +193,31 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
     with::<M>(c, "fmi2EnterInitializationMode", Instance::enter_initialization_mode)
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
     with::<M>(c, "fmi2ExitInitializationMode", Instance::exit_initialization_mode)
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn terminate<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
     with::<M>(c, "fmi2Terminate", Instance::terminate)
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn reset<M: CoSimModel>(c: fmi2Component) -> fmi2Status {
     with::<M>(c, "fmi2Reset", Instance::reset)
 }
 
 /// # Safety
-/// As [`with`]; `vr` and `value` hold `nvr` elements.
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed; `vr` and `value` hold `nvr` elements.
 pub unsafe fn get_real<M: CoSimModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -290,7 +290,7 @@ pub unsafe fn no_variables_of_type<M: CoSimModel, T>(
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn do_step<M: CoSimModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real) -> fmi2Status {
     with::<M>(c, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
@@ -298,7 +298,7 @@ pub unsafe fn do_step<M: CoSimModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real)
 /// A function whose capability flag says "not supported".
 ///
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn unsupported<M: CoSimModel>(
     c: fmi2Component,
     function: &'static str,
@@ -308,7 +308,7 @@ pub unsafe fn unsupported<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`]; `state` is a valid pointer to a slot.
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed; `state` is a valid pointer to a slot.
 pub unsafe fn get_fmu_state<M: CoSimModel>(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
@@ -318,7 +318,7 @@ pub unsafe fn get_fmu_state<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`].
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed.
 pub unsafe fn set_fmu_state<M: CoSimModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with::<M>(c, "fmi2SetFMUstate", |inst| inst.set_fmu_state(state))
 }
@@ -334,7 +334,7 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`]; `size` is a valid pointer.
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed; `size` is a valid pointer.
 pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
     c: fmi2Component,
     state: fmi2FMUstate,
@@ -348,7 +348,7 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
 }
 
 /// # Safety
-/// As [`with`]; `bytes` holds `size` bytes.
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed; `bytes` holds `size` bytes.
 pub unsafe fn serialize_fmu_state<M: CoSimModel>(
     c: fmi2Component,
     state: fmi2FMUstate,
@@ -391,7 +391,7 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
 /// says.
 ///
 /// # Safety
-/// As [`with`]; `value` is a valid pointer.
+/// `c` is null or an instance [`instantiate`] made for this model and not yet freed; `value` is a valid pointer.
 pub unsafe fn get_status<M: CoSimModel, T>(
     c: fmi2Component,
     function: &'static str,

@@ -27,7 +27,7 @@ pub trait CoSimModel: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// The variable table; a value reference is the position in it.
     fn variables() -> &'static [Variable<Self>];
 
-    /// Called by `fmi2SetupExperiment` with the start time [s], for models
+    /// Called by `fmi2SetupExperiment` with the start time \[s\], for models
     /// whose outputs are functions of time.
     fn set_start_time(&mut self, _start: f64) {}
 
@@ -50,7 +50,7 @@ pub struct ModelInfo {
     /// `modelIdentifier`: the file name of the FMU and of its library.
     pub model_identifier: &'static str,
     pub description: &'static str,
-    /// `DefaultExperiment`: start, stop and communication step [s].
+    /// `DefaultExperiment`: start, stop and communication step \[s\].
     pub default_experiment: (f64, f64, f64),
     /// The equations the unit implements, for `documentation/index.html`:
     /// one per line, thesis equation numbers included.

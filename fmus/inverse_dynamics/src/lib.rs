@@ -58,7 +58,7 @@ pub struct InverseDynamicsFmu {
     cart: Cart,
     /// `v`, `v_dot`, `omega`, `omega_dot`.
     motion: Motion,
-    /// Heading `psi` [rad] in the world.
+    /// Heading `psi` \[rad\] in the world.
     psi: f64,
 }
 

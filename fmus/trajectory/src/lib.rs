@@ -72,7 +72,7 @@ pub struct TrajectoryFmu {
     n: f64,
     /// The profile of `test`, rebuilt when a parameter is set.
     profile: Profile,
-    /// The FMU's time [s]: 0 until the first step, `t + h` after one.
+    /// The FMU's time \[s\]: 0 until the first step, `t + h` after one.
     t: f64,
 }
 
@@ -306,7 +306,7 @@ static VARIABLES: [V; 23] = [
     .min(0.0),
 ];
 
-/// Test 4's duration [s]: the default stop time.
+/// Test 4's duration \[s\]: the default stop time.
 const TEST4_DURATION: f64 = {
     let p = TurnTest::TEST4;
     2.0 * (p.t_rest + p.v_max / p.a_max + p.t_cruise)

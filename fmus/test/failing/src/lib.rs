@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 pub struct Failing {
     /// Input `u`.
     u: f64,
-    /// The time [s] no step may go past.
+    /// The time \[s\] no step may go past.
     t_fail: f64,
 }
 

@@ -4,6 +4,7 @@
 //! rad/s, kg·m², s). Names are the thesis symbols (`R_a`, `K_m`, `tau_w`, …),
 //! and each formula cites the thesis equation it comes from.
 
+pub mod body;
 pub mod cart;
 pub mod contact;
 pub mod control_model;

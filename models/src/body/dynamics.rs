@@ -1,0 +1,187 @@
+//! The right-hand side: every force and torque on the chassis, the wheels
+//! and the castors at one state, and the rates they give (the equations of
+//! the `body` module doc, the contacts of `wheel_contact` and `castor`).
+
+// Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
+#![allow(non_snake_case)]
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use ode_solvers::System;
+
+use super::castor::{trailing_heading, CastorGeometry, FRONT, REAR};
+use super::chassis::{Chassis, ChassisMotion};
+use super::state::{State, StateVector};
+use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
+use super::{BodyInputs, BodyParameters};
+use crate::robot::{Contact, Robot, VerticalFriction};
+
+/// The constants of one body model, gathered once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Model {
+    pub(super) params: BodyParameters,
+    pub(super) chassis: Chassis,
+    pub(super) castors: CastorGeometry,
+    /// Wheel centres `[0, ±b1, 0]` \[m\], chassis frame.
+    pub(super) wheel_centres: [Vector3<f64>; 2],
+    /// Wheel radius `R` and half contact length `s_w/2` \[m\].
+    pub(super) R: f64,
+    pub(super) half_width: f64,
+    /// Spin inertia `J_tot` (eq. 4.18) and the wheel's own `I_wyy` \[kg·m²\].
+    pub(super) J_tot: f64,
+    pub(super) I_wyy: f64,
+    pub(super) wheel_contact: Contact,
+    pub(super) castor_contact: Contact,
+    pub(super) vertical: VerticalFriction,
+    /// Gravity \[m/s²\] in the world (plane) frame.
+    pub(super) gravity: Vector3<f64>,
+}
+
+/// One evaluation of the model: the rates and what the outputs need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Eval {
+    pub(super) rates: State,
+    pub(super) wheels: [WheelLoad; 2],
+    /// Castor normal forces \[N\], front and rear.
+    pub(super) castor_F_n: [f64; 2],
+    /// Deepest penetration \[m\] of the left, right, front, rear contact.
+    pub(super) depth: [f64; 4],
+    /// Castor headings `[cos β, sin β]` used, front and rear.
+    pub(super) heading: [[f64; 2]; 2],
+}
+
+impl Model {
+    pub(super) fn new(robot: &Robot, params: BodyParameters) -> Result<Self, String> {
+        let castors = CastorGeometry::new(robot, params.castor_lift);
+        let parts = Chassis::parts(robot, &castors, params.upper_volume_height);
+        let w = &robot.driving_wheel;
+        Ok(Self {
+            params,
+            chassis: Chassis::from_parts(&parts)?,
+            castors,
+            wheel_centres: [Vector3::new(0.0, w.b1, 0.0), Vector3::new(0.0, -w.b1, 0.0)],
+            R: w.R,
+            half_width: 0.5 * w.s_w,
+            J_tot: robot.J_tot(),
+            I_wyy: robot.I_wyy(),
+            wheel_contact: robot.wheel_contact,
+            castor_contact: robot.castor_contact,
+            vertical: robot.vertical_friction,
+            gravity: Vector3::from(params.slope.gravity(robot.g, 0.0)),
+        })
+    }
+
+    /// The chassis-to-world rotation of state `s` (normalised quaternion).
+    #[inline]
+    pub(super) fn rotation(s: &State) -> Matrix3<f64> {
+        UnitQuaternion::from_quaternion(s.q).to_rotation_matrix().into_inner()
+    }
+
+    /// Forces, torques and rates at state `y` under inputs `u`: the
+    /// right-hand side. No allocation.
+    pub(super) fn evaluate(&self, y: &StateVector, u: &BodyInputs) -> Eval {
+        let s = State::from_vector(y);
+        let rot = Self::rotation(&s);
+        let m = ChassisMotion { rot, r: s.r, v: s.v, w: rot * s.w, centre: self.chassis.centre };
+        let velocity = |p: &Vector3<f64>| m.velocity(p);
+        let n = normal();
+        let mut force = Vector3::zeros();
+        let mut moment = Vector3::zeros(); // about the mass centre, world axes
+
+        // Driving wheels: contact, spin equation, and what the chassis feels.
+        let axle: Vector3<f64> = rot.column(1).into_owned();
+        let tau = [u.tau_L, u.tau_R];
+        let mut spin_acc = [0.0; 2];
+        let mut depth = [0.0; 4];
+        let wheels = [0, 1].map(|i| {
+            let rim = Rim::new(m.point(&self.wheel_centres[i]), axle, self.R, self.half_width);
+            depth[i] = rim.depth();
+            let load = driving_wheel(
+                &rim,
+                &self.wheel_contact,
+                &self.vertical,
+                u.mu_scale,
+                s.spin[i],
+                &m.w,
+                velocity,
+            );
+            let M_c = (load.point - rim.centre).cross(&load.force) + load.torque;
+            let M_axle = M_c.dot(&axle);
+            spin_acc[i] = (tau[i] + M_axle) / self.J_tot;
+            force += load.force;
+            moment += (load.point - s.r).cross(&load.force) + load.torque
+                - axle * (M_axle + tau[i])
+                - m.w.cross(&axle) * (self.I_wyy * s.spin[i]);
+            load
+        });
+
+        // Castors.
+        let k: Vector3<f64> = rot.column(2).into_owned();
+        let friction = self.params.castor_friction;
+        let mut swivel_moment = [0.0; 2];
+        let mut castor_F_n = [0.0; 2];
+        let heading = [FRONT, REAR].map(|j| {
+            let mount = m.point(&self.castors.mount(j));
+            let (heading, rate) = if friction {
+                let (sin, cos) = s.swivel[j].sin_cos();
+                ([cos, sin], s.swivel_rate[j])
+            } else {
+                let v_mount = rot.transpose() * velocity(&mount);
+                (trailing_heading(&v_mount, s.swivel[j], self.params.align_speed), 0.0)
+            };
+            let (centre, axle) = self.castors.wheel_at(j, heading);
+            let c = &self.castors;
+            let rim = Rim::new(m.point(&centre), rot * axle, c.r_c, c.half_length);
+            depth[2 + j] = rim.depth();
+            let velocity = |p: &Vector3<f64>| velocity(p) + k.cross(&(p - mount)) * rate;
+            let patch = rim.patch(&self.castor_contact, velocity);
+            castor_F_n[j] = patch.F_n;
+            let mut F = n * patch.F_n;
+            if friction {
+                let lateral = rim.axle - n * rim.axle.dot(&n);
+                let lateral = lateral / lateral.norm();
+                let slip = velocity(&patch.point).dot(&lateral);
+                F += lateral * self.castor_contact.friction_force([0.0, slip], patch.F_n)[1];
+                let M_s = (patch.point - mount).cross(&F).dot(&k);
+                swivel_moment[j] = M_s;
+                moment -= k * M_s;
+            }
+            force += F;
+            moment += (patch.point - s.r).cross(&F);
+            heading
+        });
+
+        // Chassis (Newton–Euler about the mass centre).
+        let ch = &self.chassis;
+        let v_dot = force / ch.mass + self.gravity;
+        let M_body = rot.transpose() * moment;
+        let w_dot = ch.inertia_inv * (M_body - s.w.cross(&(ch.inertia * s.w)));
+        let (swivel, swivel_rate) = if friction {
+            let acc = swivel_moment.map(|M| M / self.castors.I_czz - w_dot.z);
+            (s.swivel_rate, acc)
+        } else {
+            ([0.0; 2], [0.0; 2])
+        };
+        let rates = State {
+            r: s.v,
+            q: s.q * Quaternion::from_imag(s.w) * 0.5,
+            v: v_dot,
+            w: w_dot,
+            spin: spin_acc,
+            swivel,
+            swivel_rate,
+        };
+        Eval { rates, wheels, castor_F_n, depth, heading }
+    }
+}
+
+/// The right-hand side as the integrator sees it.
+pub(super) struct Rhs<'a> {
+    pub(super) model: &'a Model,
+    pub(super) inputs: BodyInputs,
+}
+
+impl System<f64, StateVector> for Rhs<'_> {
+    fn system(&self, _t: f64, y: &StateVector, dy: &mut StateVector) {
+        *dy = self.model.evaluate(y, &self.inputs).rates.to_vector();
+    }
+}

@@ -1,0 +1,426 @@
+use super::*;
+use crate::testing::{assert_close, assert_rel};
+
+const H: f64 = 1e-3;
+
+fn design_body(params: BodyParameters) -> Body {
+    Body::new(&Robot::design(), params, Pose::default()).unwrap()
+}
+
+/// Drives `body` open loop with the inverse model's torques for `motion(t)`
+/// sampled at the start of each communication step of `h`, for `t_end`.
+fn drive(body: &mut Body, motion: impl Fn(f64) -> Motion, mu_scale: f64, t_end: f64, h: f64) {
+    drive_with(&InverseModel::new(&Robot::design()), body, motion, mu_scale, t_end, h);
+}
+
+/// [`drive`] with the torques of `inverse`.
+fn drive_with(
+    inverse: &InverseModel,
+    body: &mut Body,
+    motion: impl Fn(f64) -> Motion,
+    mu_scale: f64,
+    t_end: f64,
+    h: f64,
+) {
+    let robot = Robot::design();
+    let slope = body.model.params.slope;
+    let t0 = body.time();
+    let steps = (t_end / h).round() as usize;
+    for k in 0..steps {
+        let t = t0 + k as f64 * h;
+        let s = inverse.solve(&motion(t), slope.gravity(robot.g, body.psi()), &Tow::default());
+        body.step(BodyInputs { tau_L: s.tau_L, tau_R: s.tau_R, mu_scale }, h).unwrap();
+    }
+}
+
+fn accelerating(a: f64) -> impl Fn(f64) -> Motion {
+    move |t| Motion { v: a * t, v_dot: a, omega: 0.0, omega_dot: 0.0 }
+}
+
+#[test]
+fn body_benchmark_1s() {
+    let mut body = design_body(BodyParameters::default());
+    let start = std::time::Instant::now();
+    drive(&mut body, accelerating(0.25), 1.0, 1.0, H);
+    let wall = start.elapsed();
+    let s = body.stats();
+    println!(
+        "1 s of driving at 0.25 m/s²: {} communication steps, {} accepted + {} rejected steps, {} RHS evaluations, {:.2} ms wall",
+        s.communication_steps, s.accepted_steps, s.rejected_steps, s.rhs_evaluations, wall.as_secs_f64() * 1e3
+    );
+    let mut body = design_body(BodyParameters::default());
+    let start = std::time::Instant::now();
+    drive(&mut body, |_| Motion::default(), 1.0, 1.0, H);
+    let wall = start.elapsed();
+    let s = body.stats();
+    println!(
+        "1 s at rest: {} communication steps, {} accepted + {} rejected steps, {} RHS evaluations, {:.2} ms wall",
+        s.communication_steps, s.accepted_steps, s.rejected_steps, s.rhs_evaluations, wall.as_secs_f64() * 1e3
+    );
+    let _ = (assert_close, assert_rel);
+}
+
+/// The inverse model's static solution for the design robot at heading 0.
+fn inverse_at_rest(slope: Slope) -> crate::inverse::Solution {
+    let robot = Robot::design();
+    InverseModel::new(&robot).solve(
+        &Motion::default(),
+        slope.gravity(robot.g, 0.0),
+        &Tow::default(),
+    )
+}
+
+#[test]
+fn starts_at_the_inverse_models_static_loads() {
+    let body = design_body(BodyParameters::default());
+    let f = inverse_at_rest(Slope::default()).forces;
+    assert_rel(body.Fz_L(), f.f_c1[2], 1e-9);
+    assert_rel(body.Fz_R(), f.f_c2[2], 1e-9);
+    assert_rel(body.Fz_front(), f.f_t3z, 1e-9);
+    assert_eq!(body.Fz_rear(), 0.0);
+    // On its front castor: nose down by about (ℓ − δ_w + δ_c)/(L1 − b_c).
+    assert!(body.pitch() > 4e-3 && body.pitch() < 6e-3, "{}", body.pitch());
+    // The heavier right wheel sinks deeper: left side up.
+    assert!(body.roll() > 0.0 && body.roll() < 1e-4, "{}", body.roll());
+    for output in [body.x(), body.y(), body.psi(), body.v(), body.omega()] {
+        assert_close(output, 0.0, 1e-15);
+    }
+    assert!(!body.wheel_lifted() && !body.tipped_over());
+}
+
+/// Test 1: settled at rest on flat ground.
+#[test]
+fn statics_agree_with_the_inverse_model() {
+    let mut body = design_body(BodyParameters::default());
+    drive(&mut body, |_| Motion::default(), 1.0, 1.5, H);
+    let f = inverse_at_rest(Slope::default()).forces;
+    // Driving wheels within 1 % of 296.26 / 312.84 N.
+    assert_rel(body.Fz_L(), f.f_c1[2], 0.01);
+    assert_rel(body.Fz_R(), f.f_c2[2], 0.01);
+    // The front castor touches, trailing inward: at L1 − b_c from the axle
+    // it carries the inverse model's 30.71 N times L1/(L1 − b_c) = 32.88 N.
+    let c = Robot::design().castor;
+    assert_rel(body.Fz_front(), f.f_t3z * c.L1 / (c.L1 - c.b_c), 0.01);
+    assert_eq!(body.Fz_rear(), 0.0);
+    // It stays put.
+    assert!(body.x().hypot(body.y()) < 1e-3 * 1e-3, "drift {} {}", body.x(), body.y());
+    assert!(body.psi().abs() < 1e-6 && body.v().abs() < 1e-6);
+    assert!(body.lift_off_time().is_none() && body.tip_over_time().is_none());
+}
+
+/// The sum of the normal forces carries the whole weight.
+#[test]
+fn normal_forces_balance_the_weight() {
+    let mut body = design_body(BodyParameters::default());
+    drive(&mut body, |_| Motion::default(), 1.0, 1.0, H);
+    let weight = Robot::design().M_with_castors() * Robot::design().g;
+    let sum = body.Fz_L() + body.Fz_R() + body.Fz_front() + body.Fz_rear();
+    assert_rel(sum, weight, 1e-3);
+    assert_close(body.mass(), 65.62, 1e-12);
+    // At rest the balance is much better than the test asks.
+    assert_rel(sum, weight, 1e-6);
+}
+
+/// Test 2's start: the inverse model's torques reach the nominal speed.
+#[test]
+fn driving_straight_with_the_inverse_torques_reaches_the_nominal_speed() {
+    let mut body = design_body(BodyParameters::default());
+    drive(&mut body, accelerating(0.25), 1.0, 0.5, H);
+    let nominal = 0.25 * 0.5;
+    assert_rel(body.v(), nominal, 0.01);
+    let R = Robot::design().driving_wheel.R;
+    assert_rel(body.omega_L(), nominal / R, 0.01);
+    assert_rel(body.omega_R(), nominal / R, 0.01);
+    // About straight: y_m's asymmetry is in both models' torques.
+    assert!(body.psi().abs() < 1e-3 && body.y().abs() < 1e-4, "{} {}", body.psi(), body.y());
+    assert_rel(body.x(), 0.5 * 0.25 * 0.5 * 0.5, 0.01);
+    // Creeping in the stiction branch, not sliding.
+    assert!(body.slip_L() < 1e-3 && body.slip_R() < 1e-3);
+    assert!(body.Fz_front() > 0.0 && body.Fz_rear() == 0.0);
+}
+
+/// A drop of grip: the wheels spin and the robot falls behind.
+#[test]
+fn low_friction_makes_the_wheels_spin() {
+    let mut body = design_body(BodyParameters::default());
+    drive(&mut body, accelerating(1.0), 0.1, 0.5, H);
+    let nominal = 0.5;
+    assert!(body.slip_L() > 0.05 && body.slip_R() > 0.05, "{} {}", body.slip_L(), body.slip_R());
+    assert!(body.v() < 0.5 * nominal, "{}", body.v());
+    // The wheels turn faster than the robot rolls.
+    let R = Robot::design().driving_wheel.R;
+    assert!(body.omega_L() * R > body.v() + 0.05);
+    // With full grip the same torques track.
+    let mut grip = design_body(BodyParameters::default());
+    drive(&mut grip, accelerating(1.0), 1.0, 0.5, H);
+    assert_rel(grip.v(), nominal, 0.01);
+    assert!(grip.slip_L() < 0.01);
+}
+
+/// Halving the tolerances changes the end pose by far less than 1 mm.
+#[test]
+fn halving_the_tolerances_changes_the_pose_by_less_than_a_millimetre() {
+    let run = |scale: f64| {
+        let d = BodyParameters::default();
+        let p = BodyParameters { rtol: d.rtol * scale, atol: d.atol * scale, ..d };
+        let mut body = design_body(p);
+        drive(&mut body, accelerating(0.25), 1.0, 0.5, H);
+        body.pose()
+    };
+    let (a, b) = (run(1.0), run(0.5));
+    let moved = (a.x - b.x).hypot(a.y - b.y);
+    println!("0.5 s at 0.25 m/s²: halving the tolerances moves the pose by {moved:.2e} m");
+    assert!(moved < 1e-3, "{moved}");
+    // The steps are bound by the communication step and by stability, not
+    // by accuracy: the pose agrees to about 1e-11 m.
+    assert!(moved < 1e-9, "{moved}");
+    assert!((a.psi - b.psi).abs() < 1e-9);
+}
+
+/// Ch. 5 test 4 for 10 s: the convergence figure of the module doc (the
+/// figure prints with `-- --nocapture`).
+#[test]
+fn test_4_for_10_s_converges() {
+    let profile = crate::trajectory::Profile::test4();
+    let run = |scale: f64| {
+        let d = BodyParameters::default();
+        let p = BodyParameters { rtol: d.rtol * scale, atol: d.atol * scale, ..d };
+        let mut body = design_body(p);
+        drive(&mut body, |t| profile.motion(t), 1.0, 10.0, H);
+        body.pose()
+    };
+    let (a, b) = (run(1.0), run(0.5));
+    let moved = (a.x - b.x).hypot(a.y - b.y);
+    println!("test 4, 10 s: end pose {a:?}; halving the tolerances moves it by {moved:.2e} m");
+    println!("nominal {:?}", profile.pose(10.0));
+    assert!(moved < 1e-3);
+}
+
+#[test]
+fn a_nan_torque_is_an_error_and_the_body_keeps_its_state() {
+    let mut body = design_body(BodyParameters::default());
+    body.step(BodyInputs::default(), H).unwrap();
+    let before = body.clone();
+    let err = body.step(BodyInputs { tau_L: f64::NAN, ..BodyInputs::default() }, H).unwrap_err();
+    assert!(err.contains("tau_L") && err.contains("NaN") && err.contains("t = 0.001"), "{err}");
+    assert_eq!(body, before);
+    let err = body.step(BodyInputs { mu_scale: -1.0, ..BodyInputs::default() }, H).unwrap_err();
+    assert!(err.contains("mu_scale"), "{err}");
+    let err = body.step(BodyInputs::default(), f64::NAN).unwrap_err();
+    assert!(err.contains("step size"), "{err}");
+    let err = body.step(BodyInputs { tau_R: f64::INFINITY, ..BodyInputs::default() }, H);
+    assert!(err.unwrap_err().contains("tau_R"));
+    // It goes on from where it was.
+    body.step(BodyInputs::default(), H).unwrap();
+    assert_close(body.time(), 2e-3, 1e-15);
+}
+
+#[test]
+fn a_runaway_penetration_is_an_error() {
+    // Contacts a thousand times too soft would carry the robot only at
+    // 0.2 m penetration: it cannot even start.
+    let mut robot = Robot::design();
+    robot.wheel_contact.k *= 1e-3;
+    robot.castor_contact.k *= 1e-3;
+    let err = Body::new(&robot, BodyParameters::default(), Pose::default()).unwrap_err();
+    assert!(
+        err.contains("runaway penetration of the left wheel") && err.contains("t = 0 s"),
+        "{err}"
+    );
+    // Started sound, the ground going soft lets it sink through the limit.
+    let mut body = design_body(BodyParameters::default());
+    body.model.wheel_contact.k *= 1e-3;
+    body.model.castor_contact.k *= 1e-3;
+    let err = (0..2000).find_map(|_| body.step(BodyInputs::default(), H).err());
+    let err = err.expect("a penetration of decimetres");
+    assert!(err.contains("runaway penetration") && err.contains("limit 0.05 m"), "{err}");
+    // The body stays at its last sound state, within the limit.
+    let depth = body.model.evaluate(&body.y, &BodyInputs::default()).depth;
+    assert!(depth.iter().all(|&d| d <= 0.05) && depth[0] > 0.02, "{depth:?}");
+}
+
+#[test]
+fn a_nan_in_the_right_hand_side_is_reported_with_the_quantity() {
+    // A NaN contact stiffness passes no validation here, so build the body
+    // sound and break the model behind it.
+    let mut body = design_body(BodyParameters::default());
+    body.model.wheel_contact.k = f64::NAN;
+    let err = body.step(BodyInputs::default(), H).unwrap_err();
+    assert!(err.contains("integration failed") && err.contains("rate of the"), "{err}");
+    assert_eq!(body.time(), 0.0);
+}
+
+/// Spin in place: the torques of a left turn turn it left at the nominal
+/// rate, and the kinematic castors swing round to trail the motion.
+#[test]
+fn spinning_in_place_follows_the_nominal_yaw_rate() {
+    let mut body = design_body(BodyParameters::default());
+    let alpha = 0.35;
+    drive(
+        &mut body,
+        |t| Motion { omega: alpha * t, omega_dot: alpha, ..Motion::default() },
+        1.0,
+        0.5,
+        H,
+    );
+    let nominal = alpha * 0.5;
+    assert_rel(body.omega(), nominal, 0.01);
+    assert_rel(body.psi(), 0.5 * alpha * 0.25, 0.01);
+    assert!(body.x().hypot(body.y()) < 1e-3);
+    assert!(body.omega_R() > 0.0 && body.omega_L() < 0.0);
+    // No forward speed, no centrifugal load transfer: both wheels stay down.
+    assert!(!body.wheel_lifted());
+    let [front, rear] = body.swivel();
+    assert_close(front, std::f64::consts::FRAC_PI_2, 0.05);
+    assert_close(rear, -std::f64::consts::FRAC_PI_2, 0.05);
+}
+
+/// On a 5° slope, facing downhill, under the inverse model's holding
+/// torques: the loads agree and the wheels creep at the friction law's
+/// creep speed, the robot slower.
+///
+/// The inverse model leaves out the castors' 0.4 kg (test 1's difference
+/// between the models); its torques hold 0.6 % too little weight, and the
+/// rest accelerates the rolling robot by about 3 mm/s², with no slip at all.
+/// Here they are the inverse model's for the body's mass.
+#[test]
+fn holding_on_a_5_degree_slope_creeps_at_the_regularised_friction_speed() {
+    let slope = Slope { angle: 5f64.to_radians(), fall_direction: 0.0 };
+    let mut body = design_body(BodyParameters { slope, ..Default::default() });
+    let robot = Robot::design();
+    let mut inverse = InverseModel::new(&robot);
+    inverse.m_b += 2.0 * robot.castor.m_c;
+    drive_with(&inverse, &mut body, |_| Motion::default(), 1.0, 1.0, H);
+    let f = inverse_at_rest(slope).forces;
+    assert_rel(body.Fz_L(), f.f_c1[2], 0.01);
+    assert_rel(body.Fz_R(), f.f_c2[2], 0.01);
+    assert!(body.Fz_front() > 0.0 && body.Fz_rear() == 0.0);
+    // The driving wheels hold the whole downhill pull (the castor has no
+    // friction), so each uses μ = m g sin α / (Fz_L + Fz_R).
+    let robot = Robot::design();
+    let pull = body.mass() * robot.g * slope.angle.sin();
+    let mu = pull / (body.Fz_L() + body.Fz_R());
+    let creep = robot.wheel_contact.creep_speed(mu).unwrap();
+    println!("5° slope: μ = {mu:.4}, creep speed {creep:.4e} m/s, v = {:.4e} m/s", body.v());
+    assert_close(creep, 1.106e-3, 1e-6);
+    // The wheels slip at that speed; the robot drifts downhill (forward)
+    // slower: the slip built up while the friction rose to the pull, shared
+    // between the chassis (2/m) and the wheels (R²/J_tot), so v ≈ 0.39 of it.
+    assert_rel(body.slip_L(), creep, 0.05);
+    assert_rel(body.slip_R(), creep, 0.05);
+    let share = (2.0 / body.mass()) / (2.0 / body.mass() + 0.01 / robot.J_tot());
+    assert!(body.v() > 0.0 && body.v() <= creep, "{}", body.v());
+    assert_rel(body.v(), share * creep, 0.05);
+    assert!(body.x() > 0.0 && body.x() < creep * 1.0);
+}
+
+/// With castor friction on, a front castor turned 170° from trailing
+/// realigns within 0.3 m of travel.
+#[test]
+fn a_swivelled_castor_realigns_with_friction_on() {
+    let params = BodyParameters { castor_friction: true, ..Default::default() };
+    let mut body = design_body(params);
+    body.set_swivel(170f64.to_radians(), 0.0).unwrap();
+    let a = 0.25;
+    let mut aligned_at = None;
+    let robot = Robot::design();
+    let inverse = InverseModel::new(&robot);
+    for k in 0..1000 {
+        let t = k as f64 * H;
+        let s = inverse.solve(&accelerating(a)(t), [0.0, 0.0, -robot.g], &Tow::default());
+        body.step(BodyInputs { tau_L: s.tau_L, tau_R: s.tau_R, mu_scale: 1.0 }, H).unwrap();
+        if aligned_at.is_none() && wrap(body.swivel()[FRONT]).abs() < 5f64.to_radians() {
+            aligned_at = Some(body.x());
+        }
+    }
+    let travel = aligned_at.expect("the castor realigns");
+    println!("castor realigned after {travel:.4} m; {:?}", body.stats());
+    assert!(travel < 0.3, "aligned after {travel} m");
+    // As a kinematic castor rolling without lateral slip, whose heading
+    // error e obeys de/ds = −sin(e)/b_c: s = b_c ln(tan(170°/2)/tan(5°/2)).
+    let b_c = robot.castor.b_c;
+    let kinematic = b_c * (85f64.to_radians().tan() / 2.5f64.to_radians().tan()).ln();
+    assert_rel(travel, kinematic, 0.1);
+    // And it stays aligned, the robot on course.
+    assert!(wrap(body.swivel()[FRONT]).abs() < 5f64.to_radians());
+    assert!(body.psi().abs() < 0.01, "{}", body.psi());
+}
+
+#[test]
+fn a_start_pose_on_the_plane_is_kept() {
+    let start = Pose { x: 1.5, y: -2.0, psi: 2.5 };
+    let slope = Slope { angle: 3f64.to_radians(), fall_direction: 1.0 };
+    let mut body =
+        Body::new(&Robot::design(), BodyParameters { slope, ..Default::default() }, start).unwrap();
+    assert_close(body.x(), 1.5, 1e-12);
+    assert_close(body.y(), -2.0, 1e-12);
+    assert_close(body.psi(), 2.5, 1e-12);
+    // The inverse model's loads at that heading on that slope.
+    let robot = Robot::design();
+    let s = InverseModel::new(&robot).solve(
+        &Motion::default(),
+        slope.gravity(robot.g, 2.5),
+        &Tow::default(),
+    );
+    assert_rel(body.Fz_L(), s.forces.f_c1[2], 1e-9);
+    assert_rel(body.Fz_R(), s.forces.f_c2[2], 1e-9);
+    // Gravity in the plane frame is the slope's at heading 0.
+    assert_eq!(body.gravity(), slope.gravity(robot.g, 0.0));
+    // Held by the inverse torques, it stays within a creep of its start.
+    drive(&mut body, |_| Motion::default(), 1.0, 0.2, H);
+    assert!((body.x() - 1.5).hypot(body.y() + 2.0) < 1e-3);
+}
+
+/// Sideways on a slope too steep to stand on (65°, beyond the 58° at which
+/// the mass centre passes over the downhill wheel) and with a grip that
+/// holds (μ = 3), the uphill wheel lifts first, then the robot tips over;
+/// each is logged once, at its first time.
+#[test]
+fn lift_off_and_tip_over_are_logged_once() {
+    let slope = Slope { angle: 65f64.to_radians(), fall_direction: -std::f64::consts::FRAC_PI_2 };
+    let mut robot = Robot::design();
+    (robot.wheel_contact.mu_s, robot.wheel_contact.mu_d) = (3.0, 3.0);
+    let params = BodyParameters { slope, ..Default::default() };
+    let mut body = Body::new(&robot, params, Pose::default()).unwrap();
+    let mut result = Ok(());
+    for _ in 0..1500 {
+        result = body.step(BodyInputs::default(), H);
+        if result.is_err() || body.tip_over_time().is_some() {
+            break;
+        }
+    }
+    let lifted = body.lift_off_time().expect("a wheel lifts");
+    let tipped = body.tip_over_time().unwrap_or_else(|| panic!("tips over ({result:?})"));
+    assert!(lifted < tipped, "{lifted} {tipped}");
+    println!("lift-off at {lifted} s, tip-over at {tipped} s");
+    // Falling to the right (downhill is −y): the left wheel is up.
+    assert!(body.Fz_L() == 0.0 && body.roll() > 0.0, "{} {}", body.Fz_L(), body.roll());
+    assert!(body.tipped_over());
+}
+
+#[test]
+fn clone_is_a_snapshot() {
+    let mut body = design_body(BodyParameters::default());
+    drive(&mut body, accelerating(0.5), 1.0, 0.05, H);
+    let snapshot = body.clone();
+    drive(&mut body, accelerating(0.5), 1.0, 0.05, H);
+    let mut again = snapshot.clone();
+    drive(&mut again, accelerating(0.5), 1.0, 0.05, H);
+    assert_eq!(again, body);
+    assert!(snapshot.time() < body.time());
+}
+
+#[test]
+fn bad_parameters_are_named() {
+    let robot = Robot::design();
+    let bad = |p: BodyParameters| Body::new(&robot, p, Pose::default()).unwrap_err();
+    let d = BodyParameters::default();
+    assert!(bad(BodyParameters { castor_lift: 0.0, ..d }).contains("castor_lift"));
+    assert!(bad(BodyParameters { rtol: f64::NAN, ..d }).contains("rtol"));
+    assert!(bad(BodyParameters { tip_angle: 2.0, ..d }).contains("tip_angle"));
+    let steep = Slope { angle: 2.0, ..Slope::default() };
+    assert!(bad(BodyParameters { slope: steep, ..d }).contains("slope"));
+    let mut r = Robot::design();
+    r.driving_wheel.R = -1.0;
+    assert!(Body::new(&r, d, Pose::default()).unwrap_err().contains("driving_wheel.R"));
+}

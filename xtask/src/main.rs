@@ -13,8 +13,16 @@ use std::process::{Command, ExitCode};
 
 /// The unit crates, each a cdylib that becomes one FMU. The last three are
 /// test units for the orchestrator.
-const UNITS: &[&str] =
-    &["bldc_motor", "gearbox", "trajectory", "inverse_dynamics", "first_order", "gain", "failing"];
+const UNITS: &[&str] = &[
+    "bldc_motor",
+    "gearbox",
+    "trajectory",
+    "inverse_dynamics",
+    "agv_body",
+    "first_order",
+    "gain",
+    "failing",
+];
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

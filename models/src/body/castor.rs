@@ -71,7 +71,7 @@ pub const FRONT: usize = 0;
 pub const REAR: usize = 1;
 
 /// The castors' geometry in the chassis frame (see the module doc).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CastorGeometry {
     /// Swivel-axis x \[m\] of `[front, rear]`: `d ± L1`.
     pub axis_x: [f64; 2],

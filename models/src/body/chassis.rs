@@ -42,7 +42,7 @@ use super::castor::CastorGeometry;
 use crate::robot::Robot;
 
 /// Mass, mass centre and central inertia of the chassis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Chassis {
     /// Total mass `m` \[kg\]: `Robot::M_with_castors`.
     pub mass: f64,

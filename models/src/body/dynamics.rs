@@ -16,7 +16,7 @@ use super::{BodyInputs, BodyParameters};
 use crate::robot::{Contact, Robot, VerticalFriction};
 
 /// The constants of one body model, gathered once.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) struct Model {
     pub(super) params: BodyParameters,
     pub(super) chassis: Chassis,

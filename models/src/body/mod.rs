@@ -311,7 +311,7 @@ impl BodyInputs {
 }
 
 /// Integrator work since the start.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct BodyStats {
     /// Communication steps taken.
     pub communication_steps: u64,
@@ -324,7 +324,7 @@ pub struct BodyStats {
 }
 
 /// The outputs at the end of the last step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 struct Outputs {
     x: f64,
     y: f64,
@@ -345,7 +345,7 @@ fn wrap(a: f64) -> f64 {
 }
 
 /// The forward multibody model (module doc). `Clone` is a snapshot.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Body {
     model: Model,
     y: StateVector,

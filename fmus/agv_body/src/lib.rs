@@ -1,0 +1,411 @@
+//! The `AgvBody` FMU: the forward multibody model of the robot with
+//! wheel-ground contact ([`agv_models::body`], thesis ch. 3.4), the stand-in
+//! for the real robot that the inverse model's wheel torques drive open loop
+//! in ch. 5 (fig. 5.1).
+//!
+//! Inputs `tau_L`, `tau_R` \[N.m\] (wheel side, positive forward) and the
+//! driving wheels' friction scale `mu_scale` \[1\] (start 1) are held over a
+//! communication step; [`Body::step`] integrates it with DOPRI5 at the
+//! tolerances `rtol`, `atol`. The outputs are those of DESIGN section 5
+//! (`omega_L`, `omega_R`, `x`, `y`, `psi`, `v`, `omega`, `Fz_L`, `Fz_R`,
+//! `Fz_front`, `Fz_rear`, `slip_L`, `slip_R`) plus `pitch`, `roll` and the
+//! Booleans `wheel_lifted`, `tipped_over`; they are the state's at the end of
+//! the last step (no direct feedthrough).
+//!
+//! The body is built in `fmi2ExitInitializationMode`
+//! ([`CoSimModel::initialize`]) from `Robot::design()` with the upper
+//! volume's `M_m`, `x_m`, `y_m`, `z_m`, the slope, castor friction, the
+//! tolerances and the initial pose `x0`, `y0`, `psi0`, settled at rest; a bad
+//! value is refused by name. Before that the outputs are those of the design
+//! robot at rest at the origin on flat ground.
+//!
+//! A step the body refuses (non-finite input, failed integration, runaway
+//! penetration) is the step's error: fmi2Error with the reason, the body
+//! keeping its state before the step. The first step after which a driving
+//! wheel has lifted off, and the first after which the robot has tipped
+//! over, each log one warning.
+#![allow(non_snake_case)]
+
+use std::f64::consts::FRAC_PI_2;
+
+use agv_models::body::{Body, BodyInputs, BodyParameters};
+use agv_models::kinematics::Pose;
+use agv_models::robot::{Robot, UpperVolume};
+use fmi2::schema::{Causality, Variability};
+use fmi2::{Access, CoSimModel, ModelInfo, Variable};
+use serde::{Deserialize, Serialize};
+
+/// The unit's state: the body, its parameters, its inputs, and which
+/// warnings have been given.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct AgvBodyFmu {
+    body: Body,
+    params: BodyParameters,
+    upper: UpperVolume,
+    /// Initial pose `x0`, `y0`, `psi0`.
+    start: Pose,
+    inputs: BodyInputs,
+    warned_lift: bool,
+    warned_tip: bool,
+}
+
+/// The design robot with `upper` as its upper volume.
+fn robot(upper: UpperVolume) -> Robot {
+    Robot { upper_volume: upper, ..Robot::design() }
+}
+
+impl Default for AgvBodyFmu {
+    /// The design robot at rest at the origin on flat ground, castor
+    /// friction off.
+    fn default() -> Self {
+        let robot = Robot::design();
+        let params = BodyParameters::default();
+        let start = Pose::default();
+        Self {
+            body: Body::new(&robot, params, start).expect("the design robot builds"),
+            params,
+            upper: robot.upper_volume,
+            start,
+            inputs: BodyInputs::default(),
+            warned_lift: false,
+            warned_tip: false,
+        }
+    }
+}
+
+type V = Variable<AgvBodyFmu>;
+
+static VARIABLES: [V; 32] = [
+    V::input(
+        "tau_L",
+        "N.m",
+        "torque on the left wheel (wheel side), positive forward",
+        |m| m.inputs.tau_L,
+        |m, v| m.inputs.tau_L = v,
+    ),
+    V::input(
+        "tau_R",
+        "N.m",
+        "torque on the right wheel (wheel side), positive forward",
+        |m| m.inputs.tau_R,
+        |m, v| m.inputs.tau_R = v,
+    ),
+    V::input(
+        "mu_scale",
+        "",
+        "scale of the driving wheels' friction (1: table 3.11's)",
+        |m| m.inputs.mu_scale,
+        |m, v| m.inputs.mu_scale = v,
+    )
+    .min(0.0),
+    V::output("omega_L", "rad/s", "left wheel spin rate relative to the chassis", |m| {
+        m.body.omega_L()
+    }),
+    V::output("omega_R", "rad/s", "right wheel spin rate relative to the chassis", |m| {
+        m.body.omega_R()
+    }),
+    V::output("x", "m", "logic centre's position x on the plane", |m| m.body.x()),
+    V::output("y", "m", "logic centre's position y on the plane", |m| m.body.y()),
+    V::output("psi", "rad", "heading on the plane, continuous (not wrapped)", |m| m.body.psi()),
+    V::output("v", "m/s", "forward speed of the logic centre along the heading", |m| m.body.v()),
+    V::output("omega", "rad/s", "yaw rate about the plane normal", |m| m.body.omega()),
+    V::output("Fz_L", "N", "normal force on the left wheel", |m| m.body.Fz_L()),
+    V::output("Fz_R", "N", "normal force on the right wheel", |m| m.body.Fz_R()),
+    V::output("Fz_front", "N", "normal force on the front castor", |m| m.body.Fz_front()),
+    V::output("Fz_rear", "N", "normal force on the rear castor", |m| m.body.Fz_rear()),
+    V::output("slip_L", "m/s", "slip speed of the left wheel's contact point", |m| m.body.slip_L()),
+    V::output("slip_R", "m/s", "slip speed of the right wheel's contact point", |m| {
+        m.body.slip_R()
+    }),
+    V::output("pitch", "rad", "chassis pitch, positive nose down", |m| m.body.pitch()),
+    V::output("roll", "rad", "chassis roll, positive left side up", |m| m.body.roll()),
+    V::boolean_output("wheel_lifted", "a driving wheel has no normal force", |m| {
+        m.body.wheel_lifted()
+    }),
+    V::boolean_output("tipped_over", "the chassis is tilted beyond 30 degrees", |m| {
+        m.body.tipped_over()
+    }),
+    // ---- the ground ----
+    V::parameter(
+        "slope_angle",
+        "rad",
+        "inclination of the ground",
+        |m| m.params.slope.angle,
+        |m, v| m.params.slope.angle = v,
+    )
+    .min(-FRAC_PI_2)
+    .max(FRAC_PI_2),
+    V::parameter(
+        "slope_direction",
+        "rad",
+        "world direction the slope falls toward (0 = world x)",
+        |m| m.params.slope.fall_direction,
+        |m, v| m.params.slope.fall_direction = v,
+    ),
+    Variable {
+        name: "castor_friction",
+        description: "castor friction (lateral, self-aligning) on; ch. 5 has it off",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: "",
+        min: None,
+        max: None,
+        depends_on: &[],
+        access: Access::Boolean(
+            |m| m.params.castor_friction,
+            Some(|m, on| m.params.castor_friction = on),
+        ),
+    },
+    // ---- the initial pose ----
+    V::parameter(
+        "x0",
+        "m",
+        "initial position x of the logic centre",
+        |m| m.start.x,
+        |m, v| m.start.x = v,
+    ),
+    V::parameter(
+        "y0",
+        "m",
+        "initial position y of the logic centre",
+        |m| m.start.y,
+        |m, v| m.start.y = v,
+    ),
+    V::parameter("psi0", "rad", "initial heading", |m| m.start.psi, |m, v| m.start.psi = v),
+    // ---- the solver ----
+    V::parameter(
+        "rtol",
+        "",
+        "relative tolerance of the DOPRI5 integrator",
+        |m| m.params.rtol,
+        |m, v| m.params.rtol = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "atol",
+        "",
+        "absolute tolerance of the DOPRI5 integrator (SI units of each state)",
+        |m| m.params.atol,
+        |m, v| m.params.atol = v,
+    )
+    .min(0.0),
+    // ---- the robot ----
+    V::parameter(
+        "M_m",
+        "kg",
+        "upper volume's mass (table 3.10)",
+        |m| m.upper.M_m,
+        |m, v| m.upper.M_m = v,
+    )
+    .min(0.0),
+    V::parameter(
+        "x_m",
+        "m",
+        "upper volume's mass centre ahead of the base's (table 3.10)",
+        |m| m.upper.x_m,
+        |m, v| m.upper.x_m = v,
+    ),
+    V::parameter(
+        "y_m",
+        "m",
+        "upper volume's mass centre left of the base's (table 3.10)",
+        |m| m.upper.y_m,
+        |m, v| m.upper.y_m = v,
+    ),
+    V::parameter(
+        "z_m",
+        "m",
+        "upper volume's mass centre above the base's (table 3.10)",
+        |m| m.upper.z_m,
+        |m, v| m.upper.z_m = v,
+    ),
+];
+
+impl CoSimModel for AgvBodyFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "AgvBody",
+        description: "Forward multibody model of the Agilino AGV with wheel-ground contact and friction (thesis ch. 3.4): the stand-in for the real robot, driven by wheel torques",
+        default_experiment: (0.0, 1.0, 1e-3),
+        equations: "chassis (6 dof): m v_G' = sum F + m g,  I w' + w x I w = sum M_G,  q' = q (0, w)/2\n\
+                    driving wheels: J_tot theta'' = tau + M_c . a,  J_tot = J_w + n^2 (J_mot + J_rid)   (eq. 4.18-4.19)\n\
+                    drive reaction -tau a on the chassis (eq. 4.23)\n\
+                    contact normal force: impact function of eq. 3.1 (k, e, c_max, d of table 3.11)\n\
+                    contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
+                    castors: merged front and rear at +-L1 with trail b_c, lifted 1 mm (ch. 3.4)\n\
+                    integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)\n\
+                    at rest on flat ground: Fz_L = 296.5 N, Fz_R = 314.3 N, Fz_front = 32.9 N",
+    };
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        for (name, value) in [("x0", self.start.x), ("y0", self.start.y), ("psi0", self.start.psi)]
+        {
+            if !value.is_finite() {
+                return Err(format!("AgvBody: parameter {name} = {value} must be finite"));
+            }
+        }
+        self.body = Body::new(&robot(self.upper), self.params, self.start)
+            .map_err(|e| format!("AgvBody: {e}"))?;
+        self.warned_lift = false;
+        self.warned_tip = false;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, warnings: &mut Vec<String>) -> Result<(), String> {
+        self.body.step(self.inputs, h)?;
+        let end = t + h;
+        if self.body.wheel_lifted() && !self.warned_lift {
+            self.warned_lift = true;
+            warnings.push(format!(
+                "a driving wheel lifted off at t = {end} s (Fz_L = {:.3} N, Fz_R = {:.3} N)",
+                self.body.Fz_L(),
+                self.body.Fz_R()
+            ));
+        }
+        if self.body.tipped_over() && !self.warned_tip {
+            self.warned_tip = true;
+            warnings.push(format!(
+                "the robot tipped over at t = {end} s (pitch = {:.4} rad, roll = {:.4} rad)",
+                self.body.pitch(),
+                self.body.roll()
+            ));
+        }
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(AgvBodyFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn variable(name: &str) -> &'static V {
+        VARIABLES.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    fn get(m: &AgvBodyFmu, name: &str) -> f64 {
+        match variable(name).access {
+            Access::Real(get, _) => get(m),
+            Access::Boolean(..) => panic!("{name} is a Boolean"),
+        }
+    }
+
+    fn get_bool(m: &AgvBodyFmu, name: &str) -> bool {
+        match variable(name).access {
+            Access::Boolean(get, _) => get(m),
+            Access::Real(..) => panic!("{name} is a Real"),
+        }
+    }
+
+    fn set(m: &mut AgvBodyFmu, name: &str, value: f64) {
+        match variable(name).access {
+            Access::Real(_, Some(set)) => set(m, value),
+            _ => panic!("{name} is not a settable Real"),
+        }
+    }
+
+    fn steps(m: &mut AgvBodyFmu, n: usize, h: f64) {
+        let mut warnings = Vec::new();
+        let t0 = m.body.time();
+        for i in 0..n {
+            m.do_step(t0 + i as f64 * h, h, &mut warnings).unwrap();
+        }
+    }
+
+    /// All Real outputs, bit for bit.
+    fn outputs(m: &AgvBodyFmu) -> Vec<u64> {
+        VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real(get, _) => get(m).to_bits(),
+                Access::Boolean(get, _) => u64::from(get(m)),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn table_is_valid() {
+        fmi2::model::check_table::<AgvBodyFmu>().unwrap();
+    }
+
+    #[test]
+    fn at_rest_the_normal_forces_are_the_inverse_models() {
+        let mut m = AgvBodyFmu::default();
+        m.initialize().unwrap();
+        steps(&mut m, 1000, 1e-3);
+        let (l, r) = (get(&m, "Fz_L"), get(&m, "Fz_R"));
+        assert!((l / 296.26 - 1.0).abs() < 0.01, "Fz_L = {l}");
+        assert!((r / 312.84 - 1.0).abs() < 0.01, "Fz_R = {r}");
+        assert!(get(&m, "Fz_front") > 30.0, "{}", get(&m, "Fz_front"));
+        assert!(get(&m, "v").abs() < 1e-4 && get(&m, "x").abs() < 1e-4);
+        assert!(!get_bool(&m, "wheel_lifted") && !get_bool(&m, "tipped_over"));
+    }
+
+    #[test]
+    fn the_initial_pose_is_a_parameter() {
+        let mut m = AgvBodyFmu::default();
+        set(&mut m, "x0", 1.5);
+        set(&mut m, "y0", -2.0);
+        set(&mut m, "psi0", 0.7);
+        // Before initialization: the default body at the origin.
+        assert!(get(&m, "x").abs() < 1e-12);
+        m.initialize().unwrap();
+        assert!((get(&m, "x") - 1.5).abs() < 1e-9);
+        assert!((get(&m, "y") + 2.0).abs() < 1e-9);
+        assert!((get(&m, "psi") - 0.7).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_parameters_are_refused_by_name() {
+        for (name, value) in [("rtol", 0.0), ("atol", -1.0), ("M_m", -1.0), ("x0", f64::NAN)] {
+            let mut m = AgvBodyFmu::default();
+            set(&mut m, name, value);
+            let err = m.initialize().unwrap_err();
+            assert!(err.contains(name), "{name}: {err}");
+        }
+    }
+
+    #[test]
+    fn a_bad_input_is_the_steps_error() {
+        let mut m = AgvBodyFmu::default();
+        m.initialize().unwrap();
+        set(&mut m, "tau_L", f64::NAN);
+        let err = m.do_step(0.0, 1e-3, &mut Vec::new()).unwrap_err();
+        assert!(err.contains("tau_L"), "{err}");
+        assert_eq!(m.body.time(), 0.0);
+    }
+
+    #[test]
+    fn torques_drive_it_forward() {
+        let mut m = AgvBodyFmu::default();
+        m.initialize().unwrap();
+        set(&mut m, "tau_L", 3.0);
+        set(&mut m, "tau_R", 3.0);
+        steps(&mut m, 200, 1e-3);
+        assert!(get(&m, "v") > 0.01, "v = {}", get(&m, "v"));
+        assert!(get(&m, "omega_L") > 0.1 && get(&m, "omega_R") > 0.1);
+    }
+
+    #[test]
+    fn a_clone_and_a_serde_round_trip_step_bit_identically() {
+        let mut m = AgvBodyFmu::default();
+        m.initialize().unwrap();
+        set(&mut m, "tau_L", 4.0);
+        set(&mut m, "tau_R", 2.0);
+        steps(&mut m, 50, 1e-3);
+        let mut clone = m.clone();
+        let bytes = postcard::to_stdvec(&m).unwrap();
+        let mut restored: AgvBodyFmu = postcard::from_bytes(&bytes).unwrap();
+        for x in [&mut m, &mut clone, &mut restored] {
+            steps(x, 50, 1e-3);
+        }
+        assert_eq!(outputs(&m), outputs(&clone));
+        assert_eq!(outputs(&m), outputs(&restored));
+        assert_eq!(m.body.state(), restored.body.state());
+    }
+}

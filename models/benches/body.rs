@@ -1,0 +1,53 @@
+//! AgvBody's model alone on ch. 5 test 4 (24.49 s) driven by recorded
+//! torques (the inverse model's, computed beforehand at each 1 ms
+//! communication step): target at least 50x real time on one core, the
+//! whole run under 0.5 s. Prints the internal steps and right-hand-side
+//! evaluations of one run.
+#![allow(non_snake_case)]
+
+use agv_models::body::{Body, BodyInputs, BodyParameters};
+use agv_models::inverse::{InverseModel, Slope, Tow};
+use agv_models::kinematics::Pose;
+use agv_models::robot::Robot;
+use agv_models::trajectory::Profile;
+use criterion::{criterion_group, criterion_main, Criterion};
+
+const H: f64 = 1e-3;
+
+fn recorded_torques() -> Vec<(f64, f64)> {
+    let profile = Profile::test4();
+    let inverse = InverseModel::new(&Robot::design());
+    let steps = (profile.duration() / H).round() as usize;
+    (0..steps)
+        .map(|k| {
+            let t = k as f64 * H;
+            let g = Slope::default().gravity(9.81, profile.pose(t).psi);
+            let s = inverse.solve(&profile.motion(t), g, &Tow::default());
+            (s.tau_L, s.tau_R)
+        })
+        .collect()
+}
+
+fn run(torques: &[(f64, f64)]) -> Body {
+    let mut body = Body::new(&Robot::design(), BodyParameters::default(), Pose::default()).unwrap();
+    for &(tau_L, tau_R) in torques {
+        body.step(BodyInputs { tau_L, tau_R, mu_scale: 1.0 }, H).unwrap();
+    }
+    body
+}
+
+fn test_4(c: &mut Criterion) {
+    let torques = recorded_torques();
+    let stats = run(&torques).stats();
+    println!(
+        "test 4, {} communication steps of 1 ms: {} accepted and {} rejected internal steps, {} right-hand-side evaluations",
+        stats.communication_steps, stats.accepted_steps, stats.rejected_steps, stats.rhs_evaluations
+    );
+    let mut group = c.benchmark_group("body");
+    group.sample_size(10);
+    group.bench_function("test 4 (24.49 s simulated)", |b| b.iter(|| run(&torques)));
+    group.finish();
+}
+
+criterion_group!(benches, test_4);
+criterion_main!(benches);

@@ -137,3 +137,18 @@ fn test_7_spins_in_place() {
         end.heading_error_deg()
     );
 }
+
+/// Convergence (issue 5): halving AgvBody's solver tolerances changes the
+/// final pose of test 4 by under 1 mm.
+#[test]
+fn halving_the_solver_tolerances_moves_the_test_4_end_by_under_a_millimetre() {
+    let default = scenario("test 4", &[]);
+    let tight = scenario(
+        "test 4, tolerances halved",
+        &["--set", "body.rtol=5e-7", "--set", "body.atol=5e-9"],
+    );
+    let moved = (default.real[0] - tight.real[0]).hypot(default.real[1] - tight.real[1]);
+    println!("test 4: halving rtol and atol moves the end by {moved:.3e} m");
+    assert!(moved < 1e-3, "{moved}");
+    assert!((default.real[2] - tight.real[2]).abs() < 1e-4);
+}

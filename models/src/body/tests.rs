@@ -37,28 +37,6 @@ fn accelerating(a: f64) -> impl Fn(f64) -> Motion {
     move |t| Motion { v: a * t, v_dot: a, omega: 0.0, omega_dot: 0.0 }
 }
 
-#[test]
-fn body_benchmark_1s() {
-    let mut body = design_body(BodyParameters::default());
-    let start = std::time::Instant::now();
-    drive(&mut body, accelerating(0.25), 1.0, 1.0, H);
-    let wall = start.elapsed();
-    let s = body.stats();
-    println!(
-        "1 s of driving at 0.25 m/s²: {} communication steps, {} accepted + {} rejected steps, {} RHS evaluations, {:.2} ms wall",
-        s.communication_steps, s.accepted_steps, s.rejected_steps, s.rhs_evaluations, wall.as_secs_f64() * 1e3
-    );
-    let mut body = design_body(BodyParameters::default());
-    let start = std::time::Instant::now();
-    drive(&mut body, |_| Motion::default(), 1.0, 1.0, H);
-    let wall = start.elapsed();
-    let s = body.stats();
-    println!(
-        "1 s at rest: {} communication steps, {} accepted + {} rejected steps, {} RHS evaluations, {:.2} ms wall",
-        s.communication_steps, s.accepted_steps, s.rejected_steps, s.rhs_evaluations, wall.as_secs_f64() * 1e3
-    );
-    let _ = (assert_close, assert_rel);
-}
 
 /// The inverse model's static solution for the design robot at heading 0.
 fn inverse_at_rest(slope: Slope) -> crate::inverse::Solution {

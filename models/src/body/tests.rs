@@ -37,7 +37,6 @@ fn accelerating(a: f64) -> impl Fn(f64) -> Motion {
     move |t| Motion { v: a * t, v_dot: a, omega: 0.0, omega_dot: 0.0 }
 }
 
-
 /// The inverse model's static solution for the design robot at heading 0.
 fn inverse_at_rest(slope: Slope) -> crate::inverse::Solution {
     let robot = Robot::design();

@@ -283,29 +283,16 @@ fmi2::export_fmu!(AgvBodyFmu);
 mod tests {
     use super::*;
 
-    fn variable(name: &str) -> &'static V {
-        VARIABLES.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
-    }
-
     fn get(m: &AgvBodyFmu, name: &str) -> f64 {
-        match variable(name).access {
-            Access::Real(get, _) => get(m),
-            Access::Boolean(..) => panic!("{name} is a Boolean"),
-        }
+        fmi2::model::get_real(m, name).unwrap()
     }
 
     fn get_bool(m: &AgvBodyFmu, name: &str) -> bool {
-        match variable(name).access {
-            Access::Boolean(get, _) => get(m),
-            Access::Real(..) => panic!("{name} is a Real"),
-        }
+        fmi2::model::get_boolean(m, name).unwrap()
     }
 
     fn set(m: &mut AgvBodyFmu, name: &str, value: f64) {
-        match variable(name).access {
-            Access::Real(_, Some(set)) => set(m, value),
-            _ => panic!("{name} is not a settable Real"),
-        }
+        fmi2::model::set_real(m, name, value).unwrap()
     }
 
     fn steps(m: &mut AgvBodyFmu, n: usize, h: f64) {

@@ -200,6 +200,55 @@ impl<M> Variable<M> {
     }
 }
 
+/// The variable named `name` in `M`'s table.
+pub fn variable<M: CoSimModel>(name: &str) -> Result<&'static Variable<M>, String> {
+    M::variables()
+        .iter()
+        .find(|v| v.name == name)
+        .ok_or_else(|| format!("{} has no variable '{name}'", M::INFO.model_identifier))
+}
+
+/// Reads the Real variable `name` of a model held directly (a unit's own
+/// tests, a tool that embeds the model), through the same accessors as
+/// `fmi2GetReal`.
+pub fn get_real<M: CoSimModel>(m: &M, name: &str) -> Result<f64, String> {
+    match variable::<M>(name)?.access {
+        Access::Real(get, _) => Ok(get(m)),
+        Access::Boolean(..) => Err(format!("'{name}' is a Boolean")),
+    }
+}
+
+/// Reads the Boolean variable `name` (see [`get_real`]).
+pub fn get_boolean<M: CoSimModel>(m: &M, name: &str) -> Result<bool, String> {
+    match variable::<M>(name)?.access {
+        Access::Boolean(get, _) => Ok(get(m)),
+        Access::Real(..) => Err(format!("'{name}' is a Real")),
+    }
+}
+
+/// Sets the Real parameter or input `name` (see [`get_real`]); no range
+/// check, that is the glue's.
+pub fn set_real<M: CoSimModel>(m: &mut M, name: &str, value: f64) -> Result<(), String> {
+    match variable::<M>(name)?.access {
+        Access::Real(_, Some(set)) => {
+            set(m, value);
+            Ok(())
+        }
+        _ => Err(format!("'{name}' is not a settable Real")),
+    }
+}
+
+/// Sets the Boolean parameter or input `name` (see [`set_real`]).
+pub fn set_boolean<M: CoSimModel>(m: &mut M, name: &str, value: bool) -> Result<(), String> {
+    match variable::<M>(name)?.access {
+        Access::Boolean(_, Some(set)) => {
+            set(m, value);
+            Ok(())
+        }
+        _ => Err(format!("'{name}' is not a settable Boolean")),
+    }
+}
+
 /// The GUID of a model: a name-based UUID (v5) of its identifier and its
 /// interface, so that it changes whenever the variable table does and an
 /// FMU is never instantiated with a description of another build.

@@ -560,29 +560,16 @@ fmi2::export_fmu!(InverseDynamicsFmu);
 mod tests {
     use super::*;
 
-    fn variable(name: &str) -> &'static V {
-        VARIABLES.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}"))
-    }
-
     fn get(m: &InverseDynamicsFmu, name: &str) -> f64 {
-        match variable(name).access {
-            Access::Real(get, _) => get(m),
-            Access::Boolean(..) => panic!("{name} is a Boolean"),
-        }
+        fmi2::model::get_real(m, name).unwrap()
     }
 
     fn get_bool(m: &InverseDynamicsFmu, name: &str) -> bool {
-        match variable(name).access {
-            Access::Boolean(get, _) => get(m),
-            Access::Real(..) => panic!("{name} is a Real"),
-        }
+        fmi2::model::get_boolean(m, name).unwrap()
     }
 
     fn set(m: &mut InverseDynamicsFmu, name: &str, value: f64) {
-        match variable(name).access {
-            Access::Real(_, Some(set)) => set(m, value),
-            _ => panic!("{name} is not a settable Real"),
-        }
+        fmi2::model::set_real(m, name, value).unwrap()
     }
 
     fn with(params: &[(&str, f64)]) -> InverseDynamicsFmu {
@@ -729,14 +716,11 @@ mod tests {
     fn bearing_friction_switches_on_eq_4_4() {
         let mut m = with(&[("v", 0.5)]);
         let off = get(&m, "tau_L");
-        let Access::Boolean(get_on, Some(set_on)) = variable("bearing_friction").access else {
-            panic!("bearing_friction is a settable Boolean");
-        };
-        assert!(!get_on(&m));
-        set_on(&mut m, true);
-        assert!(get_on(&m));
+        assert!(!get_bool(&m, "bearing_friction"));
+        fmi2::model::set_boolean(&mut m, "bearing_friction", true).unwrap();
+        assert!(get_bool(&m, "bearing_friction"));
         assert!(get(&m, "tau_L") > off + 0.1);
-        set_on(&mut m, false);
+        fmi2::model::set_boolean(&mut m, "bearing_friction", false).unwrap();
         assert_eq!(get(&m, "tau_L"), off);
     }
 

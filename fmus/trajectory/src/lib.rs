@@ -361,19 +361,11 @@ mod tests {
     use std::f64::consts::FRAC_PI_2;
 
     fn get(m: &TrajectoryFmu, name: &str) -> f64 {
-        let v = VARIABLES.iter().find(|v| v.name == name).unwrap();
-        match v.access {
-            fmi2::Access::Real(get, _) => get(m),
-            _ => unreachable!(),
-        }
+        fmi2::model::get_real(m, name).unwrap()
     }
 
     fn set(m: &mut TrajectoryFmu, name: &str, value: f64) {
-        let v = VARIABLES.iter().find(|v| v.name == name).unwrap();
-        match v.access {
-            fmi2::Access::Real(_, Some(set)) => set(m, value),
-            _ => panic!("{name} is not settable"),
-        }
+        fmi2::model::set_real(m, name, value).unwrap()
     }
 
     /// A model initialized with `params` and stepped to `t` in one step.

@@ -7,7 +7,9 @@
 pub mod body;
 pub mod cart;
 pub mod contact;
+pub mod control;
 pub mod control_model;
+pub mod controller;
 pub mod gearbox;
 pub mod inverse;
 pub mod kinematics;

@@ -1,6 +1,6 @@
 //! Ch. 5 agreement (issue 5): the real systems/validation_ch5.toml (fig. 5.1,
 //! Trajectory -> InverseDynamics -> AgvBody open loop) run through `agvsim`
-//! for test 4 and, by `--set`, tests 6a-6d and 7. The real path must end
+//! for test 4 and, by `--set`, tests 2, 3, 6a-6d and 7. The real path must end
 //! within 2 % of the distance travelled from the nominal end point with the
 //! heading within 1 degree; test 7 (spin in place) within 1 degree and 2 cm
 //! of its start.
@@ -94,18 +94,27 @@ fn assert_agrees(name: &str, args: &[&str]) {
 }
 
 #[test]
+fn test_2_ends_on_the_nominal_pose() {
+    let args =
+        ["--set", "traj.turn_angle=0", "--set", "traj.v_max=0.1", "--set", "traj.t_cruise=3"];
+    assert_agrees("test 2", &[&args[..], &["--stop", "8.8"]].concat());
+}
+
+#[test]
+fn test_3_ends_on_the_nominal_pose() {
+    let args =
+        ["--set", "traj.turn_angle=0", "--set", "traj.v_max=1.0", "--set", "traj.t_cruise=3"];
+    assert_agrees("test 3", &[&args[..], &["--stop", "16"]].concat());
+}
+
+#[test]
 fn test_4_ends_on_the_nominal_pose() {
     assert_agrees("test 4", &[]);
 }
 
-/// Fails the heading bound: the real heading ends 1.29 deg behind (position
-/// 0.38 m, 0.85 % of 44.56 m, within its bound). The lag grows steadily
-/// through the 31 s turn at 0.05 rad/s (about 5.7e-4 rad/s, 1.1 % of the
-/// yaw rate) and is converged: the same to 1e-7 deg at a 0.5 ms step and at
-/// rtol = 1e-8, atol = 1e-10. The bound is the issue's; run with
-/// `--ignored`.
+/// The longest turn (31 s at 0.05 rad/s): a yaw-moment error shows here
+/// first (see `models::body::wheel_contact` on the camber spin).
 #[test]
-#[ignore = "fails the issue's 1 degree heading bound (1.29 deg), see the doc comment"]
 fn test_6a_ends_on_the_nominal_pose() {
     assert_agrees("test 6a", &["--set", "traj.omega_max=0.05", "--stop", "50.6"]);
 }

@@ -68,7 +68,7 @@
 //! table 3.11's driving-wheel set) shared by the edges, Coulomb friction
 //! with stiction on the full 2-D slip of the contact point scaled by the
 //! input `mu_scale`, and the vertical friction torque of test 5b about `n`
-//! from the wheel's yaw rate relative to the ground.
+//! from the robot's yaw rate.
 //!
 //! # Castors
 //!
@@ -169,6 +169,19 @@
 //! wheels carry the castors' 3.9 N that the inverse model leaves out. The
 //! chassis pitches 4.97 mrad nose down onto the castor and rolls 44 µrad
 //! (the heavier right wheel sinks 22 µm deeper).
+//!
+//! # Open loop against the inverse model (ch. 5)
+//!
+//! Driven by the inverse model's torques (systems/validation_ch5.toml, the
+//! orchestrator's `validation_ch5` tests), the body ends tests 2 and 3
+//! 0.37 % short of the nominal distance and tests 4 and 6a-6d 0.22-0.27 %
+//! off with the heading 0.23-0.29° behind. The shortfall is the castors'
+//! 0.4 kg, which the body carries and the inverse model leaves out (test
+//! 1's 65.6 against 65.2 kg): the straight-line inertia `m + 2 J_tot/R²` is
+//! 107.4 kg against 107.0 kg, and the castors at `±L1` add 0.7 % to the
+//! yaw inertia the turn needs. The trailing castor's longer arm moves its
+//! load by 2 N (above). None of these is a defect of either model; a closed
+//! loop (issue 6) removes them.
 //!
 //! # Left out
 //!

@@ -53,7 +53,7 @@
 //! v_p   = v(p) + θ' a × (p − c)                   chassis motion and spin
 //! slip  = [v_p · t_1, v_p · t_2]
 //! F_t   = mu_scale Contact::friction_force(slip, F_n)     (ch. 3.1.2)
-//! T_z   = mu_scale VerticalFriction::torque((ω + θ' a)·n, F_n)   about n (test 5b)
+//! T_z   = mu_scale VerticalFriction::torque(ω·n, F_n)   about n (test 5b)
 //! ```
 //!
 //! `p` lies on the undeformed rim, at radius `R` from the axle, so rolling
@@ -186,7 +186,7 @@ pub fn driving_wheel(
     let slip = [v_p.dot(&t1), v_p.dot(&t2)];
     let [f1, f2] = contact.friction_force(slip, patch.F_n);
     let force = n * patch.F_n + (t1 * f1 + t2 * f2) * mu_scale;
-    let yaw_rate = (w + a * spin).dot(&n);
+    let yaw_rate = w.dot(&n);
     let torque = n * (mu_scale * vertical.torque(yaw_rate, patch.F_n));
     WheelLoad { force, point: p, torque, F_n: patch.F_n, slip: slip[0].hypot(slip[1]) }
 }

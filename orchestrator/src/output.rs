@@ -64,17 +64,24 @@ pub fn draw_plots(
     for p in plots {
         let path = dir.join(&p.file);
         let fail = |e: &dyn std::fmt::Display| format!("{}: plot {}: {e}", p.at, path.display());
-        let x = match &p.x {
-            Some(e) => column(e).map_err(|m| fail(&m))?,
-            None => 0,
+        let series = (p.y.iter().enumerate())
+            .map(|(i, e)| {
+                let x = p.x_of(i).map_or(Ok(0), column)?;
+                let name = match p.x.len() {
+                    0 | 1 => e.to_string(),
+                    _ => format!("{e} vs {}", p.x[i]),
+                };
+                column(e).map(|c| Series::from_rows(name, rows, x, c))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|m| fail(&m))?;
+        let x_label = match p.x.as_slice() {
+            [] => "time [s]".to_owned(),
+            [x] => x.to_string(),
+            _ => String::new(),
         };
-        let series =
-            p.y.iter()
-                .map(|e| column(e).map(|c| Series::from_rows(e.to_string(), rows, x, c)))
-                .collect::<Result<Vec<_>, _>>()
-                .map_err(|m| fail(&m))?;
-        let x_label = p.x.as_ref().map_or("time [s]".to_owned(), |e| e.to_string());
-        let chart = Chart { x_label: &x_label, y_label: "", series: &series, equal_scale: false };
+        let chart =
+            Chart { x_label: &x_label, y_label: "", series: &series, equal_scale: p.equal_scale };
         draw_chart(&path, &chart).map_err(|m| format!("{}: {m}", p.at))?;
     }
     Ok(())

@@ -218,15 +218,29 @@ impl Default for Recording {
     }
 }
 
-/// An SVG plot of recorded variables against time or another variable.
+/// An SVG plot of recorded variables against time or other variables.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
     /// Relative to the output directory.
     pub file: PathBuf,
-    /// `None` plots against time.
-    pub x: Option<Endpoint>,
+    /// Empty: every `y` against time; one: every `y` against it; as many as
+    /// `y`: each `y` against its own `x` (e.g. two paths in one plot).
+    pub x: Vec<Endpoint>,
     pub y: Vec<Endpoint>,
+    /// One unit is as long on both axes (for paths).
+    pub equal_scale: bool,
     pub at: Location,
+}
+
+impl Plot {
+    /// The x of the `i`-th y, `None` for time.
+    pub fn x_of(&self, i: usize) -> Option<&Endpoint> {
+        match self.x.len() {
+            0 => None,
+            1 => self.x.first(),
+            _ => self.x.get(i),
+        }
+    }
 }
 
 /// A whole system, as read from its description.

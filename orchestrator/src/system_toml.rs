@@ -26,6 +26,12 @@
 //! file = "path.svg"
 //! x = "body.x"                  # default: time
 //! y = ["body.y"]
+//!
+//! [[plots]]                     # one x per y: several paths in one plot
+//! file = "paths.svg"
+//! x = ["traj.x", "body.x"]
+//! y = ["traj.y", "body.y"]
+//! equal_scale = true            # one metre as long on both axes
 //! ```
 //!
 //! `connections` may stand at the top, before any table, or, as in the
@@ -101,8 +107,18 @@ struct RawRecording {
 #[serde(deny_unknown_fields)]
 struct RawPlot {
     file: String,
-    x: Option<String>,
+    x: Option<RawX>,
     y: Vec<String>,
+    #[serde(default)]
+    equal_scale: bool,
+}
+
+/// A plot's `x`: one variable for every y, or one per y.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawX {
+    One(String),
+    PerY(Vec<String>),
 }
 
 /// Reads the TOML system at `path`.
@@ -200,10 +216,27 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
         .map(|spanned| {
             let location = at(spanned.span());
             let p = spanned.into_inner();
+            let x = match p.x {
+                None => Vec::new(),
+                Some(RawX::One(x)) => vec![x],
+                Some(RawX::PerY(x)) if x.len() == p.y.len() => x,
+                Some(RawX::PerY(x)) => {
+                    return Err(SystemError::at(
+                        &location,
+                        format!(
+                            "plot {}: x lists {} variables for {} y; give one x, or one per y",
+                            p.file,
+                            x.len(),
+                            p.y.len()
+                        ),
+                    ))
+                }
+            };
             Ok(Plot {
                 file: p.file.into(),
-                x: p.x.map(|x| endpoint(&x, &location)).transpose()?,
+                x: x.iter().map(|x| endpoint(x, &location)).collect::<Result<_, _>>()?,
                 y: p.y.iter().map(|y| endpoint(y, &location)).collect::<Result<_, _>>()?,
+                equal_scale: p.equal_scale,
                 at: location,
             })
         })
@@ -358,6 +391,22 @@ y = ["b.y"]
         assert_eq!(e.to_string(), "s.toml:12: every = 0 must be a positive integer");
         let e = parse(&TEXT.replace("stop = 2", "stopp = 2"), Path::new("s.toml")).unwrap_err();
         assert!(e.to_string().starts_with("s.toml:2: unknown field `stopp`"), "{e}");
+    }
+
+    #[test]
+    fn a_plot_takes_one_x_per_y_or_names_the_mismatch() {
+        let paths = "[[plots]]\nfile = \"q.svg\"\nx = [\"a.y\", \"b.y\"]\ny = [\"b.y\", \"a.y\"]\nequal_scale = true\n";
+        let s = parse(&format!("{TEXT}{paths}"), Path::new("s.toml")).unwrap();
+        let p = &s.plots[1];
+        assert!(p.equal_scale && !s.plots[0].equal_scale);
+        assert_eq!(p.x_of(1), Some(&Endpoint::parse("b.y").unwrap()));
+        assert_eq!(s.plots[0].x_of(0), None);
+        let three = paths.replace("y = [\"b.y\", \"a.y\"]", "y = [\"b.y\", \"a.y\", \"a.y\"]");
+        let e = parse(&format!("{TEXT}{three}"), Path::new("s.toml")).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "s.toml:27: plot q.svg: x lists 2 variables for 3 y; give one x, or one per y"
+        );
     }
 
     #[test]

@@ -53,6 +53,10 @@ fn scenario(name: &str, args: &[&str]) -> End {
     let started = std::time::Instant::now();
     let (out, dir) = run(&path, args);
     assert!(out.status.success(), "{name}: {}", common::stderr(&out));
+    let path_plot = std::fs::read_to_string(dir.join("path.svg")).unwrap();
+    for series in ["traj.y vs traj.x", "body.y vs body.x"] {
+        assert!(path_plot.contains(series), "{name}: path.svg lacks {series}");
+    }
     let (header, rows) = read_csv(&dir.join("results.csv"));
     let col = |n: &str| column(&header, &rows, n);
     let (tx, ty) = (col("traj.x"), col("traj.y"));

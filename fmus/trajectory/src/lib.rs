@@ -45,6 +45,15 @@
 //! is refused. Not in the family: the jerk-limited third-degree profile of
 //! ch. 8.2 (`StraightTest::JERK_LIMITED`) and the lap of ch. 6.3 (`Lap`).
 //!
+//! # Reference step
+//!
+//! `step_size` \[rad/s\] is added to both motor-speed references
+//! `omega_mL_ref`, `omega_mR_ref` from `step_time` on: the speed loop's
+//! step test of ch. 7.4 (fig. 7.6), here on top of the profile so that it
+//! can start from cruise. The nominal motion, pose and wheel references
+//! are the profile's alone. Put `step_time` on a sample instant `k Ts` of
+//! the speed controllers to compare with the sampled-loop analysis.
+//!
 //! # Parameters and time
 //!
 //! The profile is built from the parameters in `fmi2ExitInitializationMode`
@@ -74,6 +83,31 @@ pub struct TrajectoryFmu {
     profile: Profile,
     /// The FMU's time \[s\]: 0 until the first step, `t + h` after one.
     t: f64,
+    /// Reference step: `size` \[rad/s\] added to both motor-speed references
+    /// from `time` \[s\] on (see the crate doc).
+    step: ReferenceStep,
+}
+
+/// A step of the motor-speed references, the speed loop's test signal of
+/// ch. 7.4 (fig. 7.6): `size` \[rad/s\] from `time` \[s\] on; `size = 0` is
+/// none.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+pub struct ReferenceStep {
+    pub time: f64,
+    pub size: f64,
+}
+
+impl ReferenceStep {
+    /// The step's value at `t`: `size` from `time` on, the instant itself
+    /// included to a relative 1e-9 (so a step at a sample instant `k Ts`
+    /// is taken there whatever rounding `t` carries).
+    fn at(&self, t: f64) -> f64 {
+        if t >= self.time - 1e-9 * self.time.abs().max(1.0) {
+            self.size
+        } else {
+            0.0
+        }
+    }
 }
 
 impl Default for TrajectoryFmu {
@@ -85,6 +119,7 @@ impl Default for TrajectoryFmu {
             n: 25.0,
             profile: Profile::test4(),
             t: 0.0,
+            step: ReferenceStep::default(),
         }
     }
 }
@@ -126,6 +161,13 @@ impl TrajectoryFmu {
         self.geometry.wheel_speeds(m.v, m.omega)
     }
 
+    /// Motor-speed references [rad/s] (eq. 4.17) with the reference step.
+    fn motor_references(&self) -> Wheels {
+        let w = self.wheels().to_motor(self.n);
+        let step = self.step.at(self.t);
+        Wheels { left: w.left + step, right: w.right + step }
+    }
+
     /// Wheel accelerations [rad/s2] (eq. 5.1 differentiated).
     fn wheel_accelerations(&self) -> Wheels {
         let m = self.motion();
@@ -143,7 +185,7 @@ impl TrajectoryFmu {
 
 type V = Variable<TrajectoryFmu>;
 
-static VARIABLES: [V; 23] = [
+static VARIABLES: [V; 25] = [
     V::output("v", "m/s", "longitudinal speed of the logic centre", |m| {
         m.motion().v
     }),
@@ -183,14 +225,14 @@ static VARIABLES: [V; 23] = [
     V::output(
         "omega_mL_ref",
         "rad/s",
-        "left motor speed n omega_L_ref (eq. 4.17)",
-        |m| m.wheels().to_motor(m.n).left,
+        "left motor speed n omega_L_ref (eq. 4.17), plus the reference step",
+        |m| m.motor_references().left,
     ),
     V::output(
         "omega_mR_ref",
         "rad/s",
-        "right motor speed n omega_R_ref (eq. 4.17)",
-        |m| m.wheels().to_motor(m.n).right,
+        "right motor speed n omega_R_ref (eq. 4.17), plus the reference step",
+        |m| m.motor_references().right,
     ),
     V::output(
         "omega_L_dot_ref",
@@ -304,6 +346,20 @@ static VARIABLES: [V; 23] = [
         |m, v| m.n = v,
     )
     .min(0.0),
+    V::parameter(
+        "step_time",
+        "s",
+        "time of the motor-speed reference step (ch. 7.4 test signal)",
+        |m| m.step.time,
+        |m, v| m.step.time = v,
+    ),
+    V::parameter(
+        "step_size",
+        "rad/s",
+        "motor-speed reference step added to omega_mL_ref and omega_mR_ref from step_time on; 0 = none",
+        |m| m.step.size,
+        |m, v| m.step.size = v,
+    ),
 ];
 
 /// Test 4's duration \[s\]: the default stop time.
@@ -324,7 +380,7 @@ impl CoSimModel for TrajectoryFmu {
                     turn_angle = 0: straight run with one cruise of 2 t_cruise (tests 2, 3); v_max = 0: spin in place (test 7)\n\
                     x' = v cos psi,  y' = v sin psi,  psi' = omega   (eq. 5.2: psi exact, x, y exact on arcs, Gauss-Legendre on ramps)\n\
                     omega_L_ref = (v - b1 omega)/R,  omega_R_ref = (v + b1 omega)/R   (eq. 5.1; L = left at +b1)\n\
-                    omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17)\n\
+                    omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17), each + step_size for t >= step_time\n\
                     omega_L_dot_ref = (v_dot - b1 omega_dot)/R,  omega_R_dot_ref = (v_dot + b1 omega_dot)/R\n\
                     outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end\n\
                     defaults: test 4, v_max = 1 m/s, a_max = 0.25 m/s2, omega_max = 0.35 rad/s, alpha_max = 0.35 rad/s2, 90 deg, 24.49 s",
@@ -338,6 +394,11 @@ impl CoSimModel for TrajectoryFmu {
         self.geometry.validate()?;
         if !(self.n.is_finite() && self.n > 0.0) {
             return Err(format!("n must be finite and > 0, got {}", self.n));
+        }
+        for (name, value) in [("step_time", self.step.time), ("step_size", self.step.size)] {
+            if !value.is_finite() {
+                return Err(format!("{name} must be finite, got {value}"));
+            }
         }
         self.profile = profile(&self.test)?;
         Ok(())
@@ -396,6 +457,24 @@ mod tests {
         for name in ["v", "omega", "x", "y", "psi", "omega_L_ref", "omega_mR_ref"] {
             assert_eq!(get(&m, name), 0.0, "{name}");
         }
+    }
+
+    #[test]
+    fn the_reference_step_adds_to_the_motor_references_only_from_its_instant() {
+        // Cruise of test 4 at 250 rad/s; a 10 rad/s step at 6.05 s.
+        let params = [("step_time", 6.05), ("step_size", 10.0)];
+        let before = at(&params, 6.05 - 1e-6);
+        assert_eq!(get(&before, "omega_mL_ref"), 250.0);
+        // The instant itself, reached by 121 steps of 0.05 s (rounding included).
+        let mut m = at(&params, 0.0);
+        for k in 0..121 {
+            m.do_step(k as f64 * 0.05, 0.05, &mut Vec::new()).unwrap();
+        }
+        assert_eq!((get(&m, "omega_mL_ref"), get(&m, "omega_mR_ref")), (260.0, 260.0));
+        assert_eq!((get(&m, "omega_L_ref"), get(&m, "v")), (10.0, 1.0));
+        let mut bad = TrajectoryFmu::default();
+        set(&mut bad, "step_size", f64::NAN);
+        assert_eq!(bad.initialize().unwrap_err(), "step_size must be finite, got NaN");
     }
 
     #[test]

@@ -65,7 +65,8 @@ def recorded_columns(system: dict, slaves: dict[str, Slave]) -> list[tuple[str, 
     else:
         columns = [endpoint(n) for n in names]
     for plot in system.get("plots", []):
-        for name in ([plot["x"]] if "x" in plot else []) + plot["y"]:
+        x = plot.get("x", [])
+        for name in ([x] if isinstance(x, str) else x) + plot["y"]:
             if endpoint(name) not in columns:
                 columns.append(endpoint(name))
     return columns

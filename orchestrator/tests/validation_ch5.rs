@@ -6,28 +6,7 @@
 //! of its start.
 mod common;
 
-use common::{column, read_csv, run};
-use std::path::Path;
-
-/// The FMUs the system file names by `../target/fmus/<id>.fmu`.
-const UNITS: [&str; 3] = ["Trajectory", "InverseDynamics", "AgvBody"];
-
-/// systems/validation_ch5.toml copied into a new temporary directory with
-/// its FMU paths pointing at the packaged FMUs ($AGVSIM_FMU_DIR or
-/// target/fmus).
-fn system() -> (tempfile::TempDir, std::path::PathBuf) {
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/validation_ch5.toml");
-    let mut text = std::fs::read_to_string(&source).unwrap();
-    for id in UNITS {
-        let relative = format!("\"../target/fmus/{id}.fmu\"");
-        assert!(text.contains(&relative), "{} names {relative}", source.display());
-        text = text.replace(&relative, &format!("{:?}", common::fmu(id)));
-    }
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("validation_ch5.toml");
-    std::fs::write(&path, text).unwrap();
-    (dir, path)
-}
+use common::{column, project_system, read_csv, run};
 
 /// End of a run: nominal and real pose, and the nominal distance travelled.
 #[derive(Debug)]
@@ -49,7 +28,7 @@ impl End {
 
 /// Runs the system with `args` (`--set`, `--stop`) and reads its end.
 fn scenario(name: &str, args: &[&str]) -> End {
-    let (_dir, path) = system();
+    let (_dir, path) = project_system("validation_ch5.toml", &[]);
     let started = std::time::Instant::now();
     let (out, dir) = run(&path, args);
     assert!(out.status.success(), "{name}: {}", common::stderr(&out));

@@ -5,13 +5,18 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-/// The packaged FMU `id` from `cargo xtask fmus` (`$AGVSIM_FMU_DIR` or
-/// `target/fmus`): `cargo xtask test` packages them before the tests.
-pub fn fmu(id: &str) -> String {
-    let dir = std::env::var_os("AGVSIM_FMU_DIR")
+/// Where `cargo xtask fmus` packages the FMUs: `$AGVSIM_FMU_DIR` or
+/// `target/fmus`.
+fn fmu_dir() -> PathBuf {
+    std::env::var_os("AGVSIM_FMU_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmus"));
-    let path = dir.join(format!("{id}.fmu"));
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/fmus"))
+}
+
+/// The packaged FMU `id` from `cargo xtask fmus`: `cargo xtask test`
+/// packages them before the tests.
+pub fn fmu(id: &str) -> String {
+    let path = fmu_dir().join(format!("{id}.fmu"));
     assert!(
         path.exists(),
         "{} is missing: run `cargo xtask fmus` (or `cargo xtask test`)",
@@ -31,6 +36,25 @@ pub fn system(toml: &str) -> (tempfile::TempDir, PathBuf) {
     let path = dir.path().join("system.toml");
     std::fs::write(&path, text).unwrap();
     (dir, path)
+}
+
+/// The project's system file `systems/<file>` copied into a new temporary
+/// directory, its FMUs (`"../target/fmus/<id>.fmu"`) pointing at the
+/// packaged ones and each `(from, to)` of `edits` replaced (each must
+/// occur).
+pub fn project_system(file: &str, edits: &[(&str, &str)]) -> (tempfile::TempDir, PathBuf) {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems").join(file);
+    let mut text = std::fs::read_to_string(&source).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "{} has no {from:?}", source.display());
+        text = text.replace(from, to);
+    }
+    let dir = fmu_dir().canonicalize().expect("the packaged FMUs: run `cargo xtask fmus`");
+    let text = text.replace("\"../target/fmus/", &format!("\"{}/", dir.display()));
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join(file);
+    std::fs::write(&path, text).unwrap();
+    (tmp, path)
 }
 
 /// Runs `agvsim` with `args`.

@@ -1,11 +1,12 @@
 //! AgvBody's model alone on ch. 5 test 4 (24.49 s) driven by recorded
 //! torques (the inverse model's, computed beforehand at each 1 ms
 //! communication step): target at least 50x real time on one core, the
-//! whole run under 0.5 s. Prints the internal steps and right-hand-side
-//! evaluations of one run.
+//! whole run under 0.5 s. The same with the real robot's four castors
+//! (`castor_layout = four`, 23 states instead of 19). Prints the internal
+//! steps and right-hand-side evaluations of one run of each.
 #![allow(non_snake_case)]
 
-use agv_models::body::{Body, BodyInputs, BodyParameters};
+use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
 use agv_models::inverse::{InverseModel, Slope, Tow};
 use agv_models::kinematics::Pose;
 use agv_models::robot::Robot;
@@ -28,8 +29,8 @@ fn recorded_torques() -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn run(torques: &[(f64, f64)]) -> Body {
-    let mut body = Body::new(&Robot::design(), BodyParameters::default(), Pose::default()).unwrap();
+fn run(torques: &[(f64, f64)], params: BodyParameters) -> Body {
+    let mut body = Body::new(&Robot::design(), params, Pose::default()).unwrap();
     for &(tau_L, tau_R) in torques {
         body.step(BodyInputs { tau_L, tau_R, mu_scale: 1.0 }, H).unwrap();
     }
@@ -38,14 +39,23 @@ fn run(torques: &[(f64, f64)]) -> Body {
 
 fn test_4(c: &mut Criterion) {
     let torques = recorded_torques();
-    let stats = run(&torques).stats();
-    println!(
-        "test 4, {} communication steps of 1 ms: {} accepted and {} rejected internal steps, {} right-hand-side evaluations",
-        stats.communication_steps, stats.accepted_steps, stats.rejected_steps, stats.rhs_evaluations
-    );
+    let four = BodyParameters { castor_layout: CastorLayout::Four, ..Default::default() };
+    let cases = [
+        ("test 4 (24.49 s simulated)", BodyParameters::default()),
+        ("test 4, four castors (24.49 s simulated)", four),
+    ];
+    for (name, params) in cases {
+        let stats = run(&torques, params).stats();
+        println!(
+            "{name}, {} communication steps of 1 ms: {} accepted and {} rejected internal steps, {} right-hand-side evaluations",
+            stats.communication_steps, stats.accepted_steps, stats.rejected_steps, stats.rhs_evaluations
+        );
+    }
     let mut group = c.benchmark_group("body");
     group.sample_size(10);
-    group.bench_function("test 4 (24.49 s simulated)", |b| b.iter(|| run(&torques)));
+    for (name, params) in cases {
+        group.bench_function(name, |b| b.iter(|| run(&torques, params)));
+    }
     group.finish();
 }
 

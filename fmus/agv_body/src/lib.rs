@@ -8,16 +8,32 @@
 //! communication step; [`Body::step`] integrates it with DOPRI5 at the
 //! tolerances `rtol`, `atol`. The outputs are those of DESIGN section 5
 //! (`omega_L`, `omega_R`, `x`, `y`, `psi`, `v`, `omega`, `Fz_L`, `Fz_R`,
-//! `Fz_front`, `Fz_rear`, `slip_L`, `slip_R`) plus `pitch`, `roll` and the
-//! Booleans `wheel_lifted`, `tipped_over`; they are the state's at the end of
-//! the last step (no direct feedthrough).
+//! `Fz_front`, `Fz_rear`, `slip_L`, `slip_R`) plus `pitch`, `roll`, the
+//! friction-circle use `use_L`, `use_R` (as the inverse model's, of the
+//! grip `mu_scale μ_s F_n` left), the Booleans `wheel_lifted`, `tipped_over`, and the normal forces of the real
+//! robot's four castors `Fz_FL`, `Fz_FR`, `Fz_RL`, `Fz_RR`; they are the
+//! state's at the end of the last step (no direct feedthrough).
+//!
+//! # Castors
+//!
+//! The Boolean parameter `four_castors` chooses the castor layout
+//! ([`CastorLayout`]): off (the default), the thesis's merged front and rear
+//! castors on the longitudinal axis; on, the real robot's four at `(±L1,
+//! ±castor_y)` (`castor_y` \[m\], default 0.19 m from the base's size), each
+//! with half a merged castor's mass. `Fz_front` and `Fz_rear` are the merged
+//! castors' forces or the pairs' totals. `Fz_FL` … `Fz_RR` are the four
+//! castors' own forces, or, with the merged layout, half of the merged
+//! castor's on each castor of its pair (the symmetric pair the thesis
+//! merges), so `Fz_FL + Fz_FR = Fz_front` in both layouts.
+//!
+//! # Initialization and errors
 //!
 //! The body is built in `fmi2ExitInitializationMode`
 //! ([`CoSimModel::initialize`]) from `Robot::design()` with the upper
-//! volume's `M_m`, `x_m`, `y_m`, `z_m`, the slope, castor friction, the
-//! tolerances and the initial pose `x0`, `y0`, `psi0`, settled at rest; a bad
-//! value is refused by name. Before that the outputs are those of the design
-//! robot at rest at the origin on flat ground.
+//! volume's `M_m`, `x_m`, `y_m`, `z_m`, the slope, the castor layout and
+//! castor friction, the tolerances and the initial pose `x0`, `y0`, `psi0`,
+//! settled at rest; a bad value is refused by name. Before that the outputs
+//! are those of the design robot at rest at the origin on flat ground.
 //!
 //! A step the body refuses (non-finite input, failed integration, runaway
 //! penetration) is the step's error: fmi2Error with the reason, the body
@@ -28,7 +44,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use agv_models::body::{Body, BodyInputs, BodyParameters};
+use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
 use agv_models::kinematics::Pose;
 use agv_models::robot::{Robot, UpperVolume};
 use fmi2::schema::{Causality, Variability};
@@ -75,7 +91,7 @@ impl Default for AgvBodyFmu {
 
 type V = Variable<AgvBodyFmu>;
 
-static VARIABLES: [V; 32] = [
+static VARIABLES: [V; 40] = [
     V::input(
         "tau_L",
         "N.m",
@@ -111,11 +127,21 @@ static VARIABLES: [V; 32] = [
     V::output("omega", "rad/s", "yaw rate about the plane normal", |m| m.body.omega()),
     V::output("Fz_L", "N", "normal force on the left wheel", |m| m.body.Fz_L()),
     V::output("Fz_R", "N", "normal force on the right wheel", |m| m.body.Fz_R()),
-    V::output("Fz_front", "N", "normal force on the front castor", |m| m.body.Fz_front()),
-    V::output("Fz_rear", "N", "normal force on the rear castor", |m| m.body.Fz_rear()),
+    V::output("Fz_front", "N", "normal force on the front castor (pair total with four castors)", |m| {
+        m.body.Fz_front()
+    }),
+    V::output("Fz_rear", "N", "normal force on the rear castor (pair total with four castors)", |m| {
+        m.body.Fz_rear()
+    }),
     V::output("slip_L", "m/s", "slip speed of the left wheel's contact point", |m| m.body.slip_L()),
     V::output("slip_R", "m/s", "slip speed of the right wheel's contact point", |m| {
         m.body.slip_R()
+    }),
+    V::output("use_L", "", "friction-circle use |F_t|/(mu_scale mu_s F_n) of the left wheel", |m| {
+        m.body.use_L()
+    }),
+    V::output("use_R", "", "friction-circle use |F_t|/(mu_scale mu_s F_n) of the right wheel", |m| {
+        m.body.use_R()
     }),
     V::output("pitch", "rad", "chassis pitch, positive nose down", |m| m.body.pitch()),
     V::output("roll", "rad", "chassis roll, positive left side up", |m| m.body.roll()),
@@ -124,6 +150,18 @@ static VARIABLES: [V; 32] = [
     }),
     V::boolean_output("tipped_over", "the chassis is tilted beyond 30 degrees", |m| {
         m.body.tipped_over()
+    }),
+    V::output("Fz_FL", "N", "normal force on the front-left castor (merged: half the front)", |m| {
+        m.body.Fz_castors()[0]
+    }),
+    V::output("Fz_FR", "N", "normal force on the front-right castor (merged: half the front)", |m| {
+        m.body.Fz_castors()[1]
+    }),
+    V::output("Fz_RL", "N", "normal force on the rear-left castor (merged: half the rear)", |m| {
+        m.body.Fz_castors()[2]
+    }),
+    V::output("Fz_RR", "N", "normal force on the rear-right castor (merged: half the rear)", |m| {
+        m.body.Fz_castors()[3]
     }),
     // ---- the ground ----
     V::parameter(
@@ -156,6 +194,30 @@ static VARIABLES: [V; 32] = [
             Some(|m, on| m.params.castor_friction = on),
         ),
     },
+    Variable {
+        name: "four_castors",
+        description: "the real robot's four castors at (+-L1, +-castor_y); off: the thesis's merged pair on the axis",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: "",
+        min: None,
+        max: None,
+        depends_on: &[],
+        access: Access::Boolean(
+            |m| m.params.castor_layout == CastorLayout::Four,
+            Some(|m, on| {
+                m.params.castor_layout = if on { CastorLayout::Four } else { CastorLayout::Merged }
+            }),
+        ),
+    },
+    V::parameter(
+        "castor_y",
+        "m",
+        "lateral half-spacing of each castor pair with four_castors (from the base's size)",
+        |m| m.params.castor_y,
+        |m, v| m.params.castor_y = v,
+    )
+    .min(0.0),
     // ---- the initial pose ----
     V::parameter(
         "x0",
@@ -231,7 +293,7 @@ impl CoSimModel for AgvBodyFmu {
                     drive reaction -tau a on the chassis (eq. 4.23)\n\
                     contact normal force: impact function of eq. 3.1 (k, e, c_max, d of table 3.11)\n\
                     contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
-                    castors: merged front and rear at +-L1 with trail b_c, lifted 1 mm (ch. 3.4)\n\
+                    castors: merged front and rear at +-L1 with trail b_c, lifted 1 mm (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
                     integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)\n\
                     at rest on flat ground: Fz_L = 296.5 N, Fz_R = 314.3 N, Fz_front = 32.9 N",
     };
@@ -303,14 +365,14 @@ mod tests {
         }
     }
 
-    /// All Real outputs, bit for bit.
+    /// All outputs, bit for bit.
     fn outputs(m: &AgvBodyFmu) -> Vec<u64> {
         VARIABLES
             .iter()
             .filter(|v| v.causality == Causality::Output)
-            .map(|v| match v.access {
-                Access::Real(get, _) => get(m).to_bits(),
-                Access::Boolean(get, _) => u64::from(get(m)),
+            .map(|v| match v.type_name() {
+                "Boolean" => u64::from(get_bool(m, v.name)),
+                _ => get(m, v.name).to_bits(),
             })
             .collect()
     }
@@ -334,6 +396,35 @@ mod tests {
     }
 
     #[test]
+    fn four_castors_share_the_merged_front_castors_load() {
+        let mut merged = AgvBodyFmu::default();
+        merged.initialize().unwrap();
+        steps(&mut merged, 1000, 1e-3);
+        // Merged: each real castor of the front pair reads half.
+        let front = get(&merged, "Fz_front");
+        assert_eq!(get(&merged, "Fz_FL"), 0.5 * front);
+        assert_eq!(get(&merged, "Fz_FR"), 0.5 * front);
+        assert_eq!((get(&merged, "Fz_RL"), get(&merged, "Fz_RR")), (0.0, 0.0));
+
+        let mut m = AgvBodyFmu::default();
+        fmi2::model::set_boolean(&mut m, "four_castors", true).unwrap();
+        assert!(get_bool(&m, "four_castors"));
+        assert_eq!(get(&m, "castor_y"), 0.19);
+        m.initialize().unwrap();
+        steps(&mut m, 1000, 1e-3);
+        let (fl, fr) = (get(&m, "Fz_FL"), get(&m, "Fz_FR"));
+        assert_eq!(get(&m, "Fz_front"), fl + fr);
+        assert_eq!((get(&m, "Fz_RL"), get(&m, "Fz_RR"), get(&m, "Fz_rear")), (0.0, 0.0, 0.0));
+        // The right one carries more (y_m < 0); the pair what the merged
+        // castor does, within 0.5 %.
+        assert!(fr > fl && fl > 15.0, "{fl} {fr}");
+        assert!(((fl + fr) / front - 1.0).abs() < 0.005, "{} vs {front}", fl + fr);
+        let weight = 65.62 * 9.81;
+        let sum = get(&m, "Fz_L") + get(&m, "Fz_R") + fl + fr;
+        assert!((sum / weight - 1.0).abs() < 1e-5, "{sum}");
+    }
+
+    #[test]
     fn the_initial_pose_is_a_parameter() {
         let mut m = AgvBodyFmu::default();
         set(&mut m, "x0", 1.5);
@@ -349,7 +440,9 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_refused_by_name() {
-        for (name, value) in [("rtol", 0.0), ("atol", -1.0), ("M_m", -1.0), ("x0", f64::NAN)] {
+        let bad =
+            [("rtol", 0.0), ("atol", -1.0), ("M_m", -1.0), ("x0", f64::NAN), ("castor_y", 0.0)];
+        for (name, value) in bad {
             let mut m = AgvBodyFmu::default();
             set(&mut m, name, value);
             let err = m.initialize().unwrap_err();
@@ -380,19 +473,33 @@ mod tests {
 
     #[test]
     fn a_clone_and_a_serde_round_trip_step_bit_identically() {
-        let mut m = AgvBodyFmu::default();
-        m.initialize().unwrap();
-        set(&mut m, "tau_L", 4.0);
-        set(&mut m, "tau_R", 2.0);
-        steps(&mut m, 50, 1e-3);
-        let mut clone = m.clone();
-        let bytes = postcard::to_stdvec(&m).unwrap();
-        let mut restored: AgvBodyFmu = postcard::from_bytes(&bytes).unwrap();
-        for x in [&mut m, &mut clone, &mut restored] {
-            steps(x, 50, 1e-3);
+        // Both layouts (19 and 23 states), the four swivels as states.
+        for four in [false, true] {
+            let mut m = AgvBodyFmu::default();
+            fmi2::model::set_boolean(&mut m, "four_castors", four).unwrap();
+            fmi2::model::set_boolean(&mut m, "castor_friction", four).unwrap();
+            m.initialize().unwrap();
+            set(&mut m, "tau_L", 4.0);
+            set(&mut m, "tau_R", 2.0);
+            steps(&mut m, 50, 1e-3);
+            let mut clone = m.clone();
+            let bytes = postcard::to_stdvec(&m).unwrap();
+            let mut restored: AgvBodyFmu = postcard::from_bytes(&bytes).unwrap();
+            for x in [&mut m, &mut clone, &mut restored] {
+                steps(x, 50, 1e-3);
+            }
+            assert_eq!(outputs(&m), outputs(&clone));
+            assert_eq!(outputs(&m), outputs(&restored));
+            assert_eq!(m.body.state(), restored.body.state());
+            // Turning right: the front castors swing right, the rear ones left
+            // (hanging, with friction on, only by their inertia).
+            let swivel = m.body.swivel();
+            let (front, rear) = swivel.split_at(swivel.len() / 2);
+            assert_eq!(front.len(), if four { 2 } else { 1 });
+            assert!(
+                front.iter().all(|b| *b < -0.01) && rear.iter().all(|b| *b > 0.0),
+                "{swivel:?}"
+            );
         }
-        assert_eq!(outputs(&m), outputs(&clone));
-        assert_eq!(outputs(&m), outputs(&restored));
-        assert_eq!(m.body.state(), restored.body.state());
     }
 }

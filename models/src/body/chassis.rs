@@ -9,7 +9,7 @@
 //! base            m_b       [d, 0, −h_b]                      I_bxx, I_byy, I_bzz          (table 3.7)
 //! upper volume    M_m       [d + x_m, y_m, z_m − h_b]         I_m⊥, I_m⊥, I_mzz            (table 3.10)
 //! wheel L / R     m_w       [0, ±b1, 0]                       I_wxx, 0, I_wxx              (table 3.5)
-//! castor F / R    m_c       trailing wheel centre             I_cxx, I_cyy, 0              (table 3.6)
+//! castors         m_c       trailing wheel centres            I_cxx, I_cyy, 0              (table 3.6, halved for four)
 //! ```
 //!
 //! - The upper volume's position is `Robot::mass_centre`'s (A.3's use of
@@ -31,7 +31,10 @@
 //! - A wheel's axial inertia `I_wyy` is not here: it is in the spin equation
 //!   with the reflected rotor inertia (`J_tot`, eq. 4.18).
 //! - A castor's mass sits at its trailing wheel centre (swivel angle 0), its
-//!   vertical inertia `I_czz` belongs to the swivel joint.
+//!   vertical inertia `I_czz` belongs to the swivel joint. The merged front
+//!   and rear castors each have table 3.6's mass and inertias; the four
+//!   castors of the real layout half of them each (`castor` module), so the
+//!   mass and the mass centre are the same in both layouts.
 
 // Thesis symbols (I_bxx, M_m, …) keep their capitals.
 #![allow(non_snake_case)]
@@ -67,20 +70,21 @@ pub struct Part {
 impl Chassis {
     /// The parts of the module doc's table, for `robot` with the castors of
     /// `castors` and an upper volume of height `H` \[m\].
-    pub fn parts(robot: &Robot, castors: &CastorGeometry, H: f64) -> [Part; 6] {
-        let (b, u, w, c) = (&robot.base, &robot.upper_volume, &robot.driving_wheel, &robot.castor);
+    pub fn parts(robot: &Robot, castors: &CastorGeometry, H: f64) -> Vec<Part> {
+        let (b, u, w) = (&robot.base, &robot.upper_volume, &robot.driving_wheel);
         let I_m = 0.5 * u.I_mzz + u.M_m * H * H / 12.0;
-        let castor = |side| Part {
-            m: c.m_c,
-            r: castors.wheel(side, 0.0).0,
-            I: Vector3::new(c.I_cxx, c.I_cyy, 0.0),
+        let [I_cxx, I_cyy] = castors.I_horizontal;
+        let castor = |j| Part {
+            m: castors.m,
+            r: castors.wheel(j, 0.0).0,
+            I: Vector3::new(I_cxx, I_cyy, 0.0),
         };
         let wheel = |y: f64| Part {
             m: w.m_w,
             r: Vector3::new(0.0, y, 0.0),
             I: Vector3::new(w.I_wxx, 0.0, w.I_wxx),
         };
-        [
+        let mut parts = vec![
             Part {
                 m: b.m_b,
                 r: Vector3::new(b.d, 0.0, -b.h_b),
@@ -93,9 +97,9 @@ impl Chassis {
             },
             wheel(w.b1),
             wheel(-w.b1),
-            castor(super::castor::FRONT),
-            castor(super::castor::REAR),
-        ]
+        ];
+        parts.extend((0..castors.count()).map(castor));
+        parts
     }
 
     /// Sums `parts`: total mass, mass centre, and the inertia about it by the
@@ -151,14 +155,19 @@ impl ChassisMotion {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::body::castor::CastorLayout;
     use crate::robot::Robot;
     use crate::testing::{assert_close, assert_rel};
 
-    fn design() -> (Robot, Chassis) {
+    fn with(layout: CastorLayout) -> (Robot, Chassis) {
         let robot = Robot::design();
-        let castors = CastorGeometry::new(&robot, 1e-3);
+        let castors = CastorGeometry::new(&robot, layout, 0.19, 1e-3);
         let parts = Chassis::parts(&robot, &castors, 0.372);
         (robot, Chassis::from_parts(&parts).unwrap())
+    }
+
+    fn design() -> (Robot, Chassis) {
+        with(CastorLayout::Merged)
     }
 
     #[test]
@@ -167,7 +176,7 @@ mod tests {
         assert_close(c.mass, robot.M_with_castors(), 1e-12);
         // Without the castors the mass centre is Robot::mass_centre().
         let castor_moment = {
-            let g = CastorGeometry::new(&robot, 1e-3);
+            let g = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19, 1e-3);
             (g.wheel(0, 0.0).0 + g.wheel(1, 0.0).0) * robot.castor.m_c
         };
         let without = (c.centre * c.mass - castor_moment) / robot.M();
@@ -183,10 +192,25 @@ mod tests {
         // I_zz about the vertical axis through the logic centre.
         let d2 = c.centre.x.powi(2) + c.centre.y.powi(2);
         let I_zz_O = c.inertia[(2, 2)] + c.mass * d2;
-        let g = CastorGeometry::new(&robot, 1e-3);
+        let g = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19, 1e-3);
         let castors: f64 =
             [0, 1].iter().map(|&s| robot.castor.m_c * g.wheel(s, 0.0).0.x.powi(2)).sum();
         assert_rel(I_zz_O, robot.J() + castors, 1e-12);
+    }
+
+    #[test]
+    fn four_castors_keep_the_mass_and_add_their_lateral_offset_to_roll_and_yaw() {
+        let (robot, merged) = design();
+        let (_, four) = with(CastorLayout::Four);
+        assert_close(four.mass, merged.mass, 1e-13);
+        assert!((four.centre - merged.centre).norm() < 1e-15);
+        // Each pair at ±y_c instead of on the axis: m_c y_c² per pair about
+        // x and z, nothing about y, and no product of inertia (symmetry).
+        let gain = 2.0 * robot.castor.m_c * 0.19f64.powi(2);
+        let expected = Matrix3::from_diagonal(&Vector3::new(gain, 0.0, gain));
+        let diff = four.inertia - merged.inertia;
+        assert!((diff - expected).norm() < 1e-14, "{diff}");
+        assert_close(gain, 0.01444, 1e-12);
     }
 
     #[test]
@@ -211,7 +235,7 @@ mod tests {
         let I = 0.5 * 2.5 + 23.0 * 0.372f64.powi(2) / 12.0;
         assert_eq!(format!("{I:.1}"), "1.5");
         let (robot, _) = design();
-        let castors = CastorGeometry::new(&robot, 1e-3);
+        let castors = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19, 1e-3);
         let upper = Chassis::parts(&robot, &castors, 0.372)[1];
         assert_close(upper.I.x, 0.5 * 3.78 + 57.9 * 0.372f64.powi(2) / 12.0, 1e-12);
         assert_eq!(format!("{:.2}", upper.I.x), "2.56");

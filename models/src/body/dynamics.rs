@@ -1,16 +1,21 @@
 //! The right-hand side: every force and torque on the chassis, the wheels
 //! and the castors at one state, and the rates they give (the equations of
 //! the `body` module doc, the contacts of `wheel_contact` and `castor`).
+//!
+//! It is generic over the length `S` of the state vector, which fixes the
+//! number of castors (`State::castors`): each layout's right-hand side is
+//! compiled for its own castor count, with its loops over the castors
+//! unrolled and no allocation.
 
 // Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
 #![allow(non_snake_case)]
 
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 use ode_solvers::System;
 
-use super::castor::{trailing_heading, CastorGeometry, FRONT, REAR};
+use super::castor::{trailing_heading, CastorGeometry, CastorLayout, MAX_CASTORS};
 use super::chassis::{Chassis, ChassisMotion};
-use super::state::{State, StateVector};
+use super::state::{self, State};
 use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::{BodyInputs, BodyParameters};
 use crate::robot::{Contact, Robot, VerticalFriction};
@@ -41,17 +46,19 @@ pub(super) struct Model {
 pub(super) struct Eval {
     pub(super) rates: State,
     pub(super) wheels: [WheelLoad; 2],
-    /// Castor normal forces \[N\], front and rear.
-    pub(super) castor_F_n: [f64; 2],
-    /// Deepest penetration \[m\] of the left, right, front, rear contact.
-    pub(super) depth: [f64; 4],
-    /// Castor headings `[cos β, sin β]` used, front and rear.
-    pub(super) heading: [[f64; 2]; 2],
+    /// Castor normal forces \[N\] (castor indices of the `castor` module).
+    pub(super) castor_F_n: [f64; MAX_CASTORS],
+    /// Deepest penetration \[m\] of the left and right wheel, then of each
+    /// castor.
+    pub(super) depth: [f64; 2 + MAX_CASTORS],
+    /// Castor headings `[cos β, sin β]` used.
+    pub(super) heading: [[f64; 2]; MAX_CASTORS],
 }
 
 impl Model {
     pub(super) fn new(robot: &Robot, params: BodyParameters) -> Result<Self, String> {
-        let castors = CastorGeometry::new(robot, params.castor_lift);
+        let castors =
+            CastorGeometry::new(robot, params.castor_layout, params.castor_y, params.castor_lift);
         let parts = Chassis::parts(robot, &castors, params.upper_volume_height);
         let w = &robot.driving_wheel;
         Ok(Self {
@@ -76,9 +83,23 @@ impl Model {
         UnitQuaternion::from_quaternion(s.q).to_rotation_matrix().into_inner()
     }
 
+    /// [`Self::evaluate`] at the named state `s`, on its layout's vector.
+    pub(super) fn evaluate_state(&self, s: &State, u: &BodyInputs) -> Eval {
+        match self.castors.layout {
+            CastorLayout::Merged => {
+                self.evaluate(&s.to_vector::<{ state::len(CastorLayout::Merged.count()) }>(), u)
+            }
+            CastorLayout::Four => {
+                self.evaluate(&s.to_vector::<{ state::len(CastorLayout::Four.count()) }>(), u)
+            }
+        }
+    }
+
     /// Forces, torques and rates at state `y` under inputs `u`: the
     /// right-hand side. No allocation.
-    pub(super) fn evaluate(&self, y: &StateVector, u: &BodyInputs) -> Eval {
+    pub(super) fn evaluate<const S: usize>(&self, y: &SVector<f64, S>, u: &BodyInputs) -> Eval {
+        let castors = State::castors::<S>();
+        debug_assert_eq!(castors, self.castors.count(), "state vector of another layout");
         let s = State::from_vector(y);
         let rot = Self::rotation(&s);
         let m = ChassisMotion { rot, r: s.r, v: s.v, w: rot * s.w, centre: self.chassis.centre };
@@ -91,7 +112,7 @@ impl Model {
         let axle: Vector3<f64> = rot.column(1).into_owned();
         let tau = [u.tau_L, u.tau_R];
         let mut spin_acc = [0.0; 2];
-        let mut depth = [0.0; 4];
+        let mut depth = [0.0; 2 + MAX_CASTORS];
         let wheels = [0, 1].map(|i| {
             let rim = Rim::new(m.point(&self.wheel_centres[i]), axle, self.R, self.half_width);
             depth[i] = rim.depth();
@@ -117,18 +138,21 @@ impl Model {
         // Castors.
         let k: Vector3<f64> = rot.column(2).into_owned();
         let friction = self.params.castor_friction;
-        let mut swivel_moment = [0.0; 2];
-        let mut castor_F_n = [0.0; 2];
-        let heading = [FRONT, REAR].map(|j| {
+        let mut swivel_moment = [0.0; MAX_CASTORS];
+        let mut castor_F_n = [0.0; MAX_CASTORS];
+        let mut heading = [[1.0, 0.0]; MAX_CASTORS];
+        // One castor as a closure, as the wheels are: with its body inline
+        // in the loop the whole right-hand side ran 5 % slower.
+        let mut castor = |j: usize| {
             let mount = m.point(&self.castors.mount(j));
-            let (heading, rate) = if friction {
+            let (h, rate) = if friction {
                 let (sin, cos) = s.swivel[j].sin_cos();
                 ([cos, sin], s.swivel_rate[j])
             } else {
                 let v_mount = rot.transpose() * velocity(&mount);
                 (trailing_heading(&v_mount, s.swivel[j], self.params.align_speed), 0.0)
             };
-            let (centre, axle) = self.castors.wheel_at(j, heading);
+            let (centre, axle) = self.castors.wheel_at(j, h);
             let c = &self.castors;
             let rim = Rim::new(m.point(&centre), rot * axle, c.r_c, c.half_length);
             depth[2 + j] = rim.depth();
@@ -147,20 +171,25 @@ impl Model {
             }
             force += F;
             moment += (patch.point - s.r).cross(&F);
-            heading
-        });
+            h
+        };
+        for (j, h) in heading.iter_mut().enumerate().take(castors) {
+            *h = castor(j);
+        }
 
         // Chassis (Newton–Euler about the mass centre).
         let ch = &self.chassis;
         let v_dot = force / ch.mass + self.gravity;
         let M_body = rot.transpose() * moment;
         let w_dot = ch.inertia_inv * (M_body - s.w.cross(&(ch.inertia * s.w)));
-        let (swivel, swivel_rate) = if friction {
-            let acc = swivel_moment.map(|M| M / self.castors.I_czz - w_dot.z);
-            (s.swivel_rate, acc)
-        } else {
-            ([0.0; 2], [0.0; 2])
-        };
+        let mut swivel = [0.0; MAX_CASTORS];
+        let mut swivel_rate = [0.0; MAX_CASTORS];
+        if friction {
+            for j in 0..castors {
+                swivel[j] = s.swivel_rate[j];
+                swivel_rate[j] = swivel_moment[j] / self.castors.I_czz - w_dot.z;
+            }
+        }
         let rates = State {
             r: s.v,
             q: s.q * Quaternion::from_imag(s.w) * 0.5,
@@ -180,8 +209,8 @@ pub(super) struct Rhs<'a> {
     pub(super) inputs: BodyInputs,
 }
 
-impl System<f64, StateVector> for Rhs<'_> {
-    fn system(&self, _t: f64, y: &StateVector, dy: &mut StateVector) {
+impl<const S: usize> System<f64, SVector<f64, S>> for Rhs<'_> {
+    fn system(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>) {
         *dy = self.model.evaluate(y, &self.inputs).rates.to_vector();
     }
 }

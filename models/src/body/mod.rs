@@ -8,13 +8,17 @@
 //! ```text
 //! chassis         6   base + upper volume + the wheels' and castors' masses, one rigid body
 //! driving wheels  2   spin θ1', θ2' (L, R) on revolute joints along the chassis y axis
-//! castors         2   swivel β (front, rear) about vertical joints (friction on; else kinematic)
+//! castors       2 / 4 swivel β about vertical joints (friction on; else kinematic):
+//!                     front, rear (merged, the default) or FL, FR, RL, RR (four)
 //! ```
 //!
-//! The state ([`State`], 19 numbers) is the chassis mass-centre position
-//! `r_G` and velocity `v_G` in the world frame, the unit quaternion of its
-//! attitude, its angular velocity `ω` in the chassis frame, the two spin
-//! rates, and the two swivel angles and rates.
+//! The state ([`State`], 19 numbers with the merged castors, 23 with four)
+//! is the chassis mass-centre position `r_G` and velocity `v_G` in the world
+//! frame, the unit quaternion of its attitude, its angular velocity `ω` in
+//! the chassis frame, the two spin rates, and the castors' swivel angles and
+//! rates. The integrator works on a vector of exactly the layout's length
+//! (the right-hand side is generic over it, `dynamics`), so the merged
+//! layout's results do not depend on the other layout's existence.
 //!
 //! # Frames and signs
 //!
@@ -72,13 +76,23 @@
 //!
 //! # Castors
 //!
-//! See `castor`: the merged front and rear castors at `±L1` with the trail
-//! `b_c`, lifted `castor_lift` above the plane of the driving wheels so that
-//! one touches at a time, with table 3.11's castor contact. Castor friction
+//! See `castor`. [`BodyParameters::castor_layout`] chooses between the
+//! thesis's merged castors (the default: one front and one rear on the
+//! longitudinal axis at `±L1`, table 3.6) and the real robot's four, a pair
+//! at each end at `(d ± L1, ±castor_y)` (default `castor_y = 0.19 m`, from
+//! the base's size), each with half a merged castor's mass and inertias so
+//! that the chassis weighs the same 65.62 kg. Each castor has the trail
+//! `b_c` and table 3.11's castor contact, and is lifted `castor_lift` above
+//! the plane of the driving wheels, so that the front castors and the rear
+//! ones never touch together. With four castors the robot stands on four
+//! contacts, the two driving wheels and the lower pair: hyperstatic for
+//! rigid bodies, shared here by the contacts' compliance, so both castors
+//! of the pair touch unless the chassis rolls by about 1.4 mrad (the lift
+//! is the same for both and does not separate them). Castor friction
 //! ([`BodyParameters::castor_friction`]) is lateral only (the wheel rolls
-//! freely) and self-aligns the castor through the trail; off (ch. 5, the
-//! default) the castor carries only its normal force and trails the motion
-//! of its mount kinematically.
+//! freely) and self-aligns each castor through the trail; off (ch. 5, the
+//! default) a castor carries only its normal force and trails the motion of
+//! its mount kinematically.
 //!
 //! # Initial state
 //!
@@ -87,8 +101,11 @@
 //! the slope's gravity at that heading): each contact at
 //! `Contact::static_penetration` of its load, solved for the chassis
 //! height, roll and pitch on the model's own geometry (Newton iteration),
-//! both castors trailing. What remains to settle is the difference of the
-//! two models (the castors' 0.4 kg, the castor's trail): about 2 N, settled
+//! the castors trailing; with four castors the pair's mean penetration is
+//! that of half the merged castor's load (three unknowns cannot set four
+//! contacts: the roll shares the pair). What remains to settle is the
+//! difference of the two models (the castors' 0.4 kg, the trail, the
+//! pair's share): about 2 N, settled
 //! within 0.5 s (the chassis's pitch on the soft castor contact is the
 //! slowest mode).
 //!
@@ -105,8 +122,9 @@
 //! module). DOPRI5 is stable to `h |λ| ≈ 3.3`, i.e. to steps of about 1.5
 //! ms (with 10 ms communication steps it takes about 1.25 ms), so a 1 ms
 //! communication step is usually one internal step. With castor friction
-//! on, the swivel's stiction (`1.5 μ_s F_n b_c² / (v_s I_czz) ≈ 7400 1/s`)
-//! brings the steps down to about 0.6 ms. The step size is carried
+//! on, the swivel's stiction (`1.5 μ_s F_n b_c² / (v_s I_czz) ≈ 7400 1/s`,
+//! the same with four castors: each has half the load and half the
+//! inertia) brings the steps down to about 0.6 ms. The step size is carried
 //! from one communication step to the next. The crate has no hook to change
 //! the state between accepted steps, so the attitude quaternion is
 //! renormalised after every communication step, and the right-hand side
@@ -142,7 +160,10 @@
 //! Wheel spin rates, the planar pose `(x, y, psi)` of the logic centre (psi
 //! continuous, not wrapped), its forward speed `v` along the heading and the
 //! yaw rate `omega` about `n`, the normal forces `Fz_L`, `Fz_R`,
-//! `Fz_front`, `Fz_rear`, the slip speeds `slip_L`, `slip_R` (magnitude of
+//! `Fz_front`, `Fz_rear` (the pairs' totals with four castors), each
+//! castor's ([`Body::castor_Fz`]) and the real robot's four castors'
+//! ([`Body::Fz_castors`]: with the merged layout half a merged castor's on
+//! each castor of its pair), the slip speeds `slip_L`, `slip_R` (magnitude of
 //! the contact point's slip velocity), pitch and roll, and two Booleans:
 //! a driving wheel has lifted off (zero normal force), the robot has tipped
 //! over (tilt of the chassis z axis from `n` beyond
@@ -170,6 +191,20 @@
 //! chassis pitches 4.97 mrad nose down onto the castor and rolls 44 µrad
 //! (the heavier right wheel sinks 22 µm deeper).
 //!
+//! With four castors (`tests_four_castors`) the front pair carries 33.05 N
+//! (+0.44 % on the merged castor's 32.91 N), 15.97 N on the left and 17.09
+//! N on the right castor: the mass centre is 6.4 mm right of the axis, and
+//! the chassis's 41 µrad roll, which sets the driving wheels' difference,
+//! presses the right castor 16.3 µm deeper than the left, as a rigid
+//! chassis on compliant contacts must (to 0.02 %). The wheels carry 297.08
+//! and 313.60 N, the sum is the weight to 4e-9. In both layouts the
+//! kinematic castors swing off trailing while the robot settles (the held
+//! heading follows even µm/s of creep): after 1.5 s the front pair at
+//! −27° and −28°, its contacts 7 mm left of and 1.6 mm further from the
+//! axle than trailing; the merged front castor at −42°, 10 mm left and 3.8
+//! mm further. The pair's contacts, nearer the axle than the merged one's,
+//! carry the 0.44 % more.
+//!
 //! # Open loop against the inverse model (ch. 5)
 //!
 //! Driven by the inverse model's torques (systems/validation_ch5.toml, the
@@ -185,8 +220,7 @@
 //!
 //! # Left out
 //!
-//! The four-castor layout of the real robot (the merged pair only), the
-//! revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
+//! The revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
 //! resistance, a towed cart (DESIGN §5 lists one among AgvBody's
 //! parameters), and the upper volume's springs of ch. 4.1 item 4 (rigid
 //! here, as in the thesis's Adams model).
@@ -202,19 +236,22 @@ mod wheel_contact;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_four_castors;
 
-pub use state::{State, StateVector, N as STATE_LEN, NAMES as STATE_NAMES};
+pub use castor::CastorLayout;
+pub use state::State;
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{SVector, UnitQuaternion, Vector3};
 use ode_solvers::{Dopri5, OutputType};
 use serde::{Deserialize, Serialize};
 
-use castor::{FRONT, REAR};
+use castor::MAX_CASTORS;
 use dynamics::{Model, Rhs};
 
 use crate::inverse::{InverseModel, Slope, Tow};
 use crate::kinematics::Pose;
-use crate::robot::Robot;
+use crate::robot::{CastorSide, Robot};
 use crate::trajectory::Motion;
 
 /// Most internal steps in one communication step before it is an error.
@@ -226,6 +263,12 @@ const MAX_STEPS: u32 = 100_000;
 pub struct BodyParameters {
     /// The ground plane's slope (angle and world fall direction).
     pub slope: Slope,
+    /// The castors: the thesis's merged pair (default) or the real robot's
+    /// four (`castor` module).
+    pub castor_layout: CastorLayout,
+    /// Lateral half-spacing `y_c` \[m\] of each pair of the four-castor
+    /// layout: the castors' swivel axes at `y = ±castor_y` (`castor` module).
+    pub castor_y: f64,
     /// Castor friction (lateral, self-aligning) on. Ch. 5 has it off.
     pub castor_friction: bool,
     /// Castor lift `ℓ` \[m\]: clearance of a castor above the plane of the
@@ -248,11 +291,14 @@ pub struct BodyParameters {
 }
 
 impl Default for BodyParameters {
-    /// Flat ground, castor friction off (ch. 5), 1 mm lift, `H = 0.372 m`,
-    /// `v_a = 1 mm/s`, `rtol = 1e-6`, `atol = 1e-8` (module doc), 5 cm, 30°.
+    /// Flat ground, the merged castors (`castor_y = 0.19 m` for the four),
+    /// castor friction off (ch. 5), 1 mm lift, `H = 0.372 m`, `v_a = 1
+    /// mm/s`, `rtol = 1e-6`, `atol = 1e-8` (module doc), 5 cm, 30°.
     fn default() -> Self {
         Self {
             slope: Slope::default(),
+            castor_layout: CastorLayout::Merged,
+            castor_y: 0.19,
             castor_friction: false,
             castor_lift: 1e-3,
             upper_volume_height: 0.372,
@@ -266,10 +312,12 @@ impl Default for BodyParameters {
 }
 
 impl BodyParameters {
-    /// Checks the slope, positive lift, height, speed, tolerances and
-    /// limits (tip angle in (0, π/2]); the error names the parameter.
+    /// Checks the slope, positive castor spacing, lift, height, speed,
+    /// tolerances and limits (tip angle in (0, π/2]); the error names the
+    /// parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.slope.validate()?;
+        crate::positive("castor_y", self.castor_y)?;
         crate::positive("castor_lift", self.castor_lift)?;
         crate::positive("upper_volume_height", self.upper_volume_height)?;
         crate::positive("align_speed", self.align_speed)?;
@@ -347,8 +395,13 @@ struct Outputs {
     pitch: f64,
     roll: f64,
     tilt: f64,
+    /// Normal forces \[N\]: left and right wheel, front and rear castor pair.
     Fz: [f64; 4],
+    /// Normal force \[N\] of each castor of the layout.
+    castor_Fz: [f64; MAX_CASTORS],
     slip: [f64; 2],
+    /// Friction-circle use of the driving wheels \[1\].
+    friction_use: [f64; 2],
 }
 
 /// `a` wrapped into `[−π, π)`.
@@ -361,7 +414,7 @@ fn wrap(a: f64) -> f64 {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Body {
     model: Model,
-    y: StateVector,
+    state: State,
     t: f64,
     /// Step size to try first in the next communication step \[s\].
     h_next: f64,
@@ -385,26 +438,30 @@ impl Body {
             &Tow::default(),
         );
         let f = &rest.forces;
-        let side = if rest.castor_front { FRONT } else { REAR };
+        let side = if rest.castor_front { CastorSide::Front } else { CastorSide::Rear };
+        // The merged castor's load, shared by the castors of its pair.
+        let pair = model.castors.layout.pair(side);
         let (wc, cc) = (&model.wheel_contact, &model.castor_contact);
         let target = [
             wc.static_penetration(f.f_c1[2]),
             wc.static_penetration(f.f_c2[2]),
-            cc.static_penetration(f.f_t3z),
+            cc.static_penetration(f.f_t3z / pair.len() as f64),
         ];
         let b1 = model.wheel_centres[0].y;
-        let x_c = model.castors.wheel(side, 0.0).0.x;
+        let x_c = model.castors.wheel(pair[0], 0.0).0.x;
         // Logic-centre height, roll, pitch: Newton on the linearised
         // penetrations δ_L = A − h − b1 roll, δ_R = A − h + b1 roll,
-        // δ_c = B − h + x_c pitch, evaluated on the model's own geometry.
+        // δ_c = B − h + x_c pitch (δ_c the pair's mean), evaluated on the
+        // model's own geometry.
         let (mut h, mut roll, mut pitch) = (model.R - 0.5 * (target[0] + target[1]), 0.0, 0.0);
-        let mut y = Self::rest_state(&model, start, h, roll, pitch);
+        let mut state = Self::rest_state(&model, start, h, roll, pitch);
         for _ in 0..50 {
-            let e = model.evaluate(&y, &BodyInputs::default());
+            let e = model.evaluate_state(&state, &BodyInputs::default());
+            let castor: f64 = pair.iter().map(|&j| cc.static_penetration(e.castor_F_n[j])).sum();
             let now = [
                 wc.static_penetration(e.wheels[0].F_n),
                 wc.static_penetration(e.wheels[1].F_n),
-                cc.static_penetration(e.castor_F_n[side]),
+                castor / pair.len() as f64,
             ];
             let err = [0, 1, 2].map(|i| target[i] - now[i]);
             if err.iter().all(|e| e.abs() < 1e-13) {
@@ -414,11 +471,11 @@ impl Body {
             h += dh;
             roll += (err[1] - err[0]) / (2.0 * b1);
             pitch += (err[2] + dh) / x_c;
-            y = Self::rest_state(&model, start, h, roll, pitch);
+            state = Self::rest_state(&model, start, h, roll, pitch);
         }
         let mut body = Self {
             model,
-            y,
+            state,
             t: 0.0,
             h_next: f64::INFINITY,
             out: Outputs { psi: start.psi, ..Outputs::default() },
@@ -432,7 +489,7 @@ impl Body {
 
     /// The state at rest with the logic centre at `start` (x, y) and height
     /// `h` \[m\], heading `start.psi`, roll and pitch \[rad\], castors trailing.
-    fn rest_state(model: &Model, start: Pose, h: f64, roll: f64, pitch: f64) -> StateVector {
+    fn rest_state(model: &Model, start: Pose, h: f64, roll: f64, pitch: f64) -> State {
         let q = UnitQuaternion::from_euler_angles(roll, pitch, start.psi);
         let r_O = Vector3::new(start.x, start.y, h);
         State {
@@ -441,22 +498,34 @@ impl Body {
             v: Vector3::zeros(),
             w: Vector3::zeros(),
             spin: [0.0; 2],
-            swivel: [0.0; 2],
-            swivel_rate: [0.0; 2],
+            swivel: [0.0; MAX_CASTORS],
+            swivel_rate: [0.0; MAX_CASTORS],
         }
-        .to_vector()
     }
 
     /// Sets the castors' swivel angles \[rad\] (0: trailing for forward
-    /// travel) and their rates to zero, e.g. to start a castor turned away.
-    pub fn set_swivel(&mut self, front: f64, rear: f64) -> Result<(), String> {
-        for (name, value) in [("front swivel", front), ("rear swivel", rear)] {
-            crate::require(value.is_finite(), name, value, "finite")?;
+    /// travel), one per castor of the layout in the `castor` module's order
+    /// (merged: front, rear; four: FL, FR, RL, RR), and their rates to
+    /// zero, e.g. to start a castor turned away.
+    pub fn set_swivel(&mut self, angles: &[f64]) -> Result<(), String> {
+        let layout = self.model.castors.layout;
+        if angles.len() != layout.count() {
+            return Err(format!(
+                "AgvBody: set_swivel: {} angles for the {} castors of castor_layout {layout:?}",
+                angles.len(),
+                layout.count()
+            ));
         }
-        let mut s = State::from_vector(&self.y);
-        s.swivel = [front, rear];
-        s.swivel_rate = [0.0; 2];
-        self.y = s.to_vector();
+        for (j, &value) in angles.iter().enumerate() {
+            crate::require(
+                value.is_finite(),
+                &format!("{} swivel", layout.name(j)),
+                value,
+                "finite",
+            )?;
+        }
+        self.state.swivel[..angles.len()].copy_from_slice(angles);
+        self.state.swivel_rate = [0.0; MAX_CASTORS];
         self.refresh(&BodyInputs::default())
     }
 
@@ -468,42 +537,20 @@ impl Body {
             return Err(format!("AgvBody: step size h = {h} s at t = {} s must be > 0", self.t));
         }
         let t_end = self.t + h;
-        let p = self.model.params;
-        let (y, stats, h_next) = {
-            let rhs = Rhs { model: &self.model, inputs };
-            let h0 = self.h_next.min(h);
-            let mut solver = Dopri5::from_param(
-                rhs,
-                self.t,
-                t_end,
-                h,
-                self.y,
-                p.rtol,
-                p.atol,
-                0.9,
-                0.04,
-                0.2,
-                10.0,
-                h,
-                h0,
-                MAX_STEPS,
-                u32::MAX,
-                OutputType::Sparse,
-            );
-            let stats = solver.integrate().map_err(|e| self.diagnose(&inputs, &e.to_string()))?;
-            let ts = solver.x_out();
-            let n = ts.len();
-            let last = if n >= 2 { ts[n - 1] - ts[n - 2] } else { h };
-            let before = if n >= 3 { ts[n - 2] - ts[n - 3] } else { last };
-            let y = *solver.y_out().last().expect("the integrator stores the end state");
-            (y, stats, 1.2 * last.max(before))
+        let (state, stats, h_next) = match self.model.castors.layout {
+            CastorLayout::Merged => {
+                self.integrate::<{ state::len(CastorLayout::Merged.count()) }>(inputs, t_end, h)?
+            }
+            CastorLayout::Four => {
+                self.integrate::<{ state::len(CastorLayout::Four.count()) }>(inputs, t_end, h)?
+            }
         };
-        let saved = (self.y, self.t, self.out, self.h_next);
-        self.y = y;
+        let saved = (self.state, self.t, self.out, self.h_next);
+        self.state = state;
         self.t = t_end;
         self.h_next = h_next;
         if let Err(e) = self.refresh(&inputs) {
-            (self.y, self.t, self.out, self.h_next) = saved;
+            (self.state, self.t, self.out, self.h_next) = saved;
             return Err(e);
         }
         self.stats.communication_steps += 1;
@@ -513,35 +560,85 @@ impl Body {
         Ok(())
     }
 
+    /// DOPRI5 from the current state to `t_end` with `inputs` held and steps
+    /// of at most `h` \[s\], on the state vector of length `S` (the layout's):
+    /// the end state, the integrator's counts, and the step to try next.
+    fn integrate<const S: usize>(
+        &self,
+        inputs: BodyInputs,
+        t_end: f64,
+        h: f64,
+    ) -> Result<(State, ode_solvers::dop_shared::Stats, f64), String> {
+        let p = self.model.params;
+        let rhs = Rhs { model: &self.model, inputs };
+        let h0 = self.h_next.min(h);
+        let y0: SVector<f64, S> = self.state.to_vector();
+        let mut solver = Dopri5::from_param(
+            rhs,
+            self.t,
+            t_end,
+            h,
+            y0,
+            p.rtol,
+            p.atol,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            h,
+            h0,
+            MAX_STEPS,
+            u32::MAX,
+            OutputType::Sparse,
+        );
+        let stats = solver.integrate().map_err(|e| self.diagnose(&inputs, &e.to_string()))?;
+        let ts = solver.x_out();
+        let n = ts.len();
+        let last = if n >= 2 { ts[n - 1] - ts[n - 2] } else { h };
+        let before = if n >= 3 { ts[n - 2] - ts[n - 3] } else { last };
+        let y = solver.y_out().last().expect("the integrator stores the end state");
+        Ok((State::from_vector(y), stats, 1.2 * last.max(before)))
+    }
+
     /// After a step: renormalises the quaternion, holds the kinematic
     /// castors' headings, checks the state, and computes the outputs.
     fn refresh(&mut self, inputs: &BodyInputs) -> Result<(), String> {
         let t = self.t;
-        if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
+        let castors = self.model.castors;
+        let n = state::len(castors.count());
+        let mut y = [0.0; state::MAX_LEN];
+        self.state.write(&mut y[..n], castors.count());
+        if let Some(i) = y[..n].iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "AgvBody: state {} = {} at t = {t} s is not finite",
-                STATE_NAMES[i], self.y[i]
+                state::name(castors.layout, i),
+                y[i]
             ));
         }
-        let mut s = State::from_vector(&self.y);
+        let mut s = self.state;
         s.q = s.q.normalize();
-        let e = self.model.evaluate(&s.to_vector(), inputs);
+        let e = self.model.evaluate_state(&s, inputs);
         if !self.model.params.castor_friction {
-            for j in [FRONT, REAR] {
+            for j in 0..castors.count() {
                 let [c, sin] = e.heading[j];
                 s.swivel[j] += wrap(sin.atan2(c) - s.swivel[j]);
             }
         }
-        self.y = s.to_vector();
-        const CONTACTS: [&str; 4] = ["left wheel", "right wheel", "front castor", "rear castor"];
-        for (name, depth) in CONTACTS.iter().zip(e.depth) {
+        self.state = s;
+        for (i, depth) in e.depth[..2 + castors.count()].iter().copied().enumerate() {
             if depth.is_nan() || depth > self.model.params.max_penetration {
+                let name = match i {
+                    0 => "left wheel",
+                    1 => "right wheel",
+                    _ => castors.layout.name(i - 2),
+                };
                 return Err(format!(
                     "AgvBody: runaway penetration of the {name}: {depth} m (limit {} m) at t = {t} s",
                     self.model.params.max_penetration
                 ));
             }
         }
+        let pair_Fz = |side| castors.layout.pair(side).iter().map(|&j| e.castor_F_n[j]).sum();
         let rot = Model::rotation(&s);
         let r_O = s.r - rot * self.model.chassis.centre;
         let w = rot * s.w;
@@ -557,8 +654,23 @@ impl Body {
             pitch: (-rot[(2, 0)]).clamp(-1.0, 1.0).asin(),
             roll: rot[(2, 1)].atan2(rot[(2, 2)]),
             tilt: rot[(2, 2)].clamp(-1.0, 1.0).acos(),
-            Fz: [e.wheels[0].F_n, e.wheels[1].F_n, e.castor_F_n[FRONT], e.castor_F_n[REAR]],
+            Fz: [
+                e.wheels[0].F_n,
+                e.wheels[1].F_n,
+                pair_Fz(CastorSide::Front),
+                pair_Fz(CastorSide::Rear),
+            ],
+            castor_Fz: e.castor_F_n,
             slip: [e.wheels[0].slip, e.wheels[1].slip],
+            friction_use: e.wheels.map(|w| {
+                let grip = inputs.mu_scale * self.model.wheel_contact.mu_s * w.F_n;
+                let traction = (w.force - wheel_contact::normal() * w.F_n).norm();
+                if grip > 0.0 {
+                    traction / grip
+                } else {
+                    0.0
+                }
+            }),
         };
         if self.wheel_lifted() && self.lift_off_time.is_none() {
             self.lift_off_time = Some(t);
@@ -572,9 +684,15 @@ impl Body {
     /// The error for a failed integration from the current state: the
     /// integrator's reason and the first non-finite rate there, if any.
     fn diagnose(&self, inputs: &BodyInputs, reason: &str) -> String {
-        let rates = self.model.evaluate(&self.y, inputs).rates.to_vector();
-        let culprit = match rates.iter().position(|v| !v.is_finite()) {
-            Some(i) => format!("; the rate of the {} is {}", STATE_NAMES[i], rates[i]),
+        let castors = self.model.castors;
+        let n = state::len(castors.count());
+        let mut rates = [0.0; state::MAX_LEN];
+        let e = self.model.evaluate_state(&self.state, inputs);
+        e.rates.write(&mut rates[..n], castors.count());
+        let culprit = match rates[..n].iter().position(|v| !v.is_finite()) {
+            Some(i) => {
+                format!("; the rate of the {} is {}", state::name(castors.layout, i), rates[i])
+            }
             None => String::new(),
         };
         format!("AgvBody: integration failed in the step from t = {} s: {reason}{culprit}", self.t)
@@ -587,7 +705,12 @@ impl Body {
 
     /// The state.
     pub fn state(&self) -> State {
-        State::from_vector(&self.y)
+        self.state
+    }
+
+    /// The castor layout.
+    pub fn castor_layout(&self) -> CastorLayout {
+        self.model.castors.layout
     }
 
     /// Integrator work since the start.
@@ -607,12 +730,12 @@ impl Body {
 
     /// Left wheel spin rate `omega_L` \[rad/s\] relative to the chassis.
     pub fn omega_L(&self) -> f64 {
-        self.y[13]
+        self.state.spin[0]
     }
 
     /// Right wheel spin rate `omega_R` \[rad/s\].
     pub fn omega_R(&self) -> f64 {
-        self.y[14]
+        self.state.spin[1]
     }
 
     /// Logic centre's position `x` \[m\] on the plane.
@@ -655,14 +778,30 @@ impl Body {
         self.out.Fz[1]
     }
 
-    /// Normal force `Fz_front` \[N\] on the front castor.
+    /// Normal force `Fz_front` \[N\] on the front castor (the front pair's
+    /// total with four castors).
     pub fn Fz_front(&self) -> f64 {
         self.out.Fz[2]
     }
 
-    /// Normal force `Fz_rear` \[N\] on the rear castor.
+    /// Normal force `Fz_rear` \[N\] on the rear castor (the rear pair's
+    /// total with four castors).
     pub fn Fz_rear(&self) -> f64 {
         self.out.Fz[3]
+    }
+
+    /// Normal force \[N\] on each castor of the layout, in the `castor`
+    /// module's order (merged: front, rear; four: FL, FR, RL, RR).
+    pub fn castor_Fz(&self) -> &[f64] {
+        &self.out.castor_Fz[..self.model.castors.count()]
+    }
+
+    /// Normal forces `[Fz_FL, Fz_FR, Fz_RL, Fz_RR]` \[N\] on the real robot's
+    /// four castors: the four-castor layout's own; with the merged layout
+    /// each castor of a pair carries half of its merged castor's force (the
+    /// symmetric pair the thesis merges).
+    pub fn Fz_castors(&self) -> [f64; 4] {
+        self.model.castors.layout.real_castor_loads(&self.out.castor_Fz)
     }
 
     /// Slip speed `slip_L` \[m/s\] of the left wheel's contact point.
@@ -675,6 +814,18 @@ impl Body {
         self.out.slip[1]
     }
 
+    /// Friction-circle use `|F_t| / (mu_scale μ_s F_n)` \[1\] of the left
+    /// wheel: the share of the grip the contact uses, 1 at the friction
+    /// law's peak (slip speed `v_s`); 0 for a lifted wheel.
+    pub fn use_L(&self) -> f64 {
+        self.out.friction_use[0]
+    }
+
+    /// Friction-circle use \[1\] of the right wheel, as [`Self::use_L`].
+    pub fn use_R(&self) -> f64 {
+        self.out.friction_use[1]
+    }
+
     /// Pitch \[rad\], positive nose down.
     pub fn pitch(&self) -> f64 {
         self.out.pitch
@@ -685,9 +836,10 @@ impl Body {
         self.out.roll
     }
 
-    /// Swivel angles `[front, rear]` \[rad\] (0: trailing for forward travel).
-    pub fn swivel(&self) -> [f64; 2] {
-        [self.y[15], self.y[16]]
+    /// Swivel angles \[rad\] of the castors of the layout, in the `castor`
+    /// module's order (0: trailing for forward travel).
+    pub fn swivel(&self) -> &[f64] {
+        &self.state.swivel[..self.model.castors.count()]
     }
 
     /// A driving wheel has no normal force now.

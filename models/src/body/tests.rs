@@ -1,15 +1,21 @@
 use super::*;
 use crate::testing::{assert_close, assert_rel};
 
-const H: f64 = 1e-3;
+pub(super) const H: f64 = 1e-3;
 
-fn design_body(params: BodyParameters) -> Body {
+pub(super) fn design_body(params: BodyParameters) -> Body {
     Body::new(&Robot::design(), params, Pose::default()).unwrap()
 }
 
 /// Drives `body` open loop with the inverse model's torques for `motion(t)`
 /// sampled at the start of each communication step of `h`, for `t_end`.
-fn drive(body: &mut Body, motion: impl Fn(f64) -> Motion, mu_scale: f64, t_end: f64, h: f64) {
+pub(super) fn drive(
+    body: &mut Body,
+    motion: impl Fn(f64) -> Motion,
+    mu_scale: f64,
+    t_end: f64,
+    h: f64,
+) {
     drive_with(&InverseModel::new(&Robot::design()), body, motion, mu_scale, t_end, h);
 }
 
@@ -33,12 +39,12 @@ fn drive_with(
     }
 }
 
-fn accelerating(a: f64) -> impl Fn(f64) -> Motion {
+pub(super) fn accelerating(a: f64) -> impl Fn(f64) -> Motion {
     move |t| Motion { v: a * t, v_dot: a, omega: 0.0, omega_dot: 0.0 }
 }
 
 /// The inverse model's static solution for the design robot at heading 0.
-fn inverse_at_rest(slope: Slope) -> crate::inverse::Solution {
+pub(super) fn inverse_at_rest(slope: Slope) -> crate::inverse::Solution {
     let robot = Robot::design();
     InverseModel::new(&robot).solve(
         &Motion::default(),
@@ -127,11 +133,21 @@ fn low_friction_makes_the_wheels_spin() {
     // The wheels turn faster than the robot rolls.
     let R = Robot::design().driving_wheel.R;
     assert!(body.omega_L() * R > body.v() + 0.05);
-    // With full grip the same torques track.
+    // Sliding: the contacts use between μ_d/μ_s of the scaled grip (beyond
+    // v_d) and all of it (at v_s).
+    let c = Robot::design().wheel_contact;
+    for u in [body.use_L(), body.use_R()] {
+        assert!(u >= c.mu_d / c.mu_s - 1e-9 && u < 1.0, "{u}");
+    }
+    // With full grip the same torques track, each wheel pushing about half
+    // of M a against its μ_s F_n.
     let mut grip = design_body(BodyParameters::default());
     drive(&mut grip, accelerating(1.0), 1.0, 0.5, H);
     assert_rel(grip.v(), nominal, 0.01);
     assert!(grip.slip_L() < 0.01);
+    let half = 0.5 * grip.mass() * 1.0;
+    assert_rel(grip.use_L(), half / (c.mu_s * grip.Fz_L()), 0.1);
+    assert_rel(grip.use_R(), half / (c.mu_s * grip.Fz_R()), 0.1);
 }
 
 /// Halving the tolerances changes the end pose by far less than 1 mm.
@@ -212,7 +228,7 @@ fn a_runaway_penetration_is_an_error() {
     let err = err.expect("a penetration of decimetres");
     assert!(err.contains("runaway penetration") && err.contains("limit 0.05 m"), "{err}");
     // The body stays at its last sound state, within the limit.
-    let depth = body.model.evaluate(&body.y, &BodyInputs::default()).depth;
+    let depth = body.model.evaluate_state(&body.state, &BodyInputs::default()).depth;
     assert!(depth.iter().all(|&d| d <= 0.05) && depth[0] > 0.02, "{depth:?}");
 }
 
@@ -247,7 +263,7 @@ fn spinning_in_place_follows_the_nominal_yaw_rate() {
     assert!(body.omega_R() > 0.0 && body.omega_L() < 0.0);
     // No forward speed, no centrifugal load transfer: both wheels stay down.
     assert!(!body.wheel_lifted());
-    let [front, rear] = body.swivel();
+    let &[front, rear] = body.swivel() else { panic!("two merged castors") };
     assert_close(front, std::f64::consts::FRAC_PI_2, 0.05);
     assert_close(rear, -std::f64::consts::FRAC_PI_2, 0.05);
 }
@@ -297,7 +313,7 @@ fn holding_on_a_5_degree_slope_creeps_at_the_regularised_friction_speed() {
 fn a_swivelled_castor_realigns_with_friction_on() {
     let params = BodyParameters { castor_friction: true, ..Default::default() };
     let mut body = design_body(params);
-    body.set_swivel(170f64.to_radians(), 0.0).unwrap();
+    body.set_swivel(&[170f64.to_radians(), 0.0]).unwrap();
     let a = 0.25;
     let mut aligned_at = None;
     let robot = Robot::design();
@@ -306,7 +322,7 @@ fn a_swivelled_castor_realigns_with_friction_on() {
         let t = k as f64 * H;
         let s = inverse.solve(&accelerating(a)(t), [0.0, 0.0, -robot.g], &Tow::default());
         body.step(BodyInputs { tau_L: s.tau_L, tau_R: s.tau_R, mu_scale: 1.0 }, H).unwrap();
-        if aligned_at.is_none() && wrap(body.swivel()[FRONT]).abs() < 5f64.to_radians() {
+        if aligned_at.is_none() && wrap(body.swivel()[0]).abs() < 5f64.to_radians() {
             aligned_at = Some(body.x());
         }
     }
@@ -319,7 +335,7 @@ fn a_swivelled_castor_realigns_with_friction_on() {
     let kinematic = b_c * (85f64.to_radians().tan() / 2.5f64.to_radians().tan()).ln();
     assert_rel(travel, kinematic, 0.1);
     // And it stays aligned, the robot on course.
-    assert!(wrap(body.swivel()[FRONT]).abs() < 5f64.to_radians());
+    assert!(wrap(body.swivel()[0]).abs() < 5f64.to_radians());
     assert!(body.psi().abs() < 0.01, "{}", body.psi());
 }
 

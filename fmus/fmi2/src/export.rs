@@ -270,8 +270,36 @@ pub unsafe fn set_boolean<M: CoSimModel>(
     })
 }
 
-/// `fmi2Get/SetInteger` and `fmi2Get/SetString`: our models have no such
-/// variables, so only the arguments are checked.
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn get_integer<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    with::<M>(c, F, |inst| {
+        inst.get_integer(slice(vr, nvr, F, "vr")?, slice_mut(value, nvr, F, "value")?)
+    })
+}
+
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn set_integer<M: CoSimModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    with::<M>(c, F, |inst| {
+        inst.set_integer(slice(vr, nvr, F, "vr")?, slice(value, nvr, F, "value")?)
+    })
+}
+
+/// `fmi2Get/SetString`: our models have no String variables, so only the
+/// arguments are checked.
 ///
 /// # Safety
 /// As [`get_real`]; `value` holds `nvr` elements.

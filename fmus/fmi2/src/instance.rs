@@ -360,7 +360,49 @@ impl<M: CoSimModel> Instance<M> {
         OK
     }
 
-    /// Get/set of a type the model has no variables of (Integer, String):
+    /// Reads Enumeration variables (the only Integer-valued ones we have).
+    pub fn get_integer(&self, vrs: &[fmi2ValueReference], values: &mut [fmi2Integer]) -> Outcome {
+        const F: &str = "fmi2GetInteger";
+        self.require(F, allowed::GET)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(F, *vr)?;
+            match v.access {
+                Access::Enumeration(_, get, _) => *value = get(&self.model),
+                _ => return Err(Self::wrong_type(F, v, *vr)),
+            }
+        }
+        OK
+    }
+
+    /// Sets Enumeration variables; a value that is not an item is refused,
+    /// and a refused call changes nothing.
+    pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Integer]) -> Outcome {
+        const F: &str = "fmi2SetInteger";
+        self.require(F, allowed::SET)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(F, *vr)?;
+            let Access::Enumeration(e, ..) = v.access else {
+                return Err(Self::wrong_type(F, v, *vr));
+            };
+            self.check_settable(F, v)?;
+            if e.item(*value).is_none() {
+                return Err(format!(
+                    "{F}: '{}' = {value} is not an item of {} ({})",
+                    v.name,
+                    e.name,
+                    e.legend()
+                ));
+            }
+        }
+        for (vr, value) in vrs.iter().zip(values) {
+            if let Access::Enumeration(_, _, Some(set)) = M::variables()[*vr as usize].access {
+                set(&mut self.model, *value);
+            }
+        }
+        OK
+    }
+
+    /// Get/set of a type the model has no variables of (String):
     /// an empty call succeeds, any value reference is refused by name.
     pub fn no_variables_of_type(
         &self,

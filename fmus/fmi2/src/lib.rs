@@ -19,7 +19,7 @@ pub mod package;
 pub mod schema;
 pub mod units;
 
-pub use model::{Access, CoSimModel, ModelInfo, Variable};
+pub use model::{Access, CoSimModel, Enumeration, ModelInfo, Variable};
 
 /// Emits every FMI 2.0 Co-Simulation entry point for the model type `$m`
 /// (plus the two describing functions the packager reads the
@@ -122,14 +122,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                x::no_variables_of_type::<$m, _>(
-                    c,
-                    "fmi2GetInteger",
-                    $crate::instance::allowed::GET,
-                    vr,
-                    nvr,
-                    value,
-                )
+                x::get_integer::<$m>(c, vr, nvr, value)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBoolean(
@@ -172,14 +165,7 @@ macro_rules! export_fmu {
                 nvr: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
-                x::no_variables_of_type::<$m, _>(
-                    c,
-                    "fmi2SetInteger",
-                    $crate::instance::allowed::SET,
-                    vr,
-                    nvr,
-                    value,
-                )
+                x::set_integer::<$m>(c, vr, nvr, value)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetBoolean(

@@ -8,9 +8,10 @@
 //! value is what the accessor reads from `M::default()`, so neither can
 //! drift from the code.
 use crate::schema::{
-    self, Causality, CoSimulation, DefaultExperiment, Initial, LogCategories, LogCategory,
-    ModelDescription, ModelStructure, ModelVariables, RealAttributes, ScalarVariable, Unknown,
-    Unknowns, Variability,
+    self, Causality, CoSimulation, DefaultExperiment, EnumerationItem, EnumerationType, Initial,
+    IntegerAttributes, LogCategories, LogCategory, ModelDescription, ModelStructure,
+    ModelVariables, RealAttributes, ScalarVariable, SimpleType, TypeDefinitions, Unknown, Unknowns,
+    Variability,
 };
 use serde::{de::DeserializeOwned, Serialize};
 
@@ -81,6 +82,34 @@ pub struct Variable<M> {
 pub enum Access<M> {
     Real(fn(&M) -> f64, Option<fn(&mut M, f64)>),
     Boolean(fn(&M) -> bool, Option<fn(&mut M, bool)>),
+    /// An item of the enumeration type, by its value, through
+    /// `fmi2GetInteger`/`fmi2SetInteger` (FMI 2.0 ch. 2.2.7).
+    Enumeration(&'static Enumeration, fn(&M) -> i32, Option<fn(&mut M, i32)>),
+}
+
+/// An enumeration type (a `SimpleType` with `Enumeration` items, FMI 2.0
+/// ch. 2.2.3). Its items are numbered from 1 in the order given.
+pub struct Enumeration {
+    /// The type's name, which its variables give as `declaredType`.
+    pub name: &'static str,
+    pub description: &'static str,
+    /// Name and description of each item; item `i` has the value `i + 1`.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl Enumeration {
+    /// The item with value `value`, if there is one.
+    pub fn item(&self, value: i32) -> Option<&'static str> {
+        let index = usize::try_from(value).ok()?.checked_sub(1)?;
+        self.items.get(index).map(|(name, _)| *name)
+    }
+
+    /// `1 = first, 2 = second, …`, for messages and documentation.
+    pub fn legend(&self) -> String {
+        let items =
+            self.items.iter().enumerate().map(|(i, (name, _))| format!("{} = {name}", i + 1));
+        items.collect::<Vec<_>>().join(", ")
+    }
 }
 
 impl<M> Variable<M> {
@@ -130,6 +159,27 @@ impl<M> Variable<M> {
         get: fn(&M) -> f64,
     ) -> Self {
         Self::real(name, unit, description, Causality::Output, Variability::Continuous, get, None)
+    }
+
+    /// A fixed parameter whose values are the items of `enumeration`.
+    pub const fn enumeration_parameter(
+        name: &'static str,
+        description: &'static str,
+        enumeration: &'static Enumeration,
+        get: fn(&M) -> i32,
+        set: fn(&mut M, i32),
+    ) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: "",
+            min: None,
+            max: None,
+            depends_on: &[],
+            access: Access::Enumeration(enumeration, get, Some(set)),
+        }
     }
 
     /// A discrete Boolean output.
@@ -196,6 +246,7 @@ impl<M> Variable<M> {
         match self.access {
             Access::Real(..) => "Real",
             Access::Boolean(..) => "Boolean",
+            Access::Enumeration(..) => "Enumeration",
         }
     }
 }
@@ -212,17 +263,19 @@ pub fn variable<M: CoSimModel>(name: &str) -> Result<&'static Variable<M>, Strin
 /// tests, a tool that embeds the model), through the same accessors as
 /// `fmi2GetReal`.
 pub fn get_real<M: CoSimModel>(m: &M, name: &str) -> Result<f64, String> {
-    match variable::<M>(name)?.access {
+    let v = variable::<M>(name)?;
+    match v.access {
         Access::Real(get, _) => Ok(get(m)),
-        Access::Boolean(..) => Err(format!("'{name}' is a Boolean")),
+        _ => Err(format!("'{name}' is a {}", v.type_name())),
     }
 }
 
 /// Reads the Boolean variable `name` (see [`get_real`]).
 pub fn get_boolean<M: CoSimModel>(m: &M, name: &str) -> Result<bool, String> {
-    match variable::<M>(name)?.access {
+    let v = variable::<M>(name)?;
+    match v.access {
         Access::Boolean(get, _) => Ok(get(m)),
-        Access::Real(..) => Err(format!("'{name}' is a Real")),
+        _ => Err(format!("'{name}' is a {}", v.type_name())),
     }
 }
 
@@ -276,9 +329,11 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 ];
 
 /// Checks a variable table: unique names, known units, outputs without and
-/// inputs and parameters with a setter, dependencies on existing inputs.
+/// inputs and parameters with a setter, dependencies on existing inputs,
+/// enumerations with items and a start value that is one of them.
 pub fn check_table<M: CoSimModel>() -> Result<(), String> {
     let vars = M::variables();
+    let default = M::default();
     let id = M::INFO.model_identifier;
     for (i, v) in vars.iter().enumerate() {
         let at = format!("{id}: variable '{}'", v.name);
@@ -294,6 +349,17 @@ pub fn check_table<M: CoSimModel>() -> Result<(), String> {
         let settable = match v.access {
             Access::Real(_, s) => s.is_some(),
             Access::Boolean(_, s) => s.is_some(),
+            Access::Enumeration(e, get, s) => {
+                if e.item(get(&default)).is_none() {
+                    return Err(format!(
+                        "{at} starts at {}, which is not an item of {} ({})",
+                        get(&default),
+                        e.name,
+                        e.legend()
+                    ));
+                }
+                s.is_some()
+            }
         };
         match v.causality {
             Causality::Parameter | Causality::Input if !settable => {
@@ -349,6 +415,14 @@ pub fn model_description<M: CoSimModel>() -> Result<ModelDescription, String> {
     let non_empty = |u: Vec<Unknown>| (!u.is_empty()).then_some(Unknowns { unknowns: u });
 
     let (start, stop, step) = M::INFO.default_experiment;
+    let mut enumerations: Vec<&Enumeration> = Vec::new();
+    for v in vars {
+        if let Access::Enumeration(e, ..) = v.access {
+            if !enumerations.iter().any(|known| known.name == e.name) {
+                enumerations.push(e);
+            }
+        }
+    }
     Ok(ModelDescription {
         fmi_version: "2.0".into(),
         model_name: M::INFO.model_identifier.into(),
@@ -374,7 +448,9 @@ pub fn model_description<M: CoSimModel>() -> Result<ModelDescription, String> {
         unit_definitions: (!units.is_empty()).then(|| schema::UnitDefinitions {
             units: units.iter().filter_map(|u| crate::units::definition(u)).collect(),
         }),
-        type_definitions: None,
+        type_definitions: (!enumerations.is_empty()).then(|| TypeDefinitions {
+            simple_types: enumerations.iter().map(|e| simple_type(e)).collect(),
+        }),
         log_categories: Some(LogCategories {
             categories: LOG_CATEGORIES
                 .iter()
@@ -438,6 +514,36 @@ fn scalar_variable<M>(vr: u32, v: &Variable<M>, default: &M) -> ScalarVariable {
                 start: has_start.then(|| get(default)),
             })
         }
+        Access::Enumeration(e, get, _) => {
+            sv.enumeration = Some(IntegerAttributes {
+                declared_type: Some(e.name.into()),
+                start: has_start.then(|| get(default)),
+                ..IntegerAttributes::default()
+            })
+        }
     }
     sv
+}
+
+/// The `SimpleType` of an enumeration, its items valued from 1.
+fn simple_type(e: &Enumeration) -> SimpleType {
+    let items = e.items.iter().zip(1..);
+    SimpleType {
+        name: e.name.into(),
+        description: (!e.description.is_empty()).then(|| e.description.into()),
+        real: None,
+        integer: None,
+        boolean: None,
+        string: None,
+        enumeration: Some(EnumerationType {
+            quantity: None,
+            items: items
+                .map(|((name, description), value)| EnumerationItem {
+                    name: (*name).into(),
+                    value,
+                    description: (!description.is_empty()).then(|| (*description).into()),
+                })
+                .collect(),
+        }),
+    }
 }

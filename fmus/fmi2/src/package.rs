@@ -113,12 +113,17 @@ pub fn documentation_html<M: CoSimModel>() -> String {
         let value = match v.access {
             Access::Real(get, _) => get(&default).to_string(),
             Access::Boolean(get, _) => get(&default).to_string(),
+            Access::Enumeration(e, get, _) => {
+                let value = get(&default);
+                format!("{value} ({})", e.item(value).unwrap_or("?"))
+            }
         };
         let default_cell =
             if v.causality == Causality::Output { "(calculated)".into() } else { value };
-        let range = match (v.min, v.max) {
-            (None, None) => String::new(),
-            (min, max) => format!(
+        let range = match (&v.access, v.min, v.max) {
+            (Access::Enumeration(e, ..), ..) => e.legend(),
+            (_, None, None) => String::new(),
+            (_, min, max) => format!(
                 "[{}, {}]",
                 min.map_or("-inf".into(), |m| m.to_string()),
                 max.map_or("inf".into(), |m| m.to_string())

@@ -30,6 +30,7 @@ pub const SI_UNITS: &[(&str, BaseUnit)] = &[
     ("H", si(1, 2, -2, -2, 0)),
     ("N.m/A", si(1, 2, -2, -1, 0)),
     ("V.s/rad", si(1, 2, -2, -1, -1)),
+    ("V/rad", si(1, 2, -3, -1, -1)),
 ];
 
 /// The `Unit` definition of `name`, or `None` if it is not in [`SI_UNITS`].
@@ -60,6 +61,7 @@ mod tests {
         assert_eq!(exps("N.m.s/rad"), sub(exps("N.m"), exps("rad/s")));
         assert_eq!(exps("H"), add(exps("Ohm"), exps("s")));
         assert_eq!(exps("V.s/rad"), sub(exps("V"), exps("rad/s")));
+        assert_eq!(exps("V/rad"), sub(exps("V"), exps("rad")));
         assert_eq!(exps("N.m"), add(exps("N"), exps("m")));
     }
 

@@ -1,0 +1,347 @@
+//! The `SpeedController` FMU: the velocity-loop controller of thesis ch. 7.4
+//! (eq. 7.30 by default) sampled at `Ts`, with the voltage limit `V_max`,
+//! anti-windup and the feedforward `u_ff` ([`agv_models::controller`]).
+//!
+//! # Sampling
+//!
+//! The samples are at `t_k = t_0 + k Ts`, `t_0` the start time of
+//! `fmi2SetupExperiment` (the drive's clock starts with the experiment), `k`
+//! an integer counter: `Ts` is never accumulated. A time `t` is on sample `k`
+//! when `|(t − t_0)/Ts − k| <= 1e-9 max(k, 1)`, the relative tolerance of the
+//! instance's own time check, so a master that adds `h` repeatedly still
+//! meets the samples.
+//!
+//! - Sample `k` is taken in the `fmi2DoStep` that starts at `t_c = t_k`, from
+//!   the inputs set for `t_c`: `e[k] = omega_ref − omega_meas` and `u_ff`.
+//!   `V_a[k]` is output from `t_k` on and held until `t_{k+1}`.
+//! - While the unit sits on a sample instant it has not taken yet (right
+//!   after `fmi2ExitInitializationMode`, at `t_0`, and after a step that ends
+//!   on `t_k`), its outputs are that sample previewed from the current inputs:
+//!   `V_a` is a direct feedthrough there, declared in `ModelStructure`. A
+//!   master that reads the outputs before the first step gets `V_a[0]`, and
+//!   one that sets the inputs for `t_k` and then reads gets `V_a[k]`.
+//! - Between samples the outputs are held and do not depend on the inputs.
+//! - A step may start anywhere but must end on or before the next sample
+//!   instant. A step with a sample strictly inside it (`t_c < t_k < t_c + h`)
+//!   cannot take that sample from the inputs at `t_k`, which the master has
+//!   not set, and is refused with `fmi2Error` naming `t_c`, `h` and `Ts`: use
+//!   `h = Ts` or an integer fraction of it.
+//!
+//! Parameters are fixed: the controller is rebuilt, at rest, whenever one is
+//! set, so the outputs in initialization mode already use them.
+#![allow(non_snake_case)]
+
+use agv_models::controller::{Controller, DiscreteController, Discretisation};
+use fmi2::schema::Variability;
+use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
+use serde::{Deserialize, Serialize};
+
+/// One sample of the controller: what the outputs show.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+struct Sample {
+    /// Armature voltage `V_a` \[V\].
+    V_a: f64,
+    /// Speed error `e = omega_ref − omega_meas` [rad/s].
+    error: f64,
+    saturated: bool,
+}
+
+/// The unit's state: parameters, inputs, the running controller and its clock.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SpeedControllerFmu {
+    /// Velocity constant `K` \[V/rad\] (eq. 7.22, 7.30).
+    K: f64,
+    /// Lag pairs `(z_i, p_i)` [rad/s] (eq. 7.30); `(0, 0)` is absent.
+    z1: f64,
+    p1: f64,
+    z2: f64,
+    p2: f64,
+    /// Sample period `Ts` \[s\].
+    Ts: f64,
+    /// Supply limit `V_max` \[V\]; `0` means none.
+    V_max: f64,
+    method: Discretisation,
+    /// Reference and measured motor speed [rad/s], feedforward voltage \[V\].
+    omega_ref: f64,
+    omega_meas: f64,
+    u_ff: f64,
+    /// The controller the parameters give, or why they give none.
+    controller: Result<DiscreteController, String>,
+    /// Start time `t_0` \[s\] and the unit's time \[s\].
+    t0: f64,
+    time: f64,
+    /// Index of the next sample to take.
+    next: u64,
+    /// The last sample taken.
+    held: Sample,
+}
+
+impl Default for SpeedControllerFmu {
+    /// Eq. 7.30 at `Ts = 0.05 s`, Tustin, `V_max = 48 V`.
+    fn default() -> Self {
+        let c = Controller::eq7_30();
+        let mut m = Self {
+            K: c.K,
+            z1: c.lags[0].z,
+            p1: c.lags[0].p,
+            z2: c.lags[1].z,
+            p2: c.lags[1].p,
+            Ts: agv_models::controller::parameters::DEFAULT_TS,
+            V_max: agv_models::controller::parameters::DEFAULT_V_MAX,
+            method: Discretisation::Tustin,
+            omega_ref: 0.0,
+            omega_meas: 0.0,
+            u_ff: 0.0,
+            controller: Err(String::new()),
+            t0: 0.0,
+            time: 0.0,
+            next: 0,
+            held: Sample::default(),
+        };
+        m.rebuild();
+        m
+    }
+}
+
+impl SpeedControllerFmu {
+    /// Builds the controller from the parameters, at rest.
+    fn rebuild(&mut self) {
+        self.controller = Controller::from_pairs(self.K, &[(self.z1, self.p1), (self.z2, self.p2)])
+            .and_then(|c| DiscreteController::new(&c, self.method, self.Ts, self.V_max));
+    }
+
+    /// Whether `t` \[s\] is on sample `k` (crate doc).
+    #[inline]
+    fn on_sample(&self, t: f64, k: u64) -> bool {
+        ((t - self.t0) / self.Ts - k as f64).abs() <= 1e-9 * k.max(1) as f64
+    }
+
+    /// What the outputs show now (crate doc); NaN while the parameters give
+    /// no controller (initialization mode only: leaving it then fails).
+    fn now(&self) -> Sample {
+        match &self.controller {
+            Ok(c) if self.on_sample(self.time, self.next) => {
+                let error = self.omega_ref - self.omega_meas;
+                let V_a = c.output(error, self.u_ff);
+                Sample { V_a, error, saturated: c.is_saturated(V_a) }
+            }
+            Ok(_) => self.held,
+            Err(_) => Sample { V_a: f64::NAN, error: f64::NAN, saturated: false },
+        }
+    }
+}
+
+/// The `method` parameter's items, in [`Discretisation::ALL`]'s order.
+static METHOD: Enumeration = Enumeration {
+    name: "Discretisation",
+    description: "how the continuous controller is sampled",
+    items: &[
+        ("tustin", "bilinear s = (2/Ts)(z - 1)/(z + 1), no prewarping"),
+        ("zoh", "zero-order hold: step invariant"),
+        ("forward-euler", "s = (z - 1)/Ts"),
+        ("backward-euler", "s = (z - 1)/(z Ts)"),
+    ],
+};
+
+fn method_value(m: &SpeedControllerFmu) -> i32 {
+    Discretisation::ALL.iter().position(|d| *d == m.method).expect("ALL lists every method") as i32
+        + 1
+}
+
+type V = Variable<SpeedControllerFmu>;
+
+const INPUTS: &[&str] = &["omega_ref", "omega_meas", "u_ff"];
+
+static VARIABLES: [V; 14] = [
+    V::input(
+        "omega_ref",
+        "rad/s",
+        "reference motor speed",
+        |m| m.omega_ref,
+        |m, v| m.omega_ref = v,
+    ),
+    V::input(
+        "omega_meas",
+        "rad/s",
+        "measured motor speed",
+        |m| m.omega_meas,
+        |m, v| m.omega_meas = v,
+    ),
+    V::input(
+        "u_ff",
+        "V",
+        "feedforward voltage, added before the limit",
+        |m| m.u_ff,
+        |m, v| m.u_ff = v,
+    ),
+    // Piecewise constant between samples: discrete, not continuous.
+    V {
+        variability: Variability::Discrete,
+        ..V::output("V_a", "V", "armature voltage of the last sample, held until the next", |m| {
+            m.now().V_a
+        })
+        .depends_on(INPUTS)
+    },
+    V {
+        variability: Variability::Discrete,
+        ..V::output(
+            "error",
+            "rad/s",
+            "speed error omega_ref - omega_meas of the last sample",
+            |m| m.now().error,
+        )
+        .depends_on(&["omega_ref", "omega_meas"])
+    },
+    V::boolean_output("saturated", "V_a sits at the limit +-V_max", |m| m.now().saturated)
+        .depends_on(INPUTS),
+    V::parameter(
+        "K",
+        "V/rad",
+        "velocity constant K_cw (eq. 7.22, 7.30)",
+        |m| m.K,
+        |m, v| {
+            m.K = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "z1",
+        "rad/s",
+        "zero of lag 1 (eq. 7.30); z1 = p1 = 0: absent",
+        |m| m.z1,
+        |m, v| {
+            m.z1 = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "p1",
+        "rad/s",
+        "pole of lag 1 (eq. 7.30)",
+        |m| m.p1,
+        |m, v| {
+            m.p1 = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "z2",
+        "rad/s",
+        "zero of lag 2 (eq. 7.30); z2 = p2 = 0: absent",
+        |m| m.z2,
+        |m, v| {
+            m.z2 = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "p2",
+        "rad/s",
+        "pole of lag 2 (eq. 7.30)",
+        |m| m.p2,
+        |m, v| {
+            m.p2 = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "Ts",
+        "s",
+        "sample period (ch. 7.3)",
+        |m| m.Ts,
+        |m, v| {
+            m.Ts = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::parameter(
+        "V_max",
+        "V",
+        "supply limit on |V_a|; 0 = no limit",
+        |m| m.V_max,
+        |m, v| {
+            m.V_max = v;
+            m.rebuild()
+        },
+    )
+    .min(0.0),
+    V::enumeration_parameter("method", "discretisation", &METHOD, method_value, |m, v| {
+        m.method = Discretisation::ALL[v as usize - 1];
+        m.rebuild()
+    }),
+];
+
+impl CoSimModel for SpeedControllerFmu {
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "SpeedController",
+        description: "Speed controller of the Agilino AGV's drives (thesis eq. 7.30) sampled at Ts, with voltage limit, anti-windup and feedforward",
+        default_experiment: (0.0, 1.0, 0.05),
+        equations: "C(s) = K/s (1 + s/z1)/(1 + s/p1) (1 + s/z2)/(1 + s/p2)   (eq. 7.29-7.30)\n\
+                    defaults K = 23.75 V/rad (eq. 7.22), z1 = 0.004, p1 = 0.001, z2 = 0.0004, p2 = 0.0001 rad/s\n\
+                    sampled at t_k = t_0 + k Ts (Ts = 0.05 s) by method (Tustin without prewarping by default):\n\
+                    x[k+1] = x[k] + Psi x[k] + Gamma e[k],  u[k] = C x[k] + D e[k],  e = omega_ref - omega_meas\n\
+                    V_a[k] = clamp(u[k] + u_ff[k], -V_max, V_max), held until t_(k+1)\n\
+                    anti-windup: the integrator state is set so that u[k] = V_a[k] - u_ff[k], and at the limit\n\
+                    an update that would move the output further out is skipped\n\
+                    a step must end on or before the next sample instant",
+    };
+
+    fn variables() -> &'static [V] {
+        &VARIABLES
+    }
+
+    fn set_start_time(&mut self, start: f64) {
+        self.t0 = start;
+        self.time = start;
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        self.controller.as_ref().map(|_| ()).map_err(Clone::clone)
+    }
+
+    #[inline]
+    fn do_step(&mut self, t: f64, h: f64, _warnings: &mut Vec<String>) -> Result<(), String> {
+        let take = self.on_sample(t, self.next);
+        // The first sample instant the step must not pass.
+        let last = self.next + u64::from(take);
+        let t_last = self.t0 + last as f64 * self.Ts;
+        if t + h > t_last && !self.on_sample(t + h, last) {
+            return Err(format!(
+                "the step from t_c = {t} s over h = {h} s passes the sample at t = {t_last} s \
+                 (Ts = {} s), which needs the inputs at its own instant; end each step on or \
+                 before the next sample (h = Ts or an integer fraction of it)",
+                self.Ts
+            ));
+        }
+        if take {
+            let c = self.controller.as_mut().expect("fmi2ExitInitializationMode checked it");
+            let error = self.omega_ref - self.omega_meas;
+            let V_a = c.sample(error, self.u_ff);
+            self.held = Sample { V_a, error, saturated: c.is_saturated(V_a) };
+            self.next += 1;
+        }
+        self.time = t + h;
+        Ok(())
+    }
+}
+
+fmi2::export_fmu!(SpeedControllerFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_is_valid_and_the_items_are_the_methods() {
+        fmi2::model::check_table::<SpeedControllerFmu>().unwrap();
+        let names: Vec<&str> = METHOD.items.iter().map(|(n, _)| *n).collect();
+        let methods: Vec<&str> = Discretisation::ALL.iter().map(|d| d.name()).collect();
+        assert_eq!(names, methods);
+    }
+}

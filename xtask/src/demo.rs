@@ -1,149 +1,156 @@
-//! The demo: the BldcMotor and Gearbox FMUs, loaded with the project's
-//! importer, under a 24 V step. The wheel is held at standstill for 20 ms
-//! (the current rises to the stall value V_a/R_a), then released as a
-//! lifted wheel (ch. 6.1): it spins up against the friction of eq. 6.6 to
-//! the free-running speed, which the demo also computes in closed form.
-//!
-//! The coupling is a minimal fixed-step master written out by hand (the
-//! orchestrator will run such systems from a description): Gauss-Seidel
-//! order motor -> gearbox -> wheel at h = 0.1 ms, the wheel's inertia
-//! J_tot of eq. 4.18 integrated with explicit Euler from the gearbox torque.
-#![allow(non_snake_case)]
-
-use agv_models::gearbox::{GearboxParameters, TransmissionInertia};
-use agv_models::motor::MotorParameters;
-use fmi2::import::{Fmu, Instance};
+//! The demo, the project's main job: the robot in closed loop (thesis ch.
+//! 7.4, `systems/closed_loop.toml`) on test 4's 90 degree turn. The
+//! Trajectory's motor-speed references drive the two SpeedControllers
+//! (eq. 7.30 at Ts = 50 ms), BldcMotors, Gearboxes and AgvBody, run by the
+//! release `agvsim` at a 1 ms macro step into `target/demo/`, with its
+//! plots. The demo then prints what an engineer asks of the run: how far
+//! the real path ends from the nominal one, the peak wheel torques and
+//! motor currents, the lowest normal force (a wheel near lift-off), the
+//! worst use of the friction circle (near slip), and the real-time factor
+//! with each unit's share of the time. Peaks and minima are those of the
+//! recorded samples (every 10 ms).
+use serde_json::Value;
 use std::path::Path;
+use std::process::Command;
 
-const V_A: f64 = 24.0;
-const H: f64 = 1e-4;
-const RELEASE: f64 = 0.02;
-const STOP: f64 = 0.2;
+/// The system, relative to the workspace root.
+const SYSTEM: &str = "systems/closed_loop.toml";
 
-/// An instance in step mode with the given start values.
-fn start(fmu: &Fmu, name: &str, values: &[(&str, f64)]) -> Result<Unit, String> {
-    let md = fmu.model_description();
-    let vr = |n: &str| {
-        md.variable(n).map(|v| v.value_reference).ok_or(format!("{} has no {n}", md.model_name))
-    };
-    let mut inst = fmu.instantiate(name, true).map_err(|e| e.to_string())?;
-    let (names, starts): (Vec<&str>, Vec<f64>) = values.iter().copied().unzip();
-    let vrs = names.iter().map(|n| vr(n)).collect::<Result<Vec<_>, _>>()?;
-    (|| {
-        inst.setup_experiment(None, 0.0, Some(STOP))?;
-        inst.set_real(&vrs, &starts)?;
-        inst.enter_initialization_mode()?;
-        inst.exit_initialization_mode()
-    })()
-    .map_err(|e| e.to_string())?;
-    let names =
-        md.model_variables.variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
-    Ok(Unit { inst, names })
+/// Runs the closed loop with the FMUs in `fmus` and the release `agvsim`
+/// at `agvsim`, into `out`, and prints its summary.
+pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), String> {
+    let source = root.join(SYSTEM);
+    let text =
+        std::fs::read_to_string(&source).map_err(|e| format!("{}: {e}", source.display()))?;
+    // The file names its FMUs relative to systems/; point them at `fmus`.
+    let text = text.replace("\"../target/fmus/", &format!("\"{}/", fmus.display()));
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let system = out.join("closed_loop.toml");
+    std::fs::write(&system, text).map_err(|e| format!("{}: {e}", system.display()))?;
+    crate::run(Command::new(agvsim).arg("run").arg(&system).arg("--out").arg(out))?;
+
+    let results = Results::read(&out.join("results.csv"))?;
+    let summary = std::fs::read_to_string(out.join("summary.json"))
+        .map_err(|e| format!("summary.json: {e}"))
+        .and_then(|t| {
+            serde_json::from_str::<Value>(&t).map_err(|e| format!("summary.json: {e}"))
+        })?;
+    print_summary(&results, &summary)?;
+    println!("plots and results.csv in {}", out.display());
+    Ok(())
 }
 
-/// An instance addressed by variable name.
-struct Unit {
-    inst: Instance,
-    names: Vec<(String, u32)>,
+/// `results.csv`: the header and the rows.
+struct Results {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
 }
 
-impl Unit {
-    fn vr(&self, name: &str) -> u32 {
-        self.names
+impl Results {
+    fn read(path: &Path) -> Result<Self, String> {
+        let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        let mut reader = csv::Reader::from_path(path).map_err(|e| fail(&e))?;
+        let header = reader.headers().map_err(|e| fail(&e))?.iter().map(str::to_owned).collect();
+        let rows = reader
+            .records()
+            .map(|r| {
+                let r = r.map_err(|e| fail(&e))?;
+                r.iter().map(|f| f.parse::<f64>().map_err(|e| fail(&e))).collect()
+            })
+            .collect::<Result<_, String>>()?;
+        Ok(Self { header, rows })
+    }
+
+    fn column(&self, name: &str) -> Result<Vec<f64>, String> {
+        let i = self
+            .header
             .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, vr)| *vr)
-            .expect("variable of the demo's units")
+            .position(|h| h == name)
+            .ok_or_else(|| format!("results.csv has no column {name}"))?;
+        Ok(self.rows.iter().map(|r| r[i]).collect())
     }
-    fn get(&mut self, name: &str) -> Result<f64, String> {
-        let mut v = [0.0];
-        self.inst.get_real(&[self.vr(name)], &mut v).map_err(|e| e.to_string())?;
-        Ok(v[0])
+
+    fn last(&self, name: &str) -> Result<f64, String> {
+        self.column(name)?.last().copied().ok_or_else(|| "results.csv has no rows".into())
     }
-    fn set(&mut self, name: &str, value: f64) -> Result<(), String> {
-        self.inst.set_real(&[self.vr(name)], &[value]).map(|_| ()).map_err(|e| e.to_string())
+
+    /// The largest `|value|` of `name` and its time.
+    fn peak(&self, name: &str) -> Result<(f64, f64), String> {
+        let t = self.column("time")?;
+        let v = self.column(name)?;
+        Ok(v.iter().zip(&t).fold(
+            (0.0, 0.0),
+            |best, (v, t)| {
+                if v.abs() > best.0 {
+                    (v.abs(), *t)
+                } else {
+                    best
+                }
+            },
+        ))
     }
-    fn step(&mut self, t: f64) -> Result<(), String> {
-        self.inst.do_step(t, H).map(|_| ()).map_err(|e| e.to_string())
+
+    /// The smallest value of `name` and its time.
+    fn minimum(&self, name: &str) -> Result<(f64, f64), String> {
+        let t = self.column("time")?;
+        let v = self.column(name)?;
+        Ok(v.iter().zip(&t).fold(
+            (f64::INFINITY, 0.0),
+            |best, (v, t)| {
+                if *v < best.0 {
+                    (*v, *t)
+                } else {
+                    best
+                }
+            },
+        ))
     }
 }
 
-pub fn run(fmus: &Path) -> Result<(), String> {
-    let load = |id: &str| Fmu::load(&fmus.join(format!("{id}.fmu"))).map_err(|e| e.to_string());
-    let gear_params = GearboxParameters::default();
-    let n = gear_params.n;
-    let J = TransmissionInertia::default().J_tot(n);
-    // The lifted wheel is J_eff; omega_t is widened to the stable bound at H.
-    let omega_t = 0.1;
-    let mut motor = start(&load("BldcMotor")?, "motor", &[("V_a", V_A)])?;
-    let mut gear = start(&load("Gearbox")?, "gear", &[("J_eff", J), ("omega_t", omega_t)])?;
-
-    println!("BldcMotor + Gearbox: V_a = {V_A} V step; wheel held until {} ms, then free (lifted, J_tot = {J:.4} kg.m2)", RELEASE * 1e3);
-    println!(
-        "{:>8} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}",
-        "t [ms]", "i_a [A]", "tau_m", "tau_f", "tau_w", "omega_m", "omega_w"
-    );
-    let report =
-        [0.0, 1e-3, 2e-3, 5e-3, 0.01, 0.02, 0.021, 0.022, 0.025, 0.03, 0.04, 0.06, 0.1, 0.15, 0.2];
-    let steps = (STOP / H).round() as u64;
-    let mut omega_w = 0.0;
-    let mut i_stall = 0.0;
-    for k in 0..=steps {
-        let t = k as f64 * H;
-        // Gauss-Seidel exchange: wheel -> gearbox -> motor -> gearbox.
-        gear.set("omega_w", omega_w)?;
-        motor.set("omega_m", gear.get("omega_m")?)?;
-        gear.set("tau_m", motor.get("tau_m")?)?;
-        let tau_w = gear.get("tau_w")?;
-        if report.iter().any(|r| (r / H).round() as u64 == k) {
-            println!(
-                "{:>8.1} {:>10.3} {:>10.4} {:>10.4} {:>10.3} {:>10.3} {:>10.4}",
-                t * 1e3,
-                motor.get("i_a")?,
-                motor.get("tau_m")?,
-                gear.get("tau_f")?,
-                tau_w,
-                gear.get("omega_m")?,
-                omega_w
-            );
-        }
-        if k == steps {
-            break;
-        }
-        let release = (RELEASE / H).round() as u64;
-        if k == release {
-            i_stall = motor.get("i_a")?;
-        }
-        if k >= release {
-            omega_w += H * tau_w / J;
-        }
-        motor.step(t)?;
-        gear.step(t)?;
-    }
-
-    // Closed forms: stall current, and the free-running speed where the
-    // motor torque K_m (V_a - K_w w)/R_a equals f_coul + f_visc (w - omega_t).
-    let m = MotorParameters::default();
-    let f = gear_params.friction;
-    let omega_free =
-        (m.K_m * V_A / m.R_a - f.f_coul + f.f_visc * omega_t) / (m.K_m * m.K_w / m.R_a + f.f_visc);
+fn print_summary(r: &Results, summary: &Value) -> Result<(), String> {
+    let (xn, yn, psin) = (r.last("traj.x")?, r.last("traj.y")?, r.last("traj.psi")?);
+    let (x, y, psi) = (r.last("body.x")?, r.last("body.y")?, r.last("body.psi")?);
     println!();
-    let i_rl = V_A / m.R_a * (1.0 - (-RELEASE / m.tau_arm()).exp());
+    println!("closed loop on test 4 ({SYSTEM}):");
     println!(
-        "current at {} ms, wheel held: {i_stall:.6} A (RL step V_a/R_a (1 - exp(-t/tau_arm)) = {i_rl:.6} A; stall V_a/R_a = {:.3} A)",
-        RELEASE * 1e3,
-        V_A / m.R_a
+        "  end point: nominal ({xn:.4}, {yn:.4}) m, real ({x:.4}, {y:.4}) m: {:.1} mm apart; heading off by {:.3} deg",
+        1e3 * (x - xn).hypot(y - yn),
+        (psi - psin).to_degrees()
     );
+    for (what, unit, names) in [
+        ("wheel torque", "N.m", ["gear_L.tau_w", "gear_R.tau_w"]),
+        ("motor current", "A", ["motor_L.i_a", "motor_R.i_a"]),
+        ("armature voltage", "V", ["ctrl_L.V_a", "ctrl_R.V_a"]),
+    ] {
+        let [(l, tl), (rr, tr)] = [r.peak(names[0])?, r.peak(names[1])?];
+        println!(
+            "  peak {what}: left {l:.3} {unit} at {tl:.2} s, right {rr:.3} {unit} at {tr:.2} s"
+        );
+    }
+    let wheels = [r.minimum("body.Fz_L")?, r.minimum("body.Fz_R")?];
+    let (f, t) = if wheels[0].0 <= wheels[1].0 { wheels[0] } else { wheels[1] };
+    println!("  lowest driving-wheel normal force: {f:.2} N at {t:.2} s");
+    let uses = [r.peak("body.use_L")?, r.peak("body.use_R")?];
+    let (u, t) = if uses[0].0 >= uses[1].0 { uses[0] } else { uses[1] };
+    println!("  worst friction-circle use |F_t|/(mu_s F_n): {:.1} % at {t:.2} s", 100.0 * u);
+    let number = |key: &str| summary[key].as_f64().ok_or(format!("summary.json has no {key}"));
     println!(
-        "free-running motor speed at {} ms: {:.3} rad/s (closed form {omega_free:.3} rad/s)",
-        STOP * 1e3,
-        n * omega_w
+        "  {} steps of {} s in {:.3} s: real-time factor {:.1}",
+        number("steps")?,
+        number("step")?,
+        number("wall_time_s")?,
+        number("real_time_factor")?
     );
-    println!(
-        "time constants: electrical tau_arm = {:.2} ms, mechanical (lifted wheel) tau_mec = {:.2} ms (eq. 7.19)",
-        m.tau_arm() * 1e3,
-        m.tau_mec(J / (n * n)) * 1e3
-    );
-    println!("note: the free speed lies beyond the friction fit's validity range (|omega_m| <= 166.4 rad/s, ch. 6.1)");
+    let wall = number("wall_time_s")?;
+    let components = summary["components"].as_array().ok_or("summary.json has no components")?;
+    let mut shares = Vec::new();
+    let mut busy = 0.0;
+    for c in components {
+        let time = c["time_s"].as_f64().ok_or("summary.json: a component without time_s")?;
+        busy += time;
+        shares.push(format!("{} {:.0} %", c["name"].as_str().unwrap_or("?"), 100.0 * time / wall));
+    }
+    shares.push(format!("master {:.0} %", 100.0 * (wall - busy) / wall));
+    println!("  share of the wall time: {}", shares.join(", "));
     Ok(())
 }

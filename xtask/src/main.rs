@@ -2,7 +2,7 @@
 //!
 //! - `cargo xtask fmus`: build every unit in release mode and package it as
 //!   `target/fmus/<ModelIdentifier>.fmu`;
-//! - `cargo xtask demo`: the main job (for now the motor + gearbox demo);
+//! - `cargo xtask demo`: the main job, the closed-loop robot on test 4;
 //! - `cargo xtask test`: every Rust test, then the FMPy tests in a virtual
 //!   environment made from `tests/requirements.txt`;
 //! - `cargo xtask bench`: the benchmarks.
@@ -16,6 +16,7 @@ use std::process::{Command, ExitCode};
 const UNITS: &[&str] = &[
     "bldc_motor",
     "gearbox",
+    "speed_controller",
     "trajectory",
     "inverse_dynamics",
     "agv_body",
@@ -28,7 +29,17 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("fmus") => build_fmus().map(|_| ()),
-        Some("demo") => build_fmus().and_then(|dir| demo::run(&dir)),
+        Some("demo") => build_fmus().and_then(|fmus| {
+            run(Command::new(cargo()).args([
+                "build",
+                "--release",
+                "--quiet",
+                "-p",
+                "orchestrator",
+            ]))?;
+            let agvsim = target_dir().join("release").join("agvsim");
+            demo::run(&root(), &fmus, &agvsim, &target_dir().join("demo"))
+        }),
         Some("test") => test(),
         Some("bench") => build_fmus().and_then(|fmus| {
             run(Command::new(cargo())

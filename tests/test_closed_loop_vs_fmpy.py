@@ -1,0 +1,46 @@
+"""The closed loop of ch. 7.4 (systems/closed_loop.toml: Trajectory, two
+SpeedControllers, BldcMotors and Gearboxes, AgvBody) through agvsim and
+through the FMPy master of test_orchestrator_vs_fmpy, same step and same
+Gauss-Seidel order: every recorded value agrees to 1e-9 (issue 6).
+
+The run is the ch. 7.4 test (straight, 1 m/s2 ramp to 0.5 m/s) cut at 3 s:
+the ramp, the controllers' first 60 samples and the start of the cruise,
+enough to exercise every coupling while keeping the Python master short."""
+import json
+import pathlib
+import subprocess
+
+from conftest import FMU_DIR, agvsim_bin
+from test_orchestrator_vs_fmpy import fmpy_master, read_results
+
+SYSTEM = pathlib.Path(__file__).parent.parent / "systems" / "closed_loop.toml"
+
+def scenario_file(tmp_path) -> pathlib.Path:
+    """closed_loop.toml with the scenario's parameters, 3 s, FMUs from FMU_DIR."""
+    text = SYSTEM.read_text().replace('"../target/fmus/', f'"{FMU_DIR}/')
+    text = text.replace("stop = 24.5", "stop = 3.0")
+    text = text.replace('[components.traj]\nfmu = "', '[components.traj]\nparameters = '
+                        '{ turn_angle = 0.0, v_max = 0.5, a_max = 1.0 }\nfmu = "')
+    path = tmp_path / "closed_loop.toml"
+    path.write_text(text)
+    return path
+
+
+def test_closed_loop_through_fmpy_equals_agvsim(tmp_path):
+    system = scenario_file(tmp_path)
+    out = tmp_path / "out"
+    done = subprocess.run([agvsim_bin(), "run", str(system), "--out", str(out), "--quiet"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    order = json.loads((out / "summary.json").read_text())["order"]
+    header, got = read_results(out / "results.csv")
+    columns, want = fmpy_master(system, "gauss-seidel", order)
+    assert header == ["time", *columns] and len(got) == len(want)
+    for i, name in enumerate(header):
+        worst = max(abs(g[i] - w[i]) for g, w in zip(got, want))
+        assert worst <= 1e-9, f"{name}: agvsim and FMPy differ by {worst}"
+    # The loop did its job: both motors follow the 250 rad/s^2 ramp to
+    # 125 rad/s (0.5 m/s) within a few rad/s by the end.
+    end = got[-1]
+    for motor in ["gear_L.omega_m", "gear_R.omega_m"]:
+        assert abs(end[header.index(motor)] - 125.0) < 5.0, (motor, end[header.index(motor)])

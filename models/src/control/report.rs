@@ -1,0 +1,207 @@
+//! A controller's figures, continuous and sampled side by side, each against
+//! its requirement with pass or fail (thesis tables 7.2–7.3 with eq.
+//! 7.22–7.28's bounds), plus the data for the plots: Bode/Nichols points of
+//! both loop functions, the `S_p` and `T_p` loci, step and ramp responses.
+//!
+//! The sampled loop is the controller discretised by Tustin at the
+//! specification's `Ts` around the held plant ([`SampledLoop`]). The
+//! requirement on the rise time reads the definition [`Specification::rise`]
+//! names; the other rise time, the overshoot at the samples and the ramp
+//! error after 1 s are shown for information.
+
+// GM, PM, S_p, T_p keep the thesis's symbols.
+#![allow(non_snake_case)]
+
+use std::fmt::Write;
+
+use serde::{Deserialize, Serialize};
+
+use super::analysis::{analyse, LoopAnalysis, LoopFigures, RAMP_CHECK_TIME};
+use super::continuous::ContinuousLoop;
+use super::frequency::dB;
+use super::nichols::{locus, Locus, NicholsPoint};
+use super::plant::Plant;
+use super::requirements::{Requirements, RiseTime, Specification};
+use super::sampled::SampledLoop;
+use crate::controller::Controller;
+
+/// What a requirement asks of a figure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Bound {
+    AtMost(f64),
+    AtLeast(f64),
+    /// Strictly positive (stability).
+    Positive,
+}
+
+/// Relative slack of [`Bound::passes`]: a figure on its bound up to rounding
+/// passes (eq. 7.30's `K = K_cw` gives `e_ss = ē` exactly).
+const ROUNDING: f64 = 1e-9;
+
+impl Bound {
+    /// Whether `value` meets the bound, to a relative 1e-9 (rounding).
+    pub fn passes(&self, value: f64) -> bool {
+        self.violation(value) <= ROUNDING
+    }
+
+    /// How far `value` is beyond the bound, relative to it: `> 0` fails, `<=
+    /// 0` passes (`Positive`: `−∞` when met, `1 − value` when not).
+    pub fn violation(&self, value: f64) -> f64 {
+        match *self {
+            Bound::AtMost(b) => (value - b) / b.abs(),
+            Bound::AtLeast(b) => (b - value) / b.abs(),
+            Bound::Positive if value > 0.0 => f64::NEG_INFINITY,
+            Bound::Positive => 1.0 - value,
+        }
+    }
+}
+
+/// One figure of a loop and its requirement.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Check {
+    /// What the figure is.
+    pub name: &'static str,
+    /// Unit of `value` and of the bound.
+    pub unit: &'static str,
+    /// The requirement (`None`: shown for information).
+    pub bound: Option<Bound>,
+    /// The figure (`+∞` for a time never reached; `None`: not defined for
+    /// this loop).
+    pub value: Option<f64>,
+}
+
+impl Check {
+    /// `Some(pass)` for a bounded, defined figure.
+    pub fn passes(&self) -> Option<bool> {
+        Some(self.bound?.passes(self.value?))
+    }
+}
+
+/// The figures of `f` as checks against `requirements` and `spec`.
+pub fn checks(f: &LoopFigures, requirements: &Requirements, spec: &Specification) -> Vec<Check> {
+    let r = requirements;
+    let never = |t: Option<f64>| Some(t.unwrap_or(f64::INFINITY));
+    let rise = |definition| (spec.rise == definition).then_some(Bound::AtMost(spec.t_r));
+    let check = |name, unit, bound, value| Check { name, unit, bound, value };
+    vec![
+        check("slowest closed-loop decay rate", "1/s", Some(Bound::Positive), Some(f.decay_rate)),
+        check(
+            "overshoot",
+            "%",
+            Some(Bound::AtMost(spec.overshoot_pct)),
+            Some(f.step.overshoot_pct),
+        ),
+        check("overshoot at the samples", "%", None, f.overshoot_samples_pct),
+        check("rise time 0-100 %", "s", rise(RiseTime::ZeroToHundred), never(f.step.t_100)),
+        check("rise time 10-90 %", "s", rise(RiseTime::TenToNinety), never(f.step.t_r_10_90())),
+        check("settling time", "s", Some(Bound::AtMost(spec.t_s)), never(f.step.t_s)),
+        check("ramp error after 1 s", "rad/s", None, f.ramp_error_1s),
+        check("steady ramp error", "rad/s", Some(Bound::AtMost(spec.e_bar)), Some(f.ramp_error_ss)),
+        check(
+            "crossover",
+            "rad/s",
+            Some(Bound::AtLeast(r.omega_c)),
+            Some(f.frequency.omega_c.unwrap_or(0.0)),
+        ),
+        check("gain margin", "dB", Some(Bound::AtLeast(dB(r.GM))), Some(dB(f.frequency.GM))),
+        check("phase margin", "deg", Some(Bound::AtLeast(r.PM_deg)), Some(f.frequency.PM_deg)),
+        check("S peak", "dB", Some(Bound::AtMost(dB(r.S_p))), Some(dB(f.frequency.S_p))),
+        check("T peak", "dB", Some(Bound::AtMost(dB(r.T_p))), Some(dB(f.frequency.T_p))),
+    ]
+}
+
+/// A controller analysed in continuous time and sampled at `spec.Ts`.
+#[derive(Debug, Clone)]
+pub struct LoopReport {
+    pub plant: Plant,
+    pub controller: Controller,
+    pub spec: Specification,
+    pub requirements: Requirements,
+    pub continuous: LoopAnalysis,
+    pub sampled: LoopAnalysis,
+}
+
+impl LoopReport {
+    /// Analyses `controller` on `plant` against `spec`; the error names a bad
+    /// parameter.
+    pub fn new(plant: Plant, controller: Controller, spec: Specification) -> Result<Self, String> {
+        let requirements = Requirements::new(&spec, &plant)?;
+        let continuous = analyse(&ContinuousLoop::new(plant, controller.clone())?, &spec)?;
+        let sampled = analyse(&SampledLoop::tustin(plant, controller.clone(), spec.Ts)?, &spec)?;
+        Ok(Self { plant, controller, spec, requirements, continuous, sampled })
+    }
+
+    /// Checks of the continuous loop.
+    pub fn continuous_checks(&self) -> Vec<Check> {
+        checks(&self.continuous.figures, &self.requirements, &self.spec)
+    }
+
+    /// Checks of the sampled loop.
+    pub fn sampled_checks(&self) -> Vec<Check> {
+        checks(&self.sampled.figures, &self.requirements, &self.spec)
+    }
+
+    /// Names of the requirements the sampled loop fails.
+    pub fn sampled_failures(&self) -> Vec<&'static str> {
+        self.sampled_checks().iter().filter(|c| c.passes() == Some(false)).map(|c| c.name).collect()
+    }
+
+    /// The requirement loci on the Nichols plane: `|S| = S_p`, `|T| = T_p`
+    /// (`points` points each).
+    pub fn loci(&self, points: usize) -> Result<[Vec<NicholsPoint>; 2], String> {
+        let r = &self.requirements;
+        Ok([locus(Locus::Sensitivity, r.S_p, points)?, locus(Locus::Complementary, r.T_p, points)?])
+    }
+
+    /// The side-by-side table in Markdown.
+    pub fn table(&self) -> String {
+        let mut out = String::new();
+        let s = &self.spec;
+        let _ = writeln!(
+            out,
+            "| figure | requirement | continuous | | sampled, Tustin at Ts = {} s | |",
+            s.Ts
+        );
+        let _ = writeln!(out, "|---|---|---|---|---|---|");
+        for (c, d) in self.continuous_checks().iter().zip(self.sampled_checks()) {
+            let bound = match c.bound {
+                Some(Bound::AtMost(b)) => format!("<= {} {}", number(b), c.unit),
+                Some(Bound::AtLeast(b)) => format!(">= {} {}", number(b), c.unit),
+                Some(Bound::Positive) => "> 0 (stable)".to_string(),
+                None => "-".to_string(),
+            };
+            let value = |k: &Check| {
+                k.value.map_or("-".to_string(), |v| format!("{} {}", number(v), k.unit))
+            };
+            let mark = |k: &Check| match k.passes() {
+                Some(true) => "pass",
+                Some(false) => "FAIL",
+                None => "",
+            };
+            let _ = writeln!(
+                out,
+                "| {} | {} | {} | {} | {} | {} |",
+                c.name,
+                bound,
+                value(c),
+                mark(c),
+                value(&d),
+                mark(&d)
+            );
+        }
+        let _ = writeln!(out, "\nRamp of {} rad/s^2; error read at {RAMP_CHECK_TIME} s.", s.R0);
+        out
+    }
+}
+
+/// Four significant digits, `inf` for infinity.
+fn number(x: f64) -> String {
+    if x.is_infinite() {
+        return if x > 0.0 { "inf".into() } else { "-inf".into() };
+    }
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let digits = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.digits$}")
+}

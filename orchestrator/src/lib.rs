@@ -11,8 +11,10 @@
 //!
 //! The domain commands work on [`agv_models`] directly, without FMUs:
 //! [`inverse_run`] (`agvsim inverse`, the inverse dynamics along a
-//! profile) and [`envelope`] (`agvsim envelope`, the safe limits).
+//! profile), [`envelope`] (`agvsim envelope`, the safe limits) and
+//! [`design`] (`agvsim design`, the speed controller of ch. 7).
 pub mod commands;
+pub mod design;
 pub mod envelope;
 pub mod execution;
 pub mod graph;

@@ -71,6 +71,9 @@ enum Command {
     /// Safe acceleration and speed limits per load case and heading on the
     /// slope: DIR/envelope.csv, a table, and the safe region per load case.
     Envelope(orchestrator::envelope::EnvelopeOptions),
+    /// Speed-controller design (ch. 7.3-7.4): requirements, continuous and
+    /// sampled loop analysis or synthesis; DIR/report.md, plots, controller.toml.
+    Design(orchestrator::design::DesignOptions),
 }
 
 fn main() -> ExitCode {
@@ -84,6 +87,7 @@ fn main() -> ExitCode {
             .map_err(|e| e.to_string()),
         Command::Inverse(options) => orchestrator::inverse_run::run(&options),
         Command::Envelope(options) => orchestrator::envelope::run(&options),
+        Command::Design(options) => orchestrator::design::run(&options),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -95,3 +95,128 @@ fn at_rest_with_a_zero_reference_the_wheels_stay_still_without_chatter() {
         assert!(closest > 10, "{gear} chatters: sign changes {closest} steps apart");
     }
 }
+
+/// The sampled-loop analysis of eq. 7.30 on the thesis's plant (eq. 7.18,
+/// `agvsim design`): Tustin controller at Ts = 50 ms around the held plant.
+fn sampled_step_analysis() -> agv_models::control::response::StepFigures {
+    use agv_models::control::report::LoopReport;
+    use agv_models::control::{Plant, Specification};
+    use agv_models::controller::Controller;
+    LoopReport::new(Plant::default(), Controller::eq7_30(), Specification::default())
+        .unwrap()
+        .sampled
+        .figures
+        .step
+}
+
+/// Overshoot \[%\] and 2 % settling time \[s\] of a unit-step response given
+/// as `(t, y)` from the step on.
+fn step_figures(y: &[(f64, f64)]) -> (f64, f64) {
+    let peak = y.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+    let settling = y.iter().filter(|p| (p.1 - 1.0).abs() > 0.02).map(|p| p.0).fold(0.0, f64::max);
+    (100.0 * (peak - 1.0), settling)
+}
+
+/// The co-simulated speed loop around a rigid drive, the plant the analysis
+/// assumes (eq. 7.18: BldcMotor, a frictionless Gearbox and the wheel-side
+/// inertia `n^2 J_t` of eq. 7.16 integrated by FirstOrder), under a unit
+/// step at t = 0, a sample instant: its settling is the sampled-loop
+/// analysis's within 1 %, its overshoot within 3 % (27.6 % against 27.1 %:
+/// the explicit coupling of motor, gearbox and wheel at the 0.25 ms step
+/// lags the fast peak between samples).
+#[test]
+fn the_speed_loop_around_the_thesis_plant_steps_as_the_sampled_analysis() {
+    let j_wheel = agv_models::motor::J_T * 25.0 * 25.0;
+    let (_dir, path) = common::system(&format!(
+        r#"[experiment]
+stop = 1.0
+step = 2.5e-4
+
+[components.ctrl]
+fmu = "{{SpeedController}}"
+inputs = {{ omega_ref = 1.0 }}
+
+[components.motor]
+fmu = "{{BldcMotor}}"
+
+[components.gear]
+fmu = "{{Gearbox}}"
+parameters = {{ f_visc = 0.0, f_coul = 0.0 }}
+
+[components.wheel]
+fmu = "{{FirstOrder}}"
+parameters = {{ k = 0.0, g = {g}, x0 = 0.0 }}
+
+connections = [
+  "ctrl.V_a -> motor.V_a",
+  "motor.tau_m -> gear.tau_m",
+  "gear.omega_m -> motor.omega_m",
+  "gear.omega_m -> ctrl.omega_meas",
+  "gear.tau_w -> wheel.u",
+  "wheel.y -> gear.omega_w",
+]
+"#,
+        g = 1.0 / j_wheel
+    ));
+    let (out, dir) = run(&path, &[]);
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let (header, rows) = read_csv(&dir.join("results.csv"));
+    let (t, y) = (column(&header, &rows, "time"), column(&header, &rows, "gear.omega_m"));
+    let (overshoot, settling) = step_figures(&t.into_iter().zip(y).collect::<Vec<_>>());
+    let analysis = sampled_step_analysis();
+    let expected = analysis.t_s.unwrap();
+    println!(
+        "rigid drive: overshoot {overshoot:.3} % (analysis {:.3} %), settling {settling:.4} s (analysis {expected:.4} s)",
+        analysis.overshoot_pct
+    );
+    assert!((overshoot - analysis.overshoot_pct).abs() <= 0.03 * analysis.overshoot_pct);
+    assert!((settling - expected).abs() <= 0.01 * expected);
+}
+
+/// A small step (1 rad/s) of both motor-speed references at cruise (250
+/// rad/s), taken at the sample instant t = 6 s, on the robot: the step's
+/// own response is the run with the step minus the run without it (which
+/// removes what is left of the ramp's error).
+///
+/// The overshoot agrees with the sampled-loop analysis within 10 % (29.4-
+/// 29.6 % against 27.1 %; 26.4 % at a 0.25 ms step: the 1 ms explicit
+/// coupling adds to the fast peak between samples). The settling does not:
+/// 0.45 s (left) and 0.49 s (right) against 0.354 s. The robot is not the rigid drive of eq. 7.18: each
+/// drive's reaction torque pitches the chassis on its castor contact
+/// (about 3e-4 rad under this step; a 10 rad/s step lifts the front castor
+/// and rocks the chassis by 3.6e-3 rad), and the encoder measures the wheel
+/// relative to the chassis, so the loop sees `n` times the pitch rate: a
+/// lightly damped mode the analysis leaves out. The test bounds the
+/// settling between the analysis's and 50 % above it, and
+/// `the_speed_loop_around_the_thesis_plant_steps_as_the_sampled_analysis`
+/// shows the co-simulation itself reproduces the analysis.
+#[test]
+fn a_small_reference_step_at_cruise_overshoots_as_the_sampled_analysis() {
+    const T_STEP: f64 = 6.0;
+    let cruise = ["--set", "traj.turn_angle=0", "--set", "traj.t_cruise=4", "--stop", "8"];
+    let step = ["--set", "traj.step_time=6", "--set", "traj.step_size=1"];
+    let every_step = [("every = 10", "every = 1")];
+    let base = closed_loop(&every_step, &cruise);
+    let stepped = closed_loop(&every_step, &[&cruise[..], &step[..]].concat());
+    let analysis = sampled_step_analysis();
+    let expected = analysis.t_s.unwrap();
+    let t = base.column("time");
+    for motor in ["gear_L.omega_m", "gear_R.omega_m"] {
+        let (b, s) = (base.column(motor), stepped.column(motor));
+        let y: Vec<(f64, f64)> = (0..t.len())
+            .filter(|&k| t[k] >= T_STEP - 1e-9)
+            .map(|k| (t[k] - T_STEP, s[k] - b[k]))
+            .collect();
+        let (overshoot, settling) = step_figures(&y);
+        println!(
+            "{motor}: overshoot {overshoot:.2} % (analysis {:.2} %), 2 % settling {settling:.3} s (analysis {expected:.3} s)",
+            analysis.overshoot_pct
+        );
+        assert!((overshoot - analysis.overshoot_pct).abs() <= 0.1 * analysis.overshoot_pct);
+        assert!(settling >= expected && settling <= 1.5 * expected, "{settling}");
+    }
+    let castor = stepped.column("body.Fz_front");
+    let lowest =
+        (0..t.len()).filter(|&k| t[k] >= T_STEP).map(|k| castor[k]).fold(f64::MAX, f64::min);
+    assert!(lowest > 20.0, "the front castor stays down under a small step: {lowest} N");
+}

@@ -1,0 +1,95 @@
+//! `agvsim design` (issue 6): the report, the plots and the controller file
+//! of the speed-controller design of ch. 7.3-7.4. The figures themselves are
+//! tested against the thesis in `agv_models::control`; here the command
+//! must carry them, write what it promises, and read its own output back.
+mod common;
+
+use agv_models::controller::Controller;
+use common::{agvsim, stderr};
+
+/// Runs `agvsim design` with `args` into a new directory.
+fn design(args: &[&str]) -> (std::process::Output, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("d");
+    let mut all = vec!["design", "--out", out.to_str().unwrap()];
+    all.extend_from_slice(args);
+    (agvsim(&all), dir)
+}
+
+fn read(dir: &tempfile::TempDir, file: &str) -> String {
+    std::fs::read_to_string(dir.path().join("d").join(file)).unwrap()
+}
+
+/// The table row of `figure`.
+fn row<'a>(report: &'a str, figure: &str) -> &'a str {
+    report.lines().find(|l| l.starts_with(&format!("| {figure} |"))).unwrap_or_else(|| {
+        panic!("no row {figure} in\n{report}");
+    })
+}
+
+#[test]
+fn eq_7_30_is_reported_with_its_plots_and_a_controller_file_that_reads_back() {
+    let (out, dir) = design(&[]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report = read(&dir, "report.md");
+    assert_eq!(String::from_utf8_lossy(&out.stdout).lines().next(), report.lines().next());
+    // Table 7.3's continuous crossover and the sampled loop's lost margins.
+    assert!(row(&report, "crossover").contains("| 15.64 rad/s | pass |"), "{report}");
+    assert!(row(&report, "gain margin").ends_with("| 8.164 dB | FAIL |"), "{report}");
+    for svg in ["bode_magnitude.svg", "bode_phase.svg", "nichols.svg", "step.svg", "ramp.svg"] {
+        let text = read(&dir, svg);
+        assert!(text.contains("<polyline"), "{svg}");
+    }
+    assert!(read(&dir, "nichols.svg").contains("|S| = S_p"));
+    let (controller, implementation) =
+        Controller::from_toml(&read(&dir, "controller.toml")).unwrap();
+    assert_eq!(controller, Controller::eq7_30());
+    assert_eq!(implementation.Ts, Some(0.05));
+    // The file as --controller gives the same table.
+    let file = dir.path().join("d").join("controller.toml");
+    let (again, dir2) = design(&["--controller", file.to_str().unwrap()]);
+    assert!(again.status.success(), "{}", stderr(&again));
+    let table =
+        |r: &str| r.lines().filter(|l| l.starts_with('|')).map(str::to_owned).collect::<Vec<_>>();
+    assert_eq!(table(&read(&dir2, "report.md")), table(&report));
+}
+
+#[test]
+fn eq_7_29_sampled_at_50_ms_is_unstable() {
+    let (out, dir) = design(&["--controller", "eq7.29"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let stable = row(&read(&dir, "report.md"), "slowest closed-loop decay rate").to_owned();
+    assert!(stable.contains("| pass |") && stable.ends_with("| FAIL |"), "{stable}");
+}
+
+#[test]
+fn synthesis_names_what_50_ms_cannot_meet_and_the_period_that_can() {
+    let (out, dir) = design(&["--synthesize"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report = read(&dir, "report.md");
+    let first = report.lines().next().unwrap();
+    assert!(first.starts_with("Synthesis at Ts = 0.05 s: cannot meet"), "{first}");
+    assert!(report.contains("Every requirement can be met at Ts = "), "{report}");
+    // The controller file is the feasible one, at its own period, and its
+    // re-analysis by the command passes every sampled check.
+    let (_, implementation) = Controller::from_toml(&read(&dir, "controller.toml")).unwrap();
+    let ts = implementation.Ts.unwrap();
+    assert!(ts < 0.05 && ts > 0.005, "{ts}");
+    let file = dir.path().join("d").join("controller.toml");
+    let (again, dir2) = design(&["--controller", file.to_str().unwrap(), "--ts", &format!("{ts}")]);
+    assert!(again.status.success(), "{}", stderr(&again));
+    assert!(read(&dir2, "report.md").contains("every requirement met"));
+}
+
+#[test]
+fn bad_options_are_named() {
+    for (args, message) in [
+        (&["--ts=-1"][..], "--ts: Ts must be"),
+        (&["--controller", "/nonexistent.toml"][..], "/nonexistent.toml:"),
+        (&["--plant", "round"][..], "--plant round: expected circuit or factored"),
+    ] {
+        let (out, _dir) = design(args);
+        assert!(!out.status.success(), "{args:?}");
+        assert!(stderr(&out).contains(message), "{args:?}: {}", stderr(&out));
+    }
+}

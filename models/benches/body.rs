@@ -2,7 +2,9 @@
 //! torques (the inverse model's, computed beforehand at each 1 ms
 //! communication step): target at least 50x real time on one core, the
 //! whole run under 0.5 s. The same with the real robot's four castors
-//! (`castor_layout = four`, 23 states instead of 19). Prints the internal
+//! (`castor_layout = four`, 23 states instead of 19), and with castor
+//! friction on (the closed loop's setting: the swivels' stiction is the
+//! stiffest mode). Prints the internal
 //! steps and right-hand-side evaluations of one run of each.
 #![allow(non_snake_case)]
 
@@ -40,9 +42,11 @@ fn run(torques: &[(f64, f64)], params: BodyParameters) -> Body {
 fn test_4(c: &mut Criterion) {
     let torques = recorded_torques();
     let four = BodyParameters { castor_layout: CastorLayout::Four, ..Default::default() };
+    let friction = BodyParameters { castor_friction: true, ..Default::default() };
     let cases = [
         ("test 4 (24.49 s simulated)", BodyParameters::default()),
         ("test 4, four castors (24.49 s simulated)", four),
+        ("test 4, castor friction (24.49 s simulated)", friction),
     ];
     for (name, params) in cases {
         let stats = run(&torques, params).stats();

@@ -47,8 +47,7 @@ use std::f64::consts::FRAC_PI_2;
 use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
 use agv_models::kinematics::Pose;
 use agv_models::robot::{Robot, UpperVolume};
-use fmi2::schema::{Causality, Variability};
-use fmi2::{Access, CoSimModel, ModelInfo, Variable};
+use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the body, its parameters, its inputs, and which
@@ -180,36 +179,20 @@ static VARIABLES: [V; 40] = [
         |m| m.params.slope.fall_direction,
         |m, v| m.params.slope.fall_direction = v,
     ),
-    Variable {
-        name: "castor_friction",
-        description: "castor friction (lateral, self-aligning) on; ch. 5 has it off",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: "",
-        min: None,
-        max: None,
-        depends_on: &[],
-        access: Access::Boolean(
-            |m| m.params.castor_friction,
-            Some(|m, on| m.params.castor_friction = on),
-        ),
-    },
-    Variable {
-        name: "four_castors",
-        description: "the real robot's four castors at (+-L1, +-castor_y); off: the thesis's merged pair on the axis",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: "",
-        min: None,
-        max: None,
-        depends_on: &[],
-        access: Access::Boolean(
-            |m| m.params.castor_layout == CastorLayout::Four,
-            Some(|m, on| {
+    V::boolean_parameter(
+        "castor_friction",
+        "castor friction (lateral, self-aligning) on; ch. 5 has it off",
+        |m| m.params.castor_friction,
+        |m, on| m.params.castor_friction = on,
+    ),
+    V::boolean_parameter(
+        "four_castors",
+        "the real robot's four castors at (+-L1, +-castor_y); off: the thesis's merged pair on the axis",
+        |m| m.params.castor_layout == CastorLayout::Four,
+        |m, on| {
                 m.params.castor_layout = if on { CastorLayout::Four } else { CastorLayout::Merged }
-            }),
-        ),
-    },
+            },
+    ),
     V::parameter(
         "castor_y",
         "m",
@@ -369,7 +352,7 @@ mod tests {
     fn outputs(m: &AgvBodyFmu) -> Vec<u64> {
         VARIABLES
             .iter()
-            .filter(|v| v.causality == Causality::Output)
+            .filter(|v| v.causality == fmi2::schema::Causality::Output)
             .map(|v| match v.type_name() {
                 "Boolean" => u64::from(get_bool(m, v.name)),
                 _ => get(m, v.name).to_bits(),

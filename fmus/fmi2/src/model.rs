@@ -182,6 +182,26 @@ impl<M> Variable<M> {
         }
     }
 
+    /// A fixed Boolean parameter (a switch).
+    pub const fn boolean_parameter(
+        name: &'static str,
+        description: &'static str,
+        get: fn(&M) -> bool,
+        set: fn(&mut M, bool),
+    ) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: "",
+            min: None,
+            max: None,
+            depends_on: &[],
+            access: Access::Boolean(get, Some(set)),
+        }
+    }
+
     /// A discrete Boolean output.
     pub const fn boolean_output(
         name: &'static str,

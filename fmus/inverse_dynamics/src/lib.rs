@@ -39,8 +39,7 @@ use agv_models::gearbox::TransmissionInertia;
 use agv_models::inverse::{InverseModel, Slope, Solution};
 use agv_models::robot::{BearingFriction, Hitch, Robot};
 use agv_models::trajectory::Motion;
-use fmi2::schema::{Causality, Variability};
-use fmi2::{Access, CoSimModel, ModelInfo, Variable};
+use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The largest friction-circle use reported: a lifted wheel's (infinite)
@@ -503,20 +502,12 @@ static VARIABLES: [V; 54] = [
         |m, v| m.model.g = v,
     )
     .min(0.0),
-    Variable {
-        name: "bearing_friction",
-        description: "wheel-bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: "",
-        min: None,
-        max: None,
-        depends_on: &[],
-        access: Access::Boolean(
-            |m| m.model.bearing.is_some(),
-            Some(|m, on| m.model.bearing = on.then(BearingFriction::default)),
-        ),
-    },
+    V::boolean_parameter(
+        "bearing_friction",
+        "wheel-bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
+        |m| m.model.bearing.is_some(),
+        |m, on| m.model.bearing = on.then(BearingFriction::default),
+    ),
 ];
 
 impl CoSimModel for InverseDynamicsFmu {

@@ -2,7 +2,7 @@
 use crate::execution::Execution;
 use crate::recorder::Recorder;
 use crate::system::{Endpoint, Location, Setting, SettingKind, System, SystemError};
-use crate::{output, system_toml, validate};
+use crate::{output, ssp, system_toml, validate};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -19,7 +19,8 @@ pub struct Overrides {
 
 /// Reads a system description and applies the overrides.
 pub fn load(path: &Path, overrides: &Overrides) -> Result<System, SystemError> {
-    let mut system = system_toml::read(path)?;
+    // Both forms land in the one system model (DESIGN section 6).
+    let mut system = if ssp::is_ssp(path) { ssp::read(path)? } else { system_toml::read(path)? };
     let e = &mut system.experiment;
     if let Some(stop) = overrides.stop {
         e.stop = stop;

@@ -22,6 +22,7 @@ pub mod inspect;
 pub mod inverse_run;
 pub mod output;
 pub mod recorder;
+pub mod ssp;
 pub mod system;
 pub mod system_toml;
 pub mod validate;

@@ -71,6 +71,17 @@ enum Command {
     /// Safe acceleration and speed limits per load case and heading on the
     /// slope: DIR/envelope.csv, a table, and the safe region per load case.
     Envelope(orchestrator::envelope::EnvelopeOptions),
+    /// Writes a system (TOML or SSP) as an SSP 1.0 archive, or packs an SSP
+    /// source directory with its FMUs.
+    ExportSsp {
+        system: PathBuf,
+        /// The .ssp archive to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Where a source directory's FMUs are (e.g. target/fmus).
+        #[arg(long)]
+        fmus: Option<PathBuf>,
+    },
     /// Speed-controller design (ch. 7.3-7.4): requirements, continuous and
     /// sampled loop analysis or synthesis; DIR/report.md, plots, controller.toml.
     Design(orchestrator::design::DesignOptions),
@@ -87,6 +98,9 @@ fn main() -> ExitCode {
             .map_err(|e| e.to_string()),
         Command::Inverse(options) => orchestrator::inverse_run::run(&options),
         Command::Envelope(options) => orchestrator::envelope::run(&options),
+        Command::ExportSsp { system, out, fmus } => {
+            orchestrator::ssp::write::command(&system, &out, fmus.as_deref())
+        }
         Command::Design(options) => orchestrator::design::run(&options),
     };
     match result {

@@ -5,7 +5,9 @@
 //! - `cargo xtask demo`: the main job, the closed-loop robot on test 4;
 //! - `cargo xtask test`: every Rust test, then the FMPy tests in a virtual
 //!   environment made from `tests/requirements.txt`;
-//! - `cargo xtask bench`: the benchmarks.
+//! - `cargo xtask bench`: the benchmarks;
+//! - `cargo xtask ssp`: each SSP source `ssp/<system>/` packed with the
+//!   built FMUs into `target/ssp/<system>.ssp` (by `agvsim export-ssp`).
 mod demo;
 
 use std::path::{Path, PathBuf};
@@ -47,7 +49,8 @@ fn main() -> ExitCode {
                 .args(&args[1..])
                 .env("AGVSIM_FMU_DIR", fmus))
         }),
-        _ => Err("usage: cargo xtask <fmus|demo|test|bench>".into()),
+        Some("ssp") => build_fmus().and_then(|fmus| pack_ssps(&fmus)),
+        _ => Err("usage: cargo xtask <fmus|demo|test|bench|ssp>".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -120,4 +123,32 @@ fn test() -> Result<(), String> {
         .args(["-m", "pytest", "-q", "tests"])
         .env("AGVSIM_FMU_DIR", &fmus)
         .env("AGVSIM_BIN", target_dir().join("debug").join("agvsim")))
+}
+
+/// Packs every `ssp/<system>/` (a directory with `SystemStructure.ssd`)
+/// with the FMUs in `fmus` into `target/ssp/<system>.ssp`, through the
+/// orchestrator's own packer (`agvsim export-ssp DIR --fmus`).
+fn pack_ssps(fmus: &Path) -> Result<(), String> {
+    run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "orchestrator"]))?;
+    let agvsim = target_dir().join("release").join("agvsim");
+    let sources = root().join("ssp");
+    let mut systems: Vec<PathBuf> = std::fs::read_dir(&sources)
+        .map_err(|e| format!("{}: {e}", sources.display()))?
+        .filter_map(|e| Some(e.ok()?.path()))
+        .filter(|p| p.join("SystemStructure.ssd").is_file())
+        .collect();
+    systems.sort();
+    for dir in systems {
+        let name = dir.file_name().expect("a directory").to_string_lossy().into_owned();
+        let out = target_dir().join("ssp").join(format!("{name}.ssp"));
+        run(Command::new(&agvsim)
+            .arg("export-ssp")
+            .arg(&dir)
+            .arg("--fmus")
+            .arg(fmus)
+            .arg("--out")
+            .arg(&out))?;
+        println!("packed {}", out.display());
+    }
+    Ok(())
 }

@@ -148,11 +148,19 @@ fn with_causes(e: &dyn std::error::Error) -> String {
     text
 }
 
-/// Unpacks the archive at `path` into the cache (once per content) and
-/// returns its directory. The file is streamed, never held in memory whole.
+/// Unpacks the archive at `path` into the FMU cache (once per content) and
+/// returns its directory.
 fn unpack(path: &Path) -> Result<std::path::PathBuf, String> {
+    unpack_cached(path, &cache_root())
+}
+
+/// Unpacks the zip archive at `path` into `root/<SHA-256 of its bytes>`
+/// once per content and returns that directory (FMUs here, SSP archives in
+/// the orchestrator). The file is streamed, never held in memory whole, and
+/// each unpack is renamed into place in one step, so concurrent runs never
+/// see a half-written directory.
+pub fn unpack_cached(path: &Path, root: &Path) -> Result<std::path::PathBuf, String> {
     use sha2::Digest;
-    let root = cache_root();
     let mut file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let mut hasher = sha2::Sha256::new();
     std::io::copy(&mut file, &mut hasher).map_err(|e| e.to_string())?;
@@ -161,10 +169,10 @@ fn unpack(path: &Path) -> Result<std::path::PathBuf, String> {
     if dir.exists() {
         return Ok(dir);
     }
-    std::fs::create_dir_all(&root).map_err(|e| format!("cache {}: {e}", root.display()))?;
+    std::fs::create_dir_all(root).map_err(|e| format!("cache {}: {e}", root.display()))?;
     let partial = tempfile::Builder::new()
         .prefix(".unpacking-")
-        .tempdir_in(&root)
+        .tempdir_in(root)
         .map_err(|e| format!("cache {}: {e}", root.display()))?;
     let mut archive = zip::ZipArchive::new(std::io::BufReader::new(file))
         .map_err(|e| format!("not a zip archive ({e})"))?;

@@ -379,7 +379,12 @@ fn check_types(c: &Connection, from: VariableType, to: VariableType) -> Result<(
             format!("'{}' is a {from:?} but '{}' is a {to:?}{hint}", c.from, c.to),
         ));
     }
-    if to != Real && (c.factor != 1.0 || c.offset != 0.0) {
+    // A Boolean connection may carry one of the four maps of {0, 1} onto
+    // itself (SSP's BooleanMappingTransformation): identity, negation,
+    // constant false, constant true.
+    let boolean_map = to == Boolean
+        && matches!((c.factor, c.offset), (1.0, 0.0) | (-1.0, 1.0) | (0.0, 0.0) | (0.0, 1.0));
+    if to != Real && !boolean_map && (c.factor != 1.0 || c.offset != 0.0) {
         return Err(SystemError::at(
             &c.at,
             format!("factor and offset apply to Real inputs only; '{}' is a {to:?}", c.to),

@@ -233,7 +233,7 @@ fn unsupported_features_are_named_with_their_line() {
     refused(
         &body.replace("endConnector=\"u\">", &format!("endConnector=\"u\">{mapping}")),
         &[],
-        "a BooleanMappingTransformation other than the identity is not supported on connections",
+        "a.y -> g.u: a BooleanMappingTransformation needs Boolean connectors at both ends",
     );
     refused(
         &body.replace("<ssd:Elements>", "<ssd:ParameterBindings><ssd:ParameterBinding type=\"text/csv\" source=\"p.csv\"/></ssd:ParameterBindings>\n<ssd:Elements>"),
@@ -287,4 +287,44 @@ fn wrong_connections_parameters_and_xml_are_named_with_their_line() {
         &[],
         "SystemStructure.ssd:18: 'a.y' is an output, not an input",
     );
+}
+
+/// Relays `a -> b -> c` (Boolean `y = u`) with BooleanMappingTransformations
+/// on the connections: `a.u` starts false; negated into `b`, mapped to the
+/// constant false into `c`.
+#[test]
+fn boolean_mappings_negate_and_fix_booleans() {
+    let relay = |name: &str| {
+        format!(
+            "<ssd:Component name=\"{name}\" source=\"{}\">\n<ssd:Connectors>\n\
+             <ssd:Connector name=\"u\" kind=\"input\"><ssc:Boolean/></ssd:Connector>\n\
+             <ssd:Connector name=\"y\" kind=\"output\"><ssc:Boolean/></ssd:Connector>\n\
+             </ssd:Connectors>\n</ssd:Component>\n",
+            fmu("Relay")
+        )
+    };
+    let map = |entries: &[(&str, &str)]| {
+        let list: String = entries
+            .iter()
+            .map(|(s, t)| format!("<ssc:MapEntry source=\"{s}\" target=\"{t}\"/>"))
+            .collect();
+        format!("<ssc:BooleanMappingTransformation>{list}</ssc:BooleanMappingTransformation>")
+    };
+    let body = format!(
+        "<ssd:Elements>\n{}{}{}</ssd:Elements>\n<ssd:Connections>\n{}{}</ssd:Connections>\n",
+        relay("a"),
+        relay("b"),
+        relay("c"),
+        connection(("a", "y"), ("b", "u"), &map(&[("true", "false"), ("false", "true")])),
+        connection(("b", "y"), ("c", "u"), &map(&[("true", "false")])),
+    );
+    let (_d, dir) = ssp_dir(&body, &[]);
+    let (h, rows) = results(&dir);
+    for (name, value) in [("a.y", 0.0), ("b.y", 1.0), ("c.y", 0.0)] {
+        assert!(column(&h, &rows, name).iter().all(|&v| v == value), "{name}");
+    }
+    // A source mapped twice is named.
+    let twice =
+        body.replace(&map(&[("true", "false")]), &map(&[("true", "false"), ("true", "true")]));
+    refused(&twice, &[], "connection b.y -> c.u: true is mapped twice");
 }

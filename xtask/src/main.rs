@@ -25,6 +25,7 @@ const UNITS: &[&str] = &[
     "first_order",
     "gain",
     "failing",
+    "relay",
 ];
 
 fn main() -> ExitCode {

@@ -202,6 +202,26 @@ impl<M> Variable<M> {
         }
     }
 
+    /// A discrete Boolean input.
+    pub const fn boolean_input(
+        name: &'static str,
+        description: &'static str,
+        get: fn(&M) -> bool,
+        set: fn(&mut M, bool),
+    ) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Input,
+            variability: Variability::Discrete,
+            unit: "",
+            min: None,
+            max: None,
+            depends_on: &[],
+            access: Access::Boolean(get, Some(set)),
+        }
+    }
+
     /// A discrete Boolean output.
     pub const fn boolean_output(
         name: &'static str,

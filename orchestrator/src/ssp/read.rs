@@ -329,17 +329,32 @@ impl Flat<'_> {
                     (factor, offset) = (f * factor, f * offset + o);
                 }
                 "BooleanMappingTransformation" => {
-                    let maps = |s: bool| {
-                        t.children_named("MapEntry").any(|m| {
-                            m.attribute("source").and_then(parameters::boolean) == Some(s)
-                                && m.attribute("target").and_then(parameters::boolean) == Some(s)
-                        })
-                    };
-                    if !(maps(true) && maps(false)) {
+                    let boolean = |c: &Connector| c.kind_type.as_deref() == Some("Boolean");
+                    if !(boolean(a) && boolean(b)) {
                         return Err(named(
-                            "a BooleanMappingTransformation other than the identity is not supported on connections (only in parameter mappings)".into(),
+                            "a BooleanMappingTransformation needs Boolean connectors at both ends"
+                                .into(),
                         ));
                     }
+                    // The masters carry Booleans as 0 and 1: each of the four
+                    // maps of {false, true} is the affine m(0) + (m(1) - m(0)) x.
+                    let image = |s: bool| -> Result<bool, SystemError> {
+                        let mut entries = t.children_named("MapEntry").filter(|m| {
+                            m.attribute("source").and_then(parameters::boolean) == Some(s)
+                        });
+                        match (entries.next(), entries.next()) {
+                            (None, _) => Ok(s),
+                            (Some(m), None) => {
+                                m.attribute("target").and_then(parameters::boolean).ok_or_else(
+                                    || named(format!("MapEntry for {s}: target is not a Boolean")),
+                                )
+                            }
+                            (Some(_), Some(_)) => Err(named(format!("{s} is mapped twice"))),
+                        }
+                    };
+                    let (m0, m1) =
+                        (f64::from(u8::from(image(false)?)), f64::from(u8::from(image(true)?)));
+                    (factor, offset) = (m1 - m0, m0);
                 }
                 other => return Err(named(format!("{other} is not supported on connections"))),
             }

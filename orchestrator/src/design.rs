@@ -71,7 +71,7 @@ pub fn run(o: &DesignOptions) -> Result<(), String> {
                 Some(f) => {
                     let _ = writeln!(
                         text,
-                        "Every requirement can be met at Ts = {} s (its controller is reported below).\n",
+                        "Every requirement can be met at Ts = {:.4} s (its controller is reported below; controller.toml has its exact Ts).\n",
                         f.spec.Ts
                     );
                 }

@@ -123,7 +123,7 @@ fn step_figures(y: &[(f64, f64)]) -> (f64, f64) {
 /// step at t = 0, a sample instant: its settling is the sampled-loop
 /// analysis's within 1 %, its overshoot within 3 % (27.6 % against 27.1 %:
 /// the explicit coupling of motor, gearbox and wheel at the 0.25 ms step
-/// lags the fast peak between samples).
+/// lags the fast peak between samples; at a 1 ms step 29.96 %).
 #[test]
 fn the_speed_loop_around_the_thesis_plant_steps_as_the_sampled_analysis() {
     let j_wheel = agv_models::motor::J_T * 25.0 * 25.0;
@@ -173,50 +173,107 @@ connections = [
     assert!((settling - expected).abs() <= 0.01 * expected);
 }
 
-/// A small step (1 rad/s) of both motor-speed references at cruise (250
-/// rad/s), taken at the sample instant t = 6 s, on the robot: the step's
+/// The sampled-loop analysis of eq. 7.30 on the robot's drive train
+/// linearised about the cruise of the run below (1 m/s straight, castor
+/// friction on, eq. 6.5's gearbox friction).
+fn robot_step_analysis() -> agv_models::control::response::StepFigures {
+    use agv_models::control::report::LoopReport;
+    use agv_models::control::{RobotPlant, Specification};
+    use agv_models::controller::Controller;
+    let plant = RobotPlant::closed_loop_cruise().unwrap();
+    LoopReport::new(plant, Controller::eq7_30(), Specification::default())
+        .unwrap()
+        .sampled
+        .figures
+        .step
+}
+
+/// Overshoot \[%\] and 2 % settling time \[s\] of the responses of the left
+/// motor, the right and their mean to a small step (1 rad/s) of both
+/// motor-speed references at cruise (250 rad/s), taken at the sample
+/// instant t = 6 s, in the closed loop run with the extra `args`: the step's
 /// own response is the run with the step minus the run without it (which
-/// removes what is left of the ramp's error).
-///
-/// The overshoot agrees with the sampled-loop analysis within 10 % (29.4-
-/// 29.6 % against 27.1 %; 26.4 % at a 0.25 ms step: the 1 ms explicit
-/// coupling adds to the fast peak between samples). The settling does not:
-/// 0.45 s (left) and 0.49 s (right) against 0.354 s. The robot is not the rigid drive of eq. 7.18: each
-/// drive's reaction torque pitches the chassis on its castor contact
-/// (about 3e-4 rad under this step; a 10 rad/s step lifts the front castor
-/// and rocks the chassis by 3.6e-3 rad), and the encoder measures the wheel
-/// relative to the chassis, so the loop sees `n` times the pitch rate: a
-/// lightly damped mode the analysis leaves out. The test bounds the
-/// settling between the analysis's and 50 % above it, and
-/// `the_speed_loop_around_the_thesis_plant_steps_as_the_sampled_analysis`
-/// shows the co-simulation itself reproduces the analysis.
-#[test]
-fn a_small_reference_step_at_cruise_overshoots_as_the_sampled_analysis() {
+/// removes what is left of the ramp's error). Also checks the front castor
+/// stays down.
+fn cruise_step(args: &[&str]) -> [(f64, f64); 3] {
     const T_STEP: f64 = 6.0;
     let cruise = ["--set", "traj.turn_angle=0", "--set", "traj.t_cruise=4", "--stop", "8"];
     let step = ["--set", "traj.step_time=6", "--set", "traj.step_size=1"];
     let every_step = [("every = 10", "every = 1")];
-    let base = closed_loop(&every_step, &cruise);
-    let stepped = closed_loop(&every_step, &[&cruise[..], &step[..]].concat());
-    let analysis = sampled_step_analysis();
-    let expected = analysis.t_s.unwrap();
+    let base = closed_loop(&every_step, &[&cruise[..], args].concat());
+    let stepped = closed_loop(&every_step, &[&cruise[..], &step[..], args].concat());
     let t = base.column("time");
-    for motor in ["gear_L.omega_m", "gear_R.omega_m"] {
-        let (b, s) = (base.column(motor), stepped.column(motor));
-        let y: Vec<(f64, f64)> = (0..t.len())
-            .filter(|&k| t[k] >= T_STEP - 1e-9)
-            .map(|k| (t[k] - T_STEP, s[k] - b[k]))
-            .collect();
-        let (overshoot, settling) = step_figures(&y);
-        println!(
-            "{motor}: overshoot {overshoot:.2} % (analysis {:.2} %), 2 % settling {settling:.3} s (analysis {expected:.3} s)",
-            analysis.overshoot_pct
-        );
-        assert!((overshoot - analysis.overshoot_pct).abs() <= 0.1 * analysis.overshoot_pct);
-        assert!(settling >= expected && settling <= 1.5 * expected, "{settling}");
-    }
     let castor = stepped.column("body.Fz_front");
     let lowest =
         (0..t.len()).filter(|&k| t[k] >= T_STEP).map(|k| castor[k]).fold(f64::MAX, f64::min);
     assert!(lowest > 20.0, "the front castor stays down under a small step: {lowest} N");
+    let motor = |name: &str| (base.column(name), stepped.column(name));
+    let ((bl, sl), (br, sr)) = (motor("gear_L.omega_m"), motor("gear_R.omega_m"));
+    let mean = |l: &[f64], r: &[f64]| l.iter().zip(r).map(|(a, b)| 0.5 * (a + b)).collect();
+    [(bl.clone(), sl.clone()), (br.clone(), sr.clone()), (mean(&bl, &br), mean(&sl, &sr))].map(
+        |(b, s): (Vec<f64>, Vec<f64>)| {
+            let y: Vec<(f64, f64)> = (0..t.len())
+                .filter(|&k| t[k] >= T_STEP - 1e-9)
+                .map(|k| (t[k] - T_STEP, s[k] - b[k]))
+                .collect();
+            step_figures(&y)
+        },
+    )
+}
+
+/// A small step (1 rad/s) of both motor-speed references at cruise (250
+/// rad/s), taken at the sample instant t = 6 s, on the robot.
+///
+/// Against the sampled analysis of the robot's drive train linearised about
+/// the cruise (`RobotPlant`: 25.64 %, 0.500 s), at a 0.25 ms step, each motor
+/// and their mean (the analysed output) agree within 10 %: overshoot 26.40
+/// % (left), 26.25 % (right), 26.32 % (mean), 2.4-3.0 % above; settling
+/// 0.455 s, 0.500 s, 0.497 s, 9 % below to 0.1 % above (the 2 % band is
+/// crossed on the last swing of a 4 Hz oscillation, so the left motor's
+/// smaller swing ends it 45 ms earlier).
+///
+/// At the system's own 1 ms step the overshoot is 29.4-29.6 %, 15 % above
+/// the analysis: the explicit coupling of motor, gearbox and wheel at 1 ms
+/// lags the fast peak between samples by as much on the rigid drive (29.96
+/// % at 1 ms against 27.6 % at 0.25 ms and the analysis's 27.07 %). The
+/// settling, 0.45-0.49 s, does not depend on the step.
+///
+/// Against eq. 7.18 (the thesis's rigid drive, 27.07 %, 0.354 s), kept as
+/// the record of the difference: at 1 ms the overshoot is within 10 %, but
+/// the settling is 28-39 % longer. The linearised robot shows why. Its
+/// slowest poles, -5.3 ± 25.7j 1/s (4.1 Hz, damping 0.20), are the
+/// chassis pitching on its castor contact (the mode's largest body
+/// coordinate is the pitch rate): each drive's reaction torque excites it,
+/// and the encoder measures the wheel relative to the chassis, so the loop
+/// sees `n` times the pitch rate. Freezing the pitch in the linearisation
+/// gives back eq. 7.18's settling (0.3535 against 0.3537 s), and so does
+/// removing the reaction torque from the pitch balance (0.354 s); the
+/// gearbox's friction slope `f_visc` lowers the overshoot by 1.3 points
+/// (26.96 % without it) and the static gain by 2 % (1/(K_w + R_a f_visc /
+/// K_m)) without moving the settling.
+#[test]
+fn a_small_reference_step_at_cruise_overshoots_as_the_sampled_analysis() {
+    let rigid = sampled_step_analysis();
+    let robot = robot_step_analysis();
+    let (rigid_t_s, robot_t_s) = (rigid.t_s.unwrap(), robot.t_s.unwrap());
+    let motors = ["gear_L.omega_m", "gear_R.omega_m", "mean"];
+    for (motor, (overshoot, settling)) in motors.iter().zip(cruise_step(&[])) {
+        println!(
+            "1 ms, {motor}: overshoot {overshoot:.2} % (eq. 7.18 {:.2} %), 2 % settling {settling:.3} s (eq. 7.18 {rigid_t_s:.3} s)",
+            rigid.overshoot_pct
+        );
+        assert!((overshoot - rigid.overshoot_pct).abs() <= 0.1 * rigid.overshoot_pct);
+        assert!(settling >= rigid_t_s && settling <= 1.5 * rigid_t_s, "{settling}");
+    }
+    for (motor, (overshoot, settling)) in motors.iter().zip(cruise_step(&["--step", "2.5e-4"])) {
+        println!(
+            "0.25 ms, {motor}: overshoot {overshoot:.2} % (robot {:.2} %), 2 % settling {settling:.3} s (robot {robot_t_s:.3} s)",
+            robot.overshoot_pct
+        );
+        assert!(
+            (overshoot - robot.overshoot_pct).abs() <= 0.1 * robot.overshoot_pct,
+            "{motor}: overshoot {overshoot} %"
+        );
+        assert!((settling - robot_t_s).abs() <= 0.1 * robot_t_s, "{motor}: settling {settling} s");
+    }
 }

@@ -218,6 +218,13 @@
 //! load by 2 N (above). None of these is a defect of either model; a closed
 //! loop (issue 6) removes them.
 //!
+//! # Linearisation
+//!
+//! [`Body::cruising`] and [`Body::linearise`] (`linear`): the straight
+//! cruise at zero torque and the right-hand side's Jacobian about it in a
+//! minimal set of coordinates, for the analysis of the speed loop around
+//! the robot (`control::robot_plant`).
+//!
 //! # Left out
 //!
 //! The revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
@@ -231,6 +238,7 @@
 mod castor;
 mod chassis;
 mod dynamics;
+pub mod linear;
 mod state;
 mod wheel_contact;
 
@@ -240,6 +248,7 @@ mod tests;
 mod tests_four_castors;
 
 pub use castor::CastorLayout;
+pub use linear::Linearisation;
 pub use state::State;
 
 use nalgebra::{SVector, UnitQuaternion, Vector3};

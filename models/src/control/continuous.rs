@@ -16,24 +16,26 @@ use nalgebra::{Complex, DMatrix, DVector, RowDVector};
 
 use super::analysis::{self, Loop};
 use super::plant::Plant;
+use super::plant_model::PlantModel;
 use super::response::{tail_end, Reference, Response};
 use super::state_space::{self, feedback, StateSpace};
 use crate::controller::Controller;
 
-/// `L(s) = C(s) G_w(s)` and its unity-feedback loop.
+/// `L(s) = C(s) G_w(s)` and its unity-feedback loop, around eq. 7.18's
+/// plant unless told otherwise.
 #[derive(Debug, Clone)]
-pub struct ContinuousLoop {
-    pub plant: Plant,
+pub struct ContinuousLoop<P = Plant> {
+    pub plant: P,
     pub controller: Controller,
     /// The closed loop `r → y`, state `[plant; controller]`.
     closed: StateSpace,
     poles: Vec<Complex<f64>>,
 }
 
-impl ContinuousLoop {
+impl<P: PlantModel> ContinuousLoop<P> {
     /// The loop of `controller` around `plant`; the error names a bad
     /// parameter of either.
-    pub fn new(plant: Plant, controller: Controller) -> Result<Self, String> {
+    pub fn new(plant: P, controller: Controller) -> Result<Self, String> {
         controller.validate()?;
         let closed = feedback(&plant.state_space()?, &controller.state_space())?;
         let poles = state_space::poles(&closed);
@@ -47,8 +49,9 @@ impl ContinuousLoop {
 }
 
 /// Corner frequencies of plant and controller [rad/s], for the band.
-pub(crate) fn corners(plant: &Plant, controller: &Controller) -> (f64, f64) {
-    let mut all = vec![1.0 / plant.tau_mec, 1.0 / plant.tau_arm, controller.K * plant.K_pw()];
+pub(crate) fn corners(plant: &impl PlantModel, controller: &Controller) -> (f64, f64) {
+    let mut all = plant.corners();
+    all.push(controller.K * plant.K_pw());
     all.extend(controller.lags.iter().flat_map(|lag| [lag.z, lag.p]));
     let lo = all.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = all.iter().copied().fold(0.0, f64::max);
@@ -66,7 +69,7 @@ pub(crate) fn with_generator(A: &DMatrix<f64>, B: &DVector<f64>) -> DMatrix<f64>
     M
 }
 
-impl Loop for ContinuousLoop {
+impl<P: PlantModel> Loop for ContinuousLoop<P> {
     fn loop_response(&self, omega: f64) -> Complex<f64> {
         self.controller.response(omega) * self.plant.response(omega)
     }

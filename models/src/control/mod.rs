@@ -6,7 +6,9 @@
 //! # Map
 //!
 //! ```text
+//! plant_model   what the analysis needs of a plant (V_a → φ' as a SISO state space)
 //! plant         G_w(s) of eq. 7.18–7.19 (circuit form, or the factored form of tables 7.2–7.3)
+//! robot_plant   the co-simulated drive train (motors, gearboxes, AgvBody) linearised at cruise
 //! requirements  Specification (eq. 7.20–7.23) → Requirements (eq. 7.22, 7.25–7.28)
 //! continuous    L(s) = C(s) G_w(s) and its closed loop
 //! sampled       C(z) by Tustin at Ts, G_w(z) by zero-order hold, the motor between samples
@@ -78,6 +80,16 @@
 //! settles within a sample, so the held plant is a one-sample delay. No
 //! controller of this form meets every requirement at 50 ms; the synthesis
 //! finds the largest `Ts` that allows it, about 21 ms (see `synthesis`).
+//!
+//! # On the robot
+//!
+//! The co-simulated robot is not eq. 7.18's rigid drive: its chassis
+//! pitches on the castor under the drives' reaction, and the encoders
+//! measure the wheels relative to it. [`RobotPlant`], the drive trains on
+//! the forward model linearised at cruise, gives the sampled loop of eq.
+//! 7.30 25.6 % overshoot and 0.50 s settling (eq. 7.18: 27.1 %, 0.354 s),
+//! which the co-simulation reproduces within 3 % and 9 % (see
+//! `robot_plant`).
 
 pub mod analysis;
 mod bracket;
@@ -85,9 +97,11 @@ pub mod continuous;
 pub mod frequency;
 pub mod nichols;
 pub mod plant;
+pub mod plant_model;
 pub mod report;
 pub mod requirements;
 pub mod response;
+pub mod robot_plant;
 pub mod sampled;
 mod simplex;
 pub mod state_space;
@@ -96,8 +110,10 @@ pub mod synthesis;
 pub use analysis::{analyse, Loop, LoopAnalysis, LoopFigures};
 pub use continuous::ContinuousLoop;
 pub use plant::{Plant, PlantForm};
+pub use plant_model::PlantModel;
 pub use report::LoopReport;
 pub use requirements::{Requirements, RiseTime, Specification};
+pub use robot_plant::RobotPlant;
 pub use sampled::SampledLoop;
 pub use synthesis::{synthesise, Synthesis};
 

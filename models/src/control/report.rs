@@ -21,6 +21,7 @@ use super::continuous::ContinuousLoop;
 use super::frequency::dB;
 use super::nichols::{locus, Locus, NicholsPoint};
 use super::plant::Plant;
+use super::plant_model::PlantModel;
 use super::requirements::{Requirements, RiseTime, Specification};
 use super::sampled::SampledLoop;
 use crate::controller::Controller;
@@ -110,10 +111,11 @@ pub fn checks(f: &LoopFigures, requirements: &Requirements, spec: &Specification
     ]
 }
 
-/// A controller analysed in continuous time and sampled at `spec.Ts`.
+/// A controller analysed in continuous time and sampled at `spec.Ts`, on
+/// eq. 7.18's plant unless told otherwise.
 #[derive(Debug, Clone)]
-pub struct LoopReport {
-    pub plant: Plant,
+pub struct LoopReport<P = Plant> {
+    pub plant: P,
     pub controller: Controller,
     pub spec: Specification,
     pub requirements: Requirements,
@@ -121,13 +123,14 @@ pub struct LoopReport {
     pub sampled: LoopAnalysis,
 }
 
-impl LoopReport {
+impl<P: PlantModel> LoopReport<P> {
     /// Analyses `controller` on `plant` against `spec`; the error names a bad
     /// parameter.
-    pub fn new(plant: Plant, controller: Controller, spec: Specification) -> Result<Self, String> {
+    pub fn new(plant: P, controller: Controller, spec: Specification) -> Result<Self, String> {
         let requirements = Requirements::new(&spec, &plant)?;
-        let continuous = analyse(&ContinuousLoop::new(plant, controller.clone())?, &spec)?;
-        let sampled = analyse(&SampledLoop::tustin(plant, controller.clone(), spec.Ts)?, &spec)?;
+        let continuous = analyse(&ContinuousLoop::new(plant.clone(), controller.clone())?, &spec)?;
+        let sampled =
+            analyse(&SampledLoop::tustin(plant.clone(), controller.clone(), spec.Ts)?, &spec)?;
         Ok(Self { plant, controller, spec, requirements, continuous, sampled })
     }
 

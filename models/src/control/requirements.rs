@@ -59,7 +59,7 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
-use super::plant::Plant;
+use super::plant_model::PlantModel;
 use crate::robot::Robot;
 
 /// Which rise time the requirement `t_r` bounds.
@@ -175,8 +175,9 @@ pub struct Requirements {
 }
 
 impl Requirements {
-    /// The figures of `spec` for `plant` (which gives `K_pw = 1/K_w`).
-    pub fn new(spec: &Specification, plant: &Plant) -> Result<Self, String> {
+    /// The figures of `spec` for `plant` (which gives `K_pw`, `1/K_w` for eq.
+    /// 7.18).
+    pub fn new(spec: &Specification, plant: &impl PlantModel) -> Result<Self, String> {
         spec.validate()?;
         plant.validate()?;
         let K_cw = spec.R0 / (spec.e_bar * plant.K_pw());
@@ -217,6 +218,7 @@ impl Requirements {
 mod tests {
     use super::*;
     use crate::control::frequency::dB;
+    use crate::control::plant::Plant;
     use crate::testing::assert_rel;
     use nalgebra::Complex;
 

@@ -36,14 +36,16 @@ use nalgebra::{Complex, DMatrix, DVector, RowDVector};
 use super::analysis::{self, Loop};
 use super::continuous::corners;
 use super::plant::Plant;
+use super::plant_model::PlantModel;
 use super::response::{tail_end, Reference, Response};
 use super::state_space::{self, feedback, from_discrete, rational, zoh, StateSpace};
 use crate::controller::{Controller, DiscreteStateSpace, Discretisation};
 
-/// The loop with the controller sampled at `Ts` and the plant held.
+/// The loop with the controller sampled at `Ts` and the plant held (eq.
+/// 7.18's unless told otherwise).
 #[derive(Debug, Clone)]
-pub struct SampledLoop {
-    pub plant: Plant,
+pub struct SampledLoop<P = Plant> {
+    pub plant: P,
     pub controller: Controller,
     /// Sample period `Ts` \[s\].
     pub Ts: f64,
@@ -59,11 +61,11 @@ pub struct SampledLoop {
     poles: Vec<Complex<f64>>,
 }
 
-impl SampledLoop {
+impl<P: PlantModel> SampledLoop<P> {
     /// The loop of `controller` sampled at `Ts` \[s\] by `method` around the
     /// held `plant`; the error names a bad parameter.
     pub fn new(
-        plant: Plant,
+        plant: P,
         controller: Controller,
         Ts: f64,
         method: Discretisation,
@@ -78,7 +80,7 @@ impl SampledLoop {
     }
 
     /// The thesis's loop: Tustin at `Ts`.
-    pub fn tustin(plant: Plant, controller: Controller, Ts: f64) -> Result<Self, String> {
+    pub fn tustin(plant: P, controller: Controller, Ts: f64) -> Result<Self, String> {
         Self::new(plant, controller, Ts, Discretisation::Tustin)
     }
 
@@ -93,7 +95,7 @@ impl SampledLoop {
     }
 }
 
-impl Loop for SampledLoop {
+impl<P: PlantModel> Loop for SampledLoop<P> {
     /// With Tustin, `C(e^{jωTs})` is the continuous `C` at the warped
     /// frequency `(2/Ts) tan(ωTs/2)` (the substitution `s = (2/Ts)(z −
     /// 1)/(z + 1)` at `z = e^{jωTs}`): exact, and cheaper and better

@@ -1,7 +1,7 @@
 //! Operations on single-input single-output state-space models `x' = A x +
 //! B u`, `y = C x + D u` (or `x[k+1] = …` in discrete time): frequency
 //! response, transfer-function polynomials, unity-feedback closure,
-//! zero-order-hold sampling.
+//! zero-order-hold sampling, removal of the states the output cannot see.
 //!
 //! The model type is [`crate::controller::StateSpace`], the controller's own;
 //! here it also holds the plant, the closed loops and discrete models (the
@@ -125,6 +125,33 @@ pub fn from_discrete(d: &DiscreteStateSpace) -> StateSpace {
     StateSpace { A: DMatrix::identity(n, n) + &d.Psi, B: d.Gamma.clone(), C: d.C.clone(), D: d.D }
 }
 
+/// `ss` without the states the output cannot see: those with no path to
+/// `C` in the graph of `A` (state `j` feeds state `i` when `A_ij ≠ 0`). What
+/// is left has the same transfer function; it is the structurally
+/// observable part, which drops neutral states that nothing reads (a
+/// position on flat ground, a castor in the air) and their poles at 0.
+pub fn without_unseen_states(ss: &StateSpace) -> StateSpace {
+    let n = ss.B.len();
+    let mut seen: Vec<bool> = ss.C.iter().map(|&c| c != 0.0).collect();
+    let mut grew = true;
+    while grew {
+        grew = false;
+        for j in 0..n {
+            if !seen[j] && (0..n).any(|i| seen[i] && ss.A[(i, j)] != 0.0) {
+                (seen[j], grew) = (true, true);
+            }
+        }
+    }
+    let keep: Vec<usize> = (0..n).filter(|&i| seen[i]).collect();
+    let m = keep.len();
+    StateSpace {
+        A: DMatrix::from_fn(m, m, |i, j| ss.A[(keep[i], keep[j])]),
+        B: DVector::from_fn(m, |i, _| ss.B[keep[i]]),
+        C: RowDVector::from_fn(m, |_, j| ss.C[keep[j]]),
+        D: ss.D,
+    }
+}
+
 /// Eigenvalues of `A`: the poles (of a minimal realisation).
 pub fn poles(ss: &StateSpace) -> Vec<Complex<f64>> {
     ss.A.complex_eigenvalues().iter().copied().collect()
@@ -212,6 +239,26 @@ mod tests {
         for w in [0.1, 15.6, 60.0] {
             let z = Complex::new(0.0, w * 0.05).exp();
             assert_close((response(&ss, z) / d.response(w) - 1.0).norm(), 0.0, 1e-9);
+        }
+    }
+
+    #[test]
+    fn unseen_states_go_and_the_transfer_function_stays() {
+        // y = x1; x3 feeds x1, x2 only listens to x1 (and has a pole at 0).
+        let ss = StateSpace {
+            A: DMatrix::from_row_slice(3, 3, &[-1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, -3.0]),
+            B: DVector::from_column_slice(&[1.0, 1.0, 2.0]),
+            C: RowDVector::from_row_slice(&[1.0, 0.0, 0.0]),
+            D: 0.0,
+        };
+        let seen = without_unseen_states(&ss);
+        assert_eq!(seen.A, DMatrix::from_row_slice(2, 2, &[-1.0, 1.0, 0.0, -3.0]));
+        for w in [0.1, 1.0, 30.0] {
+            let s = Complex::new(0.0, w);
+            // y/u = (1 + 2/(s + 3))/(s + 1) by hand.
+            let expected = (Complex::from(1.0) + Complex::from(2.0) / (s + 3.0)) / (s + 1.0);
+            assert_close((response(&seen, s) - expected).norm(), 0.0, 1e-14);
+            assert_close((response(&ss, s) - expected).norm(), 0.0, 1e-14);
         }
     }
 

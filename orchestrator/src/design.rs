@@ -4,7 +4,9 @@
 //! eq. 7.18, in continuous time and sampled at `Ts` (Tustin controller,
 //! held plant), against the requirements of eq. 7.22-7.28, or, with
 //! `--synthesize`, searches one that meets them all in the sampled loop
-//! (`agv_models::control::synthesis`).
+//! (`agv_models::control::synthesis`). `--plant robot` analyses the loop
+//! around the co-simulated robot instead (`RobotPlant`: AgvBody, the
+//! motors and gearboxes linearised at cruise).
 //!
 //! It writes into `--out`: `report.md` (also printed), `bode.svg`,
 //! `nichols.svg` (with the `S_p` and `T_p` loci), `step.svg`, `ramp.svg`,
@@ -12,7 +14,7 @@
 //! `--controller` reads back and a system file can copy.
 use agv_models::control::report::LoopReport;
 use agv_models::control::synthesis::synthesise;
-use agv_models::control::{Plant, PlantForm, Specification};
+use agv_models::control::{Plant, PlantForm, PlantModel, RobotPlant, Specification};
 use agv_models::controller::{Controller, Discretisation, Implementation};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -33,9 +35,10 @@ pub struct DesignOptions {
     /// loop (instead of analysing `--controller`).
     #[arg(long)]
     pub synthesize: bool,
-    /// The plant's denominator: `circuit` (eq. 7.18 as printed) or
-    /// `factored` ((1 + tau_mec s)(1 + tau_arm s), behind tables 7.2-7.3's
-    /// margins).
+    /// The plant: `circuit` (eq. 7.18 as printed), `factored` ((1 + tau_mec
+    /// s)(1 + tau_arm s), behind tables 7.2-7.3's margins) or `robot` (the
+    /// drive train of systems/closed_loop.toml's robot linearised at 1 m/s
+    /// cruise: the co-simulation's plant, with the chassis's pitch mode).
     #[arg(long, default_value = "circuit")]
     pub plant: String,
     /// Output directory.
@@ -45,16 +48,25 @@ pub struct DesignOptions {
 
 /// Runs `agvsim design`.
 pub fn run(o: &DesignOptions) -> Result<(), String> {
+    let spec = Specification { Ts: o.ts, ..Specification::default() };
+    spec.validate().map_err(|e| format!("--ts: {e}"))?;
     let form = match o.plant.as_str() {
         "circuit" => PlantForm::Circuit,
         "factored" => PlantForm::Factored,
-        other => return Err(format!("--plant {other}: expected circuit or factored")),
+        "robot" if o.synthesize => {
+            return Err(
+                "--synthesize searches on the circuit or factored plant, not the robot".into()
+            )
+        }
+        "robot" => {
+            let plant = RobotPlant::closed_loop_cruise()?;
+            let line = robot_line(&plant);
+            let (controller, _) = controller(&o.controller)?;
+            return finish(String::new(), &LoopReport::new(plant, controller, spec)?, &line, o);
+        }
+        other => return Err(format!("--plant {other}: expected circuit, factored or robot")),
     };
     let plant = Plant { form, ..Plant::default() };
-    let spec = Specification { Ts: o.ts, ..Specification::default() };
-    spec.validate().map_err(|e| format!("--ts: {e}"))?;
-    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
-
     let mut text = String::new();
     let report = if o.synthesize {
         let s = synthesise(&plant, &spec)?;
@@ -85,12 +97,48 @@ pub fn run(o: &DesignOptions) -> Result<(), String> {
         let (controller, _) = controller(&o.controller)?;
         LoopReport::new(plant, controller, spec)?
     };
+    let line = format!(
+        "Plant (eq. 7.18-7.19, {} form): 1/K_w = {:.4} rad/(V s), tau_mec = {:.3} ms, tau_arm = {:.3} ms.",
+        if form == PlantForm::Circuit { "circuit" } else { "factored" },
+        1.0 / plant.K_w,
+        1e3 * plant.tau_mec,
+        1e3 * plant.tau_arm
+    );
+    finish(text, &report, &line, o)
+}
 
-    write_report(&mut text, &report, o);
+/// The robot plant in one line: its gain and its slowest poles.
+fn robot_line(p: &RobotPlant) -> String {
+    let slowest = p.poles().iter().copied().max_by(|a, b| a.re.total_cmp(&b.re));
+    let pole = slowest.map_or(String::new(), |z| {
+        format!(
+            "; slowest poles {:.2} +- {:.2}j 1/s (the chassis pitching on its castor)",
+            z.re,
+            z.im.abs()
+        )
+    });
+    format!(
+        "Plant: the robot's drive train linearised at {:.0} rad/s motor cruise (castor friction on, gearbox slope {:.4} N.m.s/rad): K_pw = {:.4} rad/(V s), {} poles{pole}.",
+        p.omega_m0,
+        p.f_v,
+        p.K_pw(),
+        p.poles().len()
+    )
+}
+
+/// Writes the report (`head` first), the plots and controller.toml.
+fn finish<P: PlantModel>(
+    mut text: String,
+    report: &LoopReport<P>,
+    plant_line: &str,
+    o: &DesignOptions,
+) -> Result<(), String> {
+    std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
+    write_report(&mut text, report, plant_line, o);
     print!("{text}");
     let path = o.out.join("report.md");
     std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
-    plots(&o.out, &report)?;
+    plots(&o.out, report)?;
     let implementation = Implementation {
         Ts: Some(report.spec.Ts),
         method: Some(Discretisation::Tustin),
@@ -116,18 +164,15 @@ fn controller(name: &str) -> Result<(Controller, Implementation), String> {
 }
 
 /// The report: the loop, the requirements and the side-by-side table.
-fn write_report(out: &mut String, r: &LoopReport, o: &DesignOptions) {
-    let p = &r.plant;
+fn write_report<P: PlantModel>(
+    out: &mut String,
+    r: &LoopReport<P>,
+    plant_line: &str,
+    o: &DesignOptions,
+) {
     let c = &r.controller;
     let _ = writeln!(out, "# Speed-controller design (thesis ch. 7.3-7.4)\n");
-    let _ = writeln!(
-        out,
-        "Plant (eq. 7.18-7.19, {} form): 1/K_w = {:.4} rad/(V s), tau_mec = {:.3} ms, tau_arm = {:.3} ms.",
-        if p.form == PlantForm::Circuit { "circuit" } else { "factored" },
-        1.0 / p.K_w,
-        1e3 * p.tau_mec,
-        1e3 * p.tau_arm
-    );
+    let _ = writeln!(out, "{plant_line}");
     let g = |x: f64| format!("{x:.5}").trim_end_matches('0').trim_end_matches('.').to_owned();
     let lags: String =
         c.lags.iter().map(|l| format!(" (1 + s/{})/(1 + s/{})", g(l.z), g(l.p))).collect();
@@ -151,7 +196,7 @@ fn write_report(out: &mut String, r: &LoopReport, o: &DesignOptions) {
             format!("fails {}", failing.join(", "))
         }
     );
-    if !o.synthesize && o.controller == "eq7.30" && p.form == PlantForm::Circuit {
+    if !o.synthesize && o.controller == "eq7.30" && o.plant == "circuit" {
         out.push_str(THESIS_NOTE);
     }
 }
@@ -171,7 +216,7 @@ every requirement at 50 ms, and one at about 21 ms.
 ";
 
 /// Bode, Nichols, step and ramp plots, continuous and sampled.
-fn plots(dir: &Path, r: &LoopReport) -> Result<(), String> {
+fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
     let both = [("continuous", &r.continuous), ("sampled", &r.sampled)];
     let series = |name: &str, points: Vec<(f64, f64)>| Series { name: name.to_owned(), points };
     let bode_magnitude: Vec<Series> = both

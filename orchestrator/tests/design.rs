@@ -82,11 +82,23 @@ fn synthesis_names_what_50_ms_cannot_meet_and_the_period_that_can() {
 }
 
 #[test]
+fn the_robot_plant_shows_its_pitch_mode_and_longer_settling() {
+    let (out, dir) = design(&["--plant", "robot"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let report = read(&dir, "report.md");
+    assert!(report.contains("slowest poles -5.33 +- 25.67j 1/s"), "{report}");
+    assert!(row(&report, "settling time").ends_with("| 0.4999 s | pass |"), "{report}");
+    let (refused, _dir) = design(&["--plant", "robot", "--synthesize"]);
+    assert!(!refused.status.success());
+    assert!(stderr(&refused).contains("--synthesize searches on the circuit or factored plant"));
+}
+
+#[test]
 fn bad_options_are_named() {
     for (args, message) in [
         (&["--ts=-1"][..], "--ts: Ts must be"),
         (&["--controller", "/nonexistent.toml"][..], "/nonexistent.toml:"),
-        (&["--plant", "round"][..], "--plant round: expected circuit or factored"),
+        (&["--plant", "round"][..], "--plant round: expected circuit, factored or robot"),
     ] {
         let (out, _dir) = design(args);
         assert!(!out.status.success(), "{args:?}");

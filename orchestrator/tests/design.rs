@@ -87,7 +87,9 @@ fn the_robot_plant_shows_its_pitch_mode_and_longer_settling() {
     assert!(out.status.success(), "{}", stderr(&out));
     let report = read(&dir, "report.md");
     assert!(report.contains("slowest poles -5.33 +- 25.67j 1/s"), "{report}");
-    assert!(row(&report, "settling time").ends_with("| 0.4999 s | pass |"), "{report}");
+    // Settles in about 0.50 s, against eq. 7.18's 0.354 s.
+    let settling = row(&report, "settling time");
+    assert!(settling.ends_with("| 0.4992 s | pass |"), "{settling}");
     let (refused, _dir) = design(&["--plant", "robot", "--synthesize"]);
     assert!(!refused.status.success());
     assert!(stderr(&refused).contains("--synthesize searches on the circuit or factored plant"));

@@ -276,7 +276,7 @@ impl CoSimModel for AgvBodyFmu {
                     drive reaction -tau a on the chassis (eq. 4.23)\n\
                     contact normal force: impact function of eq. 3.1 (k, e, c_max, d of table 3.11)\n\
                     contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
-                    castors: merged front and rear at +-L1 with trail b_c, lifted 1 mm (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
+                    castors: merged front and rear at +-L1 with trail b_c, lifted 0.5 mm (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
                     integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)\n\
                     at rest on flat ground: Fz_L = 296.5 N, Fz_R = 314.3 N, Fz_front = 32.9 N",
     };
@@ -399,9 +399,9 @@ mod tests {
         assert_eq!(get(&m, "Fz_front"), fl + fr);
         assert_eq!((get(&m, "Fz_RL"), get(&m, "Fz_RR"), get(&m, "Fz_rear")), (0.0, 0.0, 0.0));
         // The right one carries more (y_m < 0); the pair what the merged
-        // castor does, within 0.5 %.
+        // castor does, within 1 % (the pair pitches the chassis less).
         assert!(fr > fl && fl > 15.0, "{fl} {fr}");
-        assert!(((fl + fr) / front - 1.0).abs() < 0.005, "{} vs {front}", fl + fr);
+        assert!(((fl + fr) / front - 1.0).abs() < 0.01, "{} vs {front}", fl + fr);
         let weight = 65.62 * 9.81;
         let sum = get(&m, "Fz_L") + get(&m, "Fz_R") + fl + fr;
         assert!((sum / weight - 1.0).abs() < 1e-5, "{sum}");

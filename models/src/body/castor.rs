@@ -30,12 +30,15 @@
 //! `L1 + b_c`). The lift `ℓ` ([`super::BodyParameters::castor_lift`]) is
 //! the clearance of a castor's lowest point above the plane that touches the
 //! undeformed driving wheels, with the chassis level: the thesis shifts the
-//! castors "slightly above" without a value. With the default 1 mm, larger
-//! than the driving wheels' static penetration (0.41–0.43 mm), the front and
-//! the rear castors can never touch together; at rest the design robot
-//! pitches by about 5 mrad onto its front castor (4 mrad onto the front pair
-//! of four, each half as deep), and the rear one(s) hang about 1.7 mm above
-//! the ground.
+//! castors "slightly above" without a value. The default 0.5 mm is the
+//! smallest round value above the driving wheels' static penetration
+//! (0.41–0.43 mm), so the front and the rear castors can never touch
+//! together, and the smallest lift pitches the chassis least away from the
+//! inverse model's level base: at rest the design robot pitches by 2.7 mrad
+//! onto its front castor (1.6 mrad onto the front pair of four, each half as
+//! deep), and the rear one(s) hang clear. A 1 mm lift doubles the pitch and
+//! puts 1.8 % more load on the front castor than the inverse model's
+//! moment (body module doc).
 //!
 //! # Four castors: the pair's spacing, mass and contact
 //!
@@ -278,7 +281,8 @@ mod tests {
         assert_eq!(axle, Vector3::new(0.0, 1.0, 0.0));
         let (rear, _) = g.wheel(1, 0.0);
         assert_close(rear.x, -0.2275 - 0.015, 1e-15);
-        // Lowest point 1 mm above the plane of the undeformed driving wheels.
+        // Lowest point 1 mm (the lift given) above the plane of the
+        // undeformed driving wheels.
         assert_close(front.z - g.r_c, -r.driving_wheel.R + 1e-3, 1e-15);
         // Turned round, the front wheel leads its axis.
         let (led, _) = g.wheel(0, std::f64::consts::PI);

@@ -53,6 +53,8 @@ pub(super) struct Eval {
     pub(super) depth: [f64; 2 + MAX_CASTORS],
     /// Castor headings `[cos β, sin β]` used.
     pub(super) heading: [[f64; 2]; MAX_CASTORS],
+    /// Planar speed \[m/s\] of each castor's mount (castor friction off).
+    pub(super) mount_speed: [f64; MAX_CASTORS],
 }
 
 impl Model {
@@ -141,6 +143,7 @@ impl Model {
         let mut swivel_moment = [0.0; MAX_CASTORS];
         let mut castor_F_n = [0.0; MAX_CASTORS];
         let mut heading = [[1.0, 0.0]; MAX_CASTORS];
+        let mut mount_speed = [0.0; MAX_CASTORS];
         // One castor as a closure, as the wheels are: with its body inline
         // in the loop the whole right-hand side ran 5 % slower.
         let mut castor = |j: usize| {
@@ -150,6 +153,7 @@ impl Model {
                 ([cos, sin], s.swivel_rate[j])
             } else {
                 let v_mount = rot.transpose() * velocity(&mount);
+                mount_speed[j] = v_mount.x.hypot(v_mount.y);
                 (trailing_heading(&v_mount, s.swivel[j], self.params.align_speed), 0.0)
             };
             let (centre, axle) = self.castors.wheel_at(j, h);
@@ -199,7 +203,7 @@ impl Model {
             swivel,
             swivel_rate,
         };
-        Eval { rates, wheels, castor_F_n, depth, heading }
+        Eval { rates, wheels, castor_F_n, depth, heading, mount_speed }
     }
 }
 

@@ -288,7 +288,7 @@ mod tests {
         assert_rel(body.v(), 1.0, 1e-4);
         assert_rel(s.spin[0] + s.spin[1], 2.0 / Robot::design().driving_wheel.R, 1e-4);
         assert_eq!(lin.names[lin.spin[0]], "left wheel spin rate omega_L [rad/s]");
-        // The rear castor hangs 1.7 mm up: its swivel angle feeds nothing.
+        // The rear castor hangs clear: its swivel angle feeds nothing.
         assert_eq!(lin.A.column(rear).amax(), 0.0);
     }
 

@@ -177,40 +177,41 @@
 //!
 //! ```text
 //!                 body [N]    inverse [N]   difference
-//! Fz_L            296.53      296.26        +0.09 %
-//! Fz_R            314.29      312.84        +0.46 %
-//! Fz_front         32.91       30.71        +7.2 %  (32.88 N at the trail: +0.09 %)
-//! Fz_rear           0           —           hangs 1.72 mm above the ground
+//! Fz_L            297.10      296.26        +0.28 %
+//! Fz_R            313.53      312.84        +0.22 %
+//! Fz_front         33.10       30.71        +7.8 %  (32.91 N at the body's contact: +0.58 %)
+//! Fz_rear           0           —           hangs clear
 //! sum             643.73      639.81        = M_with_castors g = 65.62 · 9.81
 //! ```
 //!
 //! The front castor touches, trailing inward: its contact is `b_c` behind
-//! its swivel axis, at `L1 − b_c = 21.25 cm` from the axle, so it carries
-//! `30.71 · L1/(L1 − b_c) = 32.88 N`, the issue's "about 32.9 N". The
-//! wheels carry the castors' 3.9 N that the inverse model leaves out. The
-//! chassis pitches 4.97 mrad nose down onto the castor and rolls 44 µrad
-//! (the heavier right wheel sinks 22 µm deeper).
+//! its swivel axis, 21.23 cm ahead of the wheels' contacts (21.25 cm less
+//! the pitch's share), so the inverse model's moment gives `30.71 · L1 /
+//! 0.2123 = 32.91 N`, the issue's "about 32.9 N". The body's castor carries
+//! 0.58 % more: the chassis pitches 2.72 mrad nose down onto it, which
+//! moves the mass centre (57 mm above the axle) 0.15 mm forward, less the
+//! castors' own 0.4 kg trailing behind their axes. The wheels carry the
+//! castors' 3.9 N that the inverse model leaves out. The chassis rolls 41
+//! µrad (the heavier right wheel sinks deeper). The castor lift sets the
+//! pitch: with 1 mm it is 5.1 mrad and the castor carries 33.54 N (+1.8 %),
+//! hence the default of 0.5 mm (see `castor`).
 //!
-//! With four castors (`tests_four_castors`) the front pair carries 33.05 N
-//! (+0.44 % on the merged castor's 32.91 N), 15.97 N on the left and 17.09
+//! With four castors (`tests_four_castors`) the front pair carries 32.90 N
+//! (−0.61 % on the merged castor's 33.10 N), 15.94 N on the left and 16.96
 //! N on the right castor: the mass centre is 6.4 mm right of the axis, and
-//! the chassis's 41 µrad roll, which sets the driving wheels' difference,
-//! presses the right castor 16.3 µm deeper than the left, as a rigid
-//! chassis on compliant contacts must (to 0.02 %). The wheels carry 297.08
-//! and 313.60 N, the sum is the weight to 4e-9. In both layouts the
-//! kinematic castors swing off trailing while the robot settles (the held
-//! heading follows even µm/s of creep): after 1.5 s the front pair at
-//! −27° and −28°, its contacts 7 mm left of and 1.6 mm further from the
-//! axle than trailing; the merged front castor at −42°, 10 mm left and 3.8
-//! mm further. The pair's contacts, nearer the axle than the merged one's,
-//! carry the 0.44 % more.
+//! the chassis's roll, which sets the driving wheels' difference, presses
+//! the right castor deeper than the left, as a rigid chassis on compliant
+//! contacts must. The wheels carry 297.58 and 313.25 N; the sum is the
+//! weight. With castor friction off a castor keeps its heading while its
+//! mount moves slower than `align_speed`, so the settling robot's µm/s
+//! creep leaves it trailing.
 //!
 //! # Open loop against the inverse model (ch. 5)
 //!
 //! Driven by the inverse model's torques (systems/validation_ch5.toml, the
 //! orchestrator's `validation_ch5` tests), the body ends tests 2 and 3
 //! 0.37 % short of the nominal distance and tests 4 and 6a-6d 0.22-0.27 %
-//! off with the heading 0.23-0.29° behind. The shortfall is the castors'
+//! off with the heading 0.21-0.22° behind. The shortfall is the castors'
 //! 0.4 kg, which the body carries and the inverse model leaves out (test
 //! 1's 65.6 against 65.2 kg): the straight-line inertia `m + 2 J_tot/R²` is
 //! 107.4 kg against 107.0 kg, and the castors at `±L1` add 0.7 % to the
@@ -301,7 +302,7 @@ pub struct BodyParameters {
 
 impl Default for BodyParameters {
     /// Flat ground, the merged castors (`castor_y = 0.19 m` for the four),
-    /// castor friction off (ch. 5), 1 mm lift, `H = 0.372 m`, `v_a = 1
+    /// castor friction off (ch. 5), 0.5 mm lift, `H = 0.372 m`, `v_a = 1
     /// mm/s`, `rtol = 1e-6`, `atol = 1e-8` (module doc), 5 cm, 30°.
     fn default() -> Self {
         Self {
@@ -309,7 +310,7 @@ impl Default for BodyParameters {
             castor_layout: CastorLayout::Merged,
             castor_y: 0.19,
             castor_friction: false,
-            castor_lift: 1e-3,
+            castor_lift: 0.5e-3,
             upper_volume_height: 0.372,
             align_speed: 1e-3,
             rtol: 1e-6,
@@ -628,7 +629,10 @@ impl Body {
         s.q = s.q.normalize();
         let e = self.model.evaluate_state(&s, inputs);
         if !self.model.params.castor_friction {
-            for j in 0..castors.count() {
+            // Below the align speed the castor keeps its heading: following
+            // the µm/s creep of a settling robot would swing it round.
+            let align = self.model.params.align_speed;
+            for j in (0..castors.count()).filter(|&j| e.mount_speed[j] >= align) {
                 let [c, sin] = e.heading[j];
                 s.swivel[j] += wrap(sin.atan2(c) - s.swivel[j]);
             }

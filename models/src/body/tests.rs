@@ -61,8 +61,14 @@ fn starts_at_the_inverse_models_static_loads() {
     assert_rel(body.Fz_R(), f.f_c2[2], 1e-9);
     assert_rel(body.Fz_front(), f.f_t3z, 1e-9);
     assert_eq!(body.Fz_rear(), 0.0);
-    // On its front castor: nose down by about (ℓ − δ_w + δ_c)/(L1 − b_c).
-    assert!(body.pitch() > 4e-3 && body.pitch() < 6e-3, "{}", body.pitch());
+    // On its front castor: nose down by (ℓ − δ_w + δ_c)/(L1 − b_c), the
+    // wheels' and the castor's static penetrations δ at their loads.
+    let robot = Robot::design();
+    let (wc, cc, c) = (robot.wheel_contact, robot.castor_contact, robot.castor);
+    let delta_w = 0.5 * (wc.static_penetration(f.f_c1[2]) + wc.static_penetration(f.f_c2[2]));
+    let lift = BodyParameters::default().castor_lift;
+    let pitch = (lift - delta_w + cc.static_penetration(f.f_t3z)) / (c.L1 - c.b_c);
+    assert_rel(body.pitch(), pitch, 0.02);
     // The heavier right wheel sinks deeper: left side up.
     assert!(body.roll() > 0.0 && body.roll() < 1e-4, "{}", body.roll());
     for output in [body.x(), body.y(), body.psi(), body.v(), body.omega()] {

@@ -189,17 +189,7 @@ impl<M> Variable<M> {
         get: fn(&M) -> bool,
         set: fn(&mut M, bool),
     ) -> Self {
-        Self {
-            name,
-            description,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            unit: "",
-            min: None,
-            max: None,
-            depends_on: &[],
-            access: Access::Boolean(get, Some(set)),
-        }
+        Self::boolean(name, description, Causality::Parameter, Variability::Fixed, get, Some(set))
     }
 
     /// A discrete Boolean input.
@@ -209,17 +199,7 @@ impl<M> Variable<M> {
         get: fn(&M) -> bool,
         set: fn(&mut M, bool),
     ) -> Self {
-        Self {
-            name,
-            description,
-            causality: Causality::Input,
-            variability: Variability::Discrete,
-            unit: "",
-            min: None,
-            max: None,
-            depends_on: &[],
-            access: Access::Boolean(get, Some(set)),
-        }
+        Self::boolean(name, description, Causality::Input, Variability::Discrete, get, Some(set))
     }
 
     /// A discrete Boolean output.
@@ -228,16 +208,27 @@ impl<M> Variable<M> {
         description: &'static str,
         get: fn(&M) -> bool,
     ) -> Self {
+        Self::boolean(name, description, Causality::Output, Variability::Discrete, get, None)
+    }
+
+    const fn boolean(
+        name: &'static str,
+        description: &'static str,
+        causality: Causality,
+        variability: Variability,
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool)>,
+    ) -> Self {
         Self {
             name,
             description,
-            causality: Causality::Output,
-            variability: Variability::Discrete,
+            causality,
+            variability,
             unit: "",
             min: None,
             max: None,
             depends_on: &[],
-            access: Access::Boolean(get, None),
+            access: Access::Boolean(get, set),
         }
     }
 

@@ -27,8 +27,8 @@
 //! its stiction zone, every contact on its stiction branch and touching.
 //!
 //! The states the output cannot see are removed
-//! (`state_space::without_unseen_states`): the rear castor hangs 1.7 mm
-//! above the ground at cruise, and its swivel is neutral.
+//! (`state_space::without_unseen_states`): the rear castor hangs clear of
+//! the ground at cruise, and its swivel is neutral.
 //!
 //! # At the co-simulation's cruise (1 m/s, 250 rad/s at the motors)
 //!

@@ -12,6 +12,7 @@
 //! `nichols.svg` (with the `S_p` and `T_p` loci), `step.svg`, `ramp.svg`,
 //! and `controller.toml`, the SpeedController's parameters, which
 //! `--controller` reads back and a system file can copy.
+use agv_models::control::frequency::BodePoint;
 use agv_models::control::report::LoopReport;
 use agv_models::control::synthesis::synthesise;
 use agv_models::control::{Plant, PlantForm, PlantModel, RobotPlant, Specification};
@@ -219,36 +220,18 @@ every requirement at 50 ms, and one at about 21 ms.
 fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
     let both = [("continuous", &r.continuous), ("sampled", &r.sampled)];
     let series = |name: &str, points: Vec<(f64, f64)>| Series { name: name.to_owned(), points };
-    let bode_magnitude: Vec<Series> = both
-        .iter()
-        .map(|(n, a)| {
-            series(
-                &format!("|L| {n} [dB]"),
-                a.bode.iter().map(|b| (b.omega.log10(), b.magnitude_dB)).collect(),
-            )
-        })
-        .collect();
-    draw(dir, "bode_magnitude.svg", "log10 omega [rad/s]", "|L| [dB]", &bode_magnitude, false)?;
-    let bode_phase: Vec<Series> = both
-        .iter()
-        .map(|(n, a)| {
-            series(
-                &format!("arg L {n} [deg]"),
-                a.bode.iter().map(|b| (b.omega.log10(), b.phase_deg)).collect(),
-            )
-        })
-        .collect();
-    draw(dir, "bode_phase.svg", "log10 omega [rad/s]", "arg L [deg]", &bode_phase, false)?;
+    // The loop function on the analysis grid, one series per loop.
+    let of_l = |label: &str, xy: fn(&BodePoint) -> (f64, f64)| -> Vec<Series> {
+        both.iter()
+            .map(|(n, a)| series(&format!("{label} {n}"), a.bode.iter().map(xy).collect()))
+            .collect()
+    };
+    let magnitude = of_l("|L|", |b| (b.omega.log10(), b.magnitude_dB));
+    draw(dir, "bode_magnitude.svg", "log10 omega [rad/s]", "|L| [dB]", &magnitude, false)?;
+    let phase = of_l("arg L", |b| (b.omega.log10(), b.phase_deg));
+    draw(dir, "bode_phase.svg", "log10 omega [rad/s]", "arg L [deg]", &phase, false)?;
     let [s_locus, t_locus] = r.loci(200)?;
-    let mut nichols: Vec<Series> = both
-        .iter()
-        .map(|(n, a)| {
-            series(
-                &format!("L {n}"),
-                a.bode.iter().map(|b| (b.phase_deg, b.magnitude_dB)).collect(),
-            )
-        })
-        .collect();
+    let mut nichols = of_l("L", |b| (b.phase_deg, b.magnitude_dB));
     for (name, locus) in [("|S| = S_p", s_locus), ("|T| = T_p", t_locus)] {
         nichols.push(series(name, locus.iter().map(|p| (p.phase_deg, p.magnitude_dB)).collect()));
     }

@@ -39,6 +39,13 @@ fn drive_with(
     }
 }
 
+/// Spin in place from rest, the yaw rate ramping at `alpha` [rad/s²], for
+/// `t_end` [s] with the inverse model's torques.
+pub(super) fn spin_up(body: &mut Body, alpha: f64, t_end: f64) {
+    let motion = |t| Motion { omega: alpha * t, omega_dot: alpha, ..Motion::default() };
+    drive(body, motion, 1.0, t_end, H);
+}
+
 pub(super) fn accelerating(a: f64) -> impl Fn(f64) -> Motion {
     move |t| Motion { v: a * t, v_dot: a, omega: 0.0, omega_dot: 0.0 }
 }
@@ -255,13 +262,7 @@ fn a_nan_in_the_right_hand_side_is_reported_with_the_quantity() {
 fn spinning_in_place_follows_the_nominal_yaw_rate() {
     let mut body = design_body(BodyParameters::default());
     let alpha = 0.35;
-    drive(
-        &mut body,
-        |t| Motion { omega: alpha * t, omega_dot: alpha, ..Motion::default() },
-        1.0,
-        0.5,
-        H,
-    );
+    spin_up(&mut body, alpha, 0.5);
     let nominal = alpha * 0.5;
     assert_rel(body.omega(), nominal, 0.01);
     assert_rel(body.psi(), 0.5 * alpha * 0.25, 0.01);

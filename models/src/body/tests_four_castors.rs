@@ -1,7 +1,7 @@
 //! The four-castor layout (`castor` module) against statics, the merged
 //! layout and kinematics; the figures print with `-- --nocapture`.
 
-use super::tests::{accelerating, design_body, drive, H};
+use super::tests::{accelerating, design_body, drive, spin_up, H};
 use super::*;
 use crate::testing::{assert_close, assert_rel};
 
@@ -127,13 +127,7 @@ fn swivelled_front_castors_realign_with_friction_on() {
 fn spinning_in_place_turns_each_castor_across_its_own_radius() {
     let mut body = design_body(four());
     let alpha = 0.35;
-    drive(
-        &mut body,
-        |t| Motion { omega: alpha * t, omega_dot: alpha, ..Motion::default() },
-        1.0,
-        0.5,
-        H,
-    );
+    spin_up(&mut body, alpha, 0.5);
     assert_rel(body.omega(), alpha * 0.5, 0.01);
     let g = body.model.castors;
     for (j, &beta) in body.swivel().iter().enumerate() {

@@ -284,15 +284,21 @@ impl<M: CoSimModel> Instance<M> {
         }
     }
 
+    /// After a set that was applied: tells the model when it changed a
+    /// parameter ([`crate::CoSimModel::on_parameter_change`]).
+    fn parameters_set(&mut self, vrs: &[fmi2ValueReference]) {
+        let variables = M::variables();
+        if vrs.iter().any(|vr| variables[*vr as usize].is_parameter()) {
+            self.model.on_parameter_change();
+        }
+    }
+
     pub fn get_real(&self, vrs: &[fmi2ValueReference], values: &mut [fmi2Real]) -> Outcome {
         const F: &str = "fmi2GetReal";
         self.require(F, allowed::GET)?;
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.variable(F, *vr)?;
-            match v.access {
-                Access::Real(get, _) => *value = get(&self.model),
-                _ => return Err(Self::wrong_type(F, v, *vr)),
-            }
+            *value = v.real(&self.model).ok_or_else(|| Self::wrong_type(F, v, *vr))?;
         }
         OK
     }
@@ -304,7 +310,7 @@ impl<M: CoSimModel> Instance<M> {
         self.require(F, allowed::SET)?;
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.variable(F, *vr)?;
-            if !matches!(v.access, Access::Real(..)) {
+            if !v.is_real() {
                 return Err(Self::wrong_type(F, v, *vr));
             }
             self.check_settable(F, v)?;
@@ -322,10 +328,9 @@ impl<M: CoSimModel> Instance<M> {
             }
         }
         for (vr, value) in vrs.iter().zip(values) {
-            if let Access::Real(_, Some(set)) = M::variables()[*vr as usize].access {
-                set(&mut self.model, *value);
-            }
+            M::variables()[*vr as usize].set_real(&mut self.model, *value);
         }
+        self.parameters_set(vrs);
         OK
     }
 
@@ -357,6 +362,7 @@ impl<M: CoSimModel> Instance<M> {
                 set(&mut self.model, *value != fmi2False);
             }
         }
+        self.parameters_set(vrs);
         OK
     }
 
@@ -399,6 +405,7 @@ impl<M: CoSimModel> Instance<M> {
                 set(&mut self.model, *value);
             }
         }
+        self.parameters_set(vrs);
         OK
     }
 

@@ -32,6 +32,12 @@ pub trait CoSimModel: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// whose outputs are functions of time.
     fn set_start_time(&mut self, _start: f64) {}
 
+    /// Called after every `fmi2Set*` call that changed a parameter (and by
+    /// [`set_real`]/[`set_boolean`] on a parameter): the place to rebuild
+    /// what the model derives from its parameters, so that no setter in the
+    /// table has to.
+    fn on_parameter_change(&mut self) {}
+
     /// Called by `fmi2ExitInitializationMode`: check the parameters as a
     /// whole (each value was already checked against its min/max) and set
     /// up what depends on them. The error names the offending parameter.
@@ -81,6 +87,11 @@ pub struct Variable<M> {
 /// setter, outputs do not.
 pub enum Access<M> {
     Real(fn(&M) -> f64, Option<fn(&mut M, f64)>),
+    /// Entry `index` of a table of Reals that the model holds and several
+    /// units share (a parameter set such as a robot description): one
+    /// accessor pair serves the whole table, so the table's rows become
+    /// variables without a closure per row.
+    RealAt(usize, fn(&M, usize) -> f64, Option<fn(&mut M, usize, f64)>),
     Boolean(fn(&M) -> bool, Option<fn(&mut M, bool)>),
     /// An item of the enumeration type, by its value, through
     /// `fmi2GetInteger`/`fmi2SetInteger` (FMI 2.0 ch. 2.2.7).
@@ -130,6 +141,29 @@ impl<M> Variable<M> {
             get,
             Some(set),
         )
+    }
+
+    /// A fixed Real parameter that is entry `index` of a shared table (see
+    /// [`Access::RealAt`]).
+    pub const fn parameter_at(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        index: usize,
+        get: fn(&M, usize) -> f64,
+        set: fn(&mut M, usize, f64),
+    ) -> Self {
+        Self {
+            name,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit,
+            min: None,
+            max: None,
+            depends_on: &[],
+            access: Access::RealAt(index, get, Some(set)),
+        }
     }
 
     /// A continuous Real input.
@@ -275,10 +309,43 @@ impl<M> Variable<M> {
     /// The FMI name of the variable's type, for messages.
     pub fn type_name(&self) -> &'static str {
         match self.access {
-            Access::Real(..) => "Real",
+            Access::Real(..) | Access::RealAt(..) => "Real",
             Access::Boolean(..) => "Boolean",
             Access::Enumeration(..) => "Enumeration",
         }
+    }
+
+    /// Whether the variable is a Real (of either access).
+    pub fn is_real(&self) -> bool {
+        matches!(self.access, Access::Real(..) | Access::RealAt(..))
+    }
+
+    /// The value of a Real variable in `m`; `None` for another type.
+    #[inline]
+    pub fn real(&self, m: &M) -> Option<f64> {
+        match self.access {
+            Access::Real(get, _) => Some(get(m)),
+            Access::RealAt(index, get, _) => Some(get(m, index)),
+            _ => None,
+        }
+    }
+
+    /// Sets a Real variable in `m`; `false` (and nothing set) when it is not
+    /// a settable Real.
+    #[inline]
+    pub fn set_real(&self, m: &mut M, value: f64) -> bool {
+        match self.access {
+            Access::Real(_, Some(set)) => set(m, value),
+            Access::RealAt(index, _, Some(set)) => set(m, index, value),
+            _ => return false,
+        }
+        true
+    }
+
+    /// Whether a set of this variable changes a parameter (and so calls
+    /// [`CoSimModel::on_parameter_change`]).
+    pub fn is_parameter(&self) -> bool {
+        self.causality == Causality::Parameter
     }
 }
 
@@ -295,10 +362,7 @@ pub fn variable<M: CoSimModel>(name: &str) -> Result<&'static Variable<M>, Strin
 /// `fmi2GetReal`.
 pub fn get_real<M: CoSimModel>(m: &M, name: &str) -> Result<f64, String> {
     let v = variable::<M>(name)?;
-    match v.access {
-        Access::Real(get, _) => Ok(get(m)),
-        _ => Err(format!("'{name}' is a {}", v.type_name())),
-    }
+    v.real(m).ok_or_else(|| format!("'{name}' is a {}", v.type_name()))
 }
 
 /// Reads the Boolean variable `name` (see [`get_real`]).
@@ -310,27 +374,31 @@ pub fn get_boolean<M: CoSimModel>(m: &M, name: &str) -> Result<bool, String> {
     }
 }
 
-/// Sets the Real parameter or input `name` (see [`get_real`]); no range
-/// check, that is the glue's.
+/// Sets the Real parameter or input `name` (see [`get_real`]) and, for a
+/// parameter, calls [`CoSimModel::on_parameter_change`] as the glue does;
+/// no range check, that is the glue's.
 pub fn set_real<M: CoSimModel>(m: &mut M, name: &str, value: f64) -> Result<(), String> {
-    match variable::<M>(name)?.access {
-        Access::Real(_, Some(set)) => {
-            set(m, value);
-            Ok(())
-        }
-        _ => Err(format!("'{name}' is not a settable Real")),
+    let v = variable::<M>(name)?;
+    if !v.set_real(m, value) {
+        return Err(format!("'{name}' is not a settable Real"));
     }
+    if v.is_parameter() {
+        m.on_parameter_change();
+    }
+    Ok(())
 }
 
 /// Sets the Boolean parameter or input `name` (see [`set_real`]).
 pub fn set_boolean<M: CoSimModel>(m: &mut M, name: &str, value: bool) -> Result<(), String> {
-    match variable::<M>(name)?.access {
-        Access::Boolean(_, Some(set)) => {
-            set(m, value);
-            Ok(())
-        }
-        _ => Err(format!("'{name}' is not a settable Boolean")),
+    let v = variable::<M>(name)?;
+    match v.access {
+        Access::Boolean(_, Some(set)) => set(m, value),
+        _ => return Err(format!("'{name}' is not a settable Boolean")),
     }
+    if v.is_parameter() {
+        m.on_parameter_change();
+    }
+    Ok(())
 }
 
 /// The GUID of a model: a name-based UUID (v5) of its identifier and its
@@ -379,6 +447,7 @@ pub fn check_table<M: CoSimModel>() -> Result<(), String> {
         }
         let settable = match v.access {
             Access::Real(_, s) => s.is_some(),
+            Access::RealAt(_, _, s) => s.is_some(),
             Access::Boolean(_, s) => s.is_some(),
             Access::Enumeration(e, get, s) => {
                 if e.item(get(&default)).is_none() {
@@ -530,12 +599,12 @@ fn scalar_variable<M>(vr: u32, v: &Variable<M>, default: &M) -> ScalarVariable {
         enumeration: None,
     };
     match v.access {
-        Access::Real(get, _) => {
+        Access::Real(..) | Access::RealAt(..) => {
             sv.real = Some(RealAttributes {
                 unit: (!v.unit.is_empty()).then(|| v.unit.into()),
                 min: v.min,
                 max: v.max,
-                start: has_start.then(|| get(default)),
+                start: has_start.then(|| v.real(default)).flatten(),
                 ..RealAttributes::default()
             })
         }

@@ -111,7 +111,9 @@ pub fn documentation_html<M: CoSimModel>() -> String {
     let mut rows = String::new();
     for (vr, v) in M::variables().iter().enumerate() {
         let value = match v.access {
-            Access::Real(get, _) => get(&default).to_string(),
+            Access::Real(..) | Access::RealAt(..) => {
+                v.real(&default).map_or_else(String::new, |x| x.to_string())
+            }
             Access::Boolean(get, _) => get(&default).to_string(),
             Access::Enumeration(e, get, _) => {
                 let value = get(&default);

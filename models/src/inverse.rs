@@ -64,7 +64,7 @@
 #![allow(non_snake_case)]
 
 use crate::gearbox::TransmissionFriction;
-use crate::robot::{BearingFriction, Robot};
+use crate::robot::{BearingFriction, Robot, Wheel};
 use crate::trajectory::Motion;
 use serde::{Deserialize, Serialize};
 
@@ -220,7 +220,7 @@ impl InverseModel {
     pub fn new(robot: &Robot) -> Self {
         let (w, b, u, t) =
             (&robot.driving_wheel, &robot.base, &robot.upper_volume, &robot.transmission);
-        let n = t.n();
+        let n = t.n;
         Self {
             m_b: b.m_b,
             I_bzz: b.I_bzz,
@@ -244,7 +244,7 @@ impl InverseModel {
             J_spin: robot.J_tot(),
             g: robot.g,
             c_v: robot.vertical_friction.c,
-            transmission: [t.left.friction, t.right.friction],
+            transmission: [t.friction(Wheel::Left), t.friction(Wheel::Right)],
             bearing: None,
             mu_s: 0.6,
             margin: 0.1,

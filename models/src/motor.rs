@@ -27,7 +27,7 @@ pub const J_T: f64 = 8.077e-4;
 
 /// Electrical data of the motor (thesis table 7.1) and the drive's current limit.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct MotorParameters {
     /// Armature resistance `R_a` \[Ω\].
     pub R_a: f64,

@@ -298,7 +298,7 @@ impl<M: CoSimModel> Instance<M> {
         self.require(F, allowed::GET)?;
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.variable(F, *vr)?;
-            *value = v.real(&self.model).ok_or_else(|| Self::wrong_type(F, v, *vr))?;
+            *value = v.read_real(&self.model).ok_or_else(|| Self::wrong_type(F, v, *vr))?;
         }
         OK
     }
@@ -328,7 +328,7 @@ impl<M: CoSimModel> Instance<M> {
             }
         }
         for (vr, value) in vrs.iter().zip(values) {
-            M::variables()[*vr as usize].set_real(&mut self.model, *value);
+            M::variables()[*vr as usize].write_real(&mut self.model, *value);
         }
         self.parameters_set(vrs);
         OK

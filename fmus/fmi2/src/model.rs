@@ -322,7 +322,7 @@ impl<M> Variable<M> {
 
     /// The value of a Real variable in `m`; `None` for another type.
     #[inline]
-    pub fn real(&self, m: &M) -> Option<f64> {
+    pub fn read_real(&self, m: &M) -> Option<f64> {
         match self.access {
             Access::Real(get, _) => Some(get(m)),
             Access::RealAt(index, get, _) => Some(get(m, index)),
@@ -333,7 +333,7 @@ impl<M> Variable<M> {
     /// Sets a Real variable in `m`; `false` (and nothing set) when it is not
     /// a settable Real.
     #[inline]
-    pub fn set_real(&self, m: &mut M, value: f64) -> bool {
+    pub fn write_real(&self, m: &mut M, value: f64) -> bool {
         match self.access {
             Access::Real(_, Some(set)) => set(m, value),
             Access::RealAt(index, _, Some(set)) => set(m, index, value),
@@ -362,7 +362,7 @@ pub fn variable<M: CoSimModel>(name: &str) -> Result<&'static Variable<M>, Strin
 /// `fmi2GetReal`.
 pub fn get_real<M: CoSimModel>(m: &M, name: &str) -> Result<f64, String> {
     let v = variable::<M>(name)?;
-    v.real(m).ok_or_else(|| format!("'{name}' is a {}", v.type_name()))
+    v.read_real(m).ok_or_else(|| format!("'{name}' is a {}", v.type_name()))
 }
 
 /// Reads the Boolean variable `name` (see [`get_real`]).
@@ -379,7 +379,7 @@ pub fn get_boolean<M: CoSimModel>(m: &M, name: &str) -> Result<bool, String> {
 /// no range check, that is the glue's.
 pub fn set_real<M: CoSimModel>(m: &mut M, name: &str, value: f64) -> Result<(), String> {
     let v = variable::<M>(name)?;
-    if !v.set_real(m, value) {
+    if !v.write_real(m, value) {
         return Err(format!("'{name}' is not a settable Real"));
     }
     if v.is_parameter() {
@@ -604,7 +604,7 @@ fn scalar_variable<M>(vr: u32, v: &Variable<M>, default: &M) -> ScalarVariable {
                 unit: (!v.unit.is_empty()).then(|| v.unit.into()),
                 min: v.min,
                 max: v.max,
-                start: has_start.then(|| v.real(default)).flatten(),
+                start: has_start.then(|| v.read_real(default)).flatten(),
                 ..RealAttributes::default()
             })
         }

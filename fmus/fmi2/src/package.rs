@@ -112,7 +112,7 @@ pub fn documentation_html<M: CoSimModel>() -> String {
     for (vr, v) in M::variables().iter().enumerate() {
         let value = match v.access {
             Access::Real(..) | Access::RealAt(..) => {
-                v.real(&default).map_or_else(String::new, |x| x.to_string())
+                v.read_real(&default).map_or_else(String::new, |x| x.to_string())
             }
             Access::Boolean(get, _) => get(&default).to_string(),
             Access::Enumeration(e, get, _) => {

@@ -30,11 +30,10 @@ impl Default for Table {
 
 /// The table's rows as parameters, built once: one accessor pair for all.
 static VARIABLES: LazyLock<Vec<Variable<Table>>> = LazyLock::new(|| {
-    let mut table = vec![Variable::output("sum", "", "a + b + c", |m| m.sum)];
+    let mut table: Vec<Variable<Table>> = vec![Variable::output("sum", "", "a + b + c", |m| m.sum)];
     table.extend(ROWS.iter().enumerate().map(|(i, (name, _))| {
-        Variable::parameter_at(name, "m", "a row", i, |m, i| m.values[i], |m, i, v| {
-            m.values[i] = v
-        })
+        let get = |m: &Table, i: usize| m.values[i];
+        Variable::parameter_at(name, "m", "a row", i, get, |m, i, v| m.values[i] = v)
     }));
     table
 });
@@ -81,13 +80,22 @@ fn a_set_through_the_c_interface_reaches_the_row_and_calls_the_hook() {
     };
     let guid = std::ffi::CString::new(fmi2::model::guid::<Table>()).unwrap();
     unsafe {
-        let c =
-            export::instantiate::<Table>(c"t".as_ptr(), fmi2CoSimulation, guid.as_ptr(), &callbacks, 0);
+        let c = export::instantiate::<Table>(
+            c"t".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            &callbacks,
+            0,
+        );
         // Value references 1..=3 are the rows (0 is `sum`).
         let (vrs, values) = ([1, 3], [10.0, 40.0]);
         assert_eq!(export::set_real::<Table>(c, vrs.as_ptr(), 2, values.as_ptr()), fmi2Status::OK);
+        assert_eq!(export::enter_initialization_mode::<Table>(c), fmi2Status::OK);
         let mut got = [0.0; 4];
-        assert_eq!(export::get_real::<Table>(c, [0, 1, 2, 3].as_ptr(), 4, got.as_mut_ptr()), fmi2Status::OK);
+        assert_eq!(
+            export::get_real::<Table>(c, [0, 1, 2, 3].as_ptr(), 4, got.as_mut_ptr()),
+            fmi2Status::OK
+        );
         // 10 + 2 + 40: the hook ran after the set.
         assert_eq!(got, [52.0, 10.0, 2.0, 40.0]);
         export::free_instance::<Table>(c);

@@ -52,7 +52,26 @@ fn merge(base: &mut toml::Table, over: toml::Table) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::robot::UpperVolume;
+    use crate::robot::{UpperVolume, QUANTITIES};
+
+    /// The robot files users edit and systems name (`robots/` at the
+    /// workspace root).
+    const DESIGN_FILE: &str = include_str!("../../../robots/design.toml");
+    const PROTOTYPE_FILE: &str = include_str!("../../../robots/prototype.toml");
+
+    #[test]
+    fn the_robot_files_are_the_two_sets_and_complete() {
+        for (file, robot) in [(DESIGN_FILE, Robot::design()), (PROTOTYPE_FILE, Robot::prototype())]
+        {
+            assert_eq!(Robot::from_toml(file), Ok(robot));
+            // Complete: read over another robot, the file still gives its set.
+            let mut other = robot;
+            for q in QUANTITIES {
+                (q.set)(&mut other, (q.get)(&robot) + 1.0);
+            }
+            assert_eq!(Robot::from_toml_over(&other, file), Ok(robot));
+        }
+    }
 
     #[test]
     fn toml_round_trip_is_exact() {
@@ -60,7 +79,7 @@ mod tests {
             let text = robot.to_toml();
             assert_eq!(Robot::from_toml(&text), Ok(robot), "{text}");
         }
-        assert!(Robot::design().to_toml().contains("[transmission.left.friction]"));
+        assert!(Robot::design().to_toml().contains("[transmission.left]"));
     }
 
     #[test]
@@ -71,7 +90,7 @@ mod tests {
             M_m = 60          # an integer is a number too
             [castor_contact]
             k = 1.0e5
-            [transmission.right.friction]
+            [transmission.right]
             f_visc = 0.005
         ";
         let r = Robot::from_toml(text).unwrap();
@@ -79,7 +98,7 @@ mod tests {
         expected.g = 9.80665;
         expected.upper_volume.M_m = 60.0;
         expected.castor_contact.k = 1.0e5;
-        expected.transmission.right.friction.f_visc = 0.005;
+        expected.transmission.right.f_visc = 0.005;
         assert_eq!(r, expected);
         // The castor's friction stays the castor's, not Contact::default()'s.
         assert_eq!(r.castor_contact.mu_s, 0.2);

@@ -73,17 +73,21 @@
 mod file;
 mod mass;
 mod parts;
+mod quantities;
 
 use serde::{Deserialize, Serialize};
+
+use crate::motor::MotorParameters;
 
 pub use mass::{
     design_components, mass, mass_centre, prototype_battery_I_zz, prototype_components,
     vertical_inertia, Component,
 };
 pub use parts::{
-    Base, BearingFriction, Castor, CastorSide, Contact, DrivingWheel, Hitch, Transmission,
-    UpperVolume, VerticalFriction,
+    Base, BearingFriction, Castor, CastorSide, Contact, DrivingWheel, FrictionLine, Hitch, Supply,
+    Transmission, UpperVolume, VerticalFriction, Wheel,
 };
+pub use quantities::{quantity, Quantity, QUANTITIES};
 
 /// Gravitational acceleration `g` [m/s²] (test 1 reproduces with 9.81).
 pub const G: f64 = 9.81;
@@ -119,6 +123,10 @@ pub struct Robot {
     pub wheel_contact: Contact,
     /// Castor–ground contact (table 3.11).
     pub castor_contact: Contact,
+    /// Each of the two driving motors' electrical data (table 7.1).
+    pub motor: MotorParameters,
+    /// The drive's supply.
+    pub supply: Supply,
 }
 
 impl Default for Robot {
@@ -144,6 +152,8 @@ impl Robot {
             vertical_friction: VerticalFriction::default(),
             wheel_contact: Contact::driving_wheel(),
             castor_contact: Contact::castor(),
+            motor: MotorParameters::default(),
+            supply: Supply::default(),
         }
     }
 
@@ -171,7 +181,9 @@ impl Robot {
         within("bearing", self.bearing.validate())?;
         within("vertical_friction", self.vertical_friction.validate())?;
         within("wheel_contact", self.wheel_contact.validate())?;
-        within("castor_contact", self.castor_contact.validate())
+        within("castor_contact", self.castor_contact.validate())?;
+        within("motor", self.motor.validate())?;
+        within("supply", self.supply.validate())
     }
 
     /// Total mass `M = M_m + m_b + 2 m_w` \[kg\] of the robot without cart: the
@@ -227,7 +239,7 @@ impl Robot {
 
     /// Gear ratio `n` \[1\] (eq. 4.17).
     pub fn n(&self) -> f64 {
-        self.transmission.n()
+        self.transmission.n
     }
 
     /// The wheel's axial inertia `I_wyy = J_w` [kg·m²] (table 3.5, ch. 4.3).
@@ -317,8 +329,8 @@ mod tests {
     fn prototype_set_changes_only_upper_volume_and_friction() {
         let p = Robot::prototype();
         assert_eq!(p.validate(), Ok(()));
-        assert_eq!(p.transmission.left.friction, TransmissionFriction::EQ6_9_LEFT);
-        assert_eq!(p.transmission.right.friction, TransmissionFriction::EQ6_9_RIGHT);
+        assert_eq!(p.transmission.friction(Wheel::Left), TransmissionFriction::EQ6_9_LEFT);
+        assert_eq!(p.transmission.friction(Wheel::Right), TransmissionFriction::EQ6_9_RIGHT);
         assert_eq!(p.n(), 25.0);
         let back_to_design = Robot {
             upper_volume: UpperVolume::default(),
@@ -344,13 +356,11 @@ mod tests {
         check(|r| r.castor.L1 = -0.2275, "castor.L1 ", "-0.2275");
         check(|r| r.hitch.z_L = f64::NAN, "hitch.z_L ", "NaN");
         check(|r| r.g = 0.0, "g ", "0");
-        check(|r| r.transmission.left.n = 0.0, "transmission.left.n ", "0");
-        check(
-            |r| r.transmission.right.friction.omega_t = 0.0,
-            "transmission.right.friction.omega_t ",
-            "0",
-        );
-        check(|r| r.transmission.right.n = 30.0, "transmission.right.n = 30 ", "25");
+        check(|r| r.transmission.n = 0.0, "transmission.n ", "0");
+        check(|r| r.transmission.omega_t = 0.0, "transmission.omega_t ", "0");
+        check(|r| r.transmission.right.f_visc = -1.0, "transmission.right.f_visc ", "-1");
+        check(|r| r.motor.L_a = 0.0, "motor.L_a ", "0");
+        check(|r| r.supply.V_max = f64::NAN, "supply.V_max ", "NaN");
         check(|r| r.transmission.inertia.J_w = 0.0, "transmission.inertia.J_w ", "0");
         check(|r| r.bearing.v_sp = 0.0, "bearing.v_sp ", "0");
         check(|r| r.vertical_friction.c = -0.009, "vertical_friction.c ", "-0.009");

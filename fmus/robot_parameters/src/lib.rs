@@ -1,0 +1,112 @@
+//! The robot description's quantities as FMU parameters.
+//!
+//! Every unit whose physics depends on the robot holds a whole [`Robot`]
+//! and exposes the quantities it uses as parameters named as in the robot
+//! file ([`agv_models::robot::QUANTITIES`]: `driving_wheel.R`,
+//! `transmission.n`, …). The names, units and descriptions live once, in
+//! that table; this crate turns the rows a unit names into rows of its
+//! variable table, all served by one accessor pair
+//! ([`fmi2::Access::RealAt`]). So a robot file binds by name to every unit,
+//! and two units can never call the same quantity by different names.
+//!
+//! A set changes the unit's robot; the unit checks the robot as a whole
+//! ([`Robot::validate`], which names the bad quantity) when it initializes.
+use agv_models::robot::{Robot, QUANTITIES};
+use fmi2::Variable;
+
+/// A unit that holds a robot description.
+pub trait HoldsRobot {
+    fn robot(&self) -> &Robot;
+    fn robot_mut(&mut self) -> &mut Robot;
+}
+
+/// Whether quantity `name` lies under `part`: the part itself
+/// (`transmission.n`) or a group or subgroup of it (`castor`,
+/// `transmission.inertia`).
+fn under(name: &str, part: &str) -> bool {
+    name.strip_prefix(part).is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+}
+
+/// The robot quantities under `parts`, in the robot file's order, as fixed
+/// Real parameters of `M`.
+///
+/// # Panics
+///
+/// If a part names no quantity: a unit's table is wrong, which its table
+/// test finds.
+pub fn parameters<M: HoldsRobot>(parts: &[&str]) -> Vec<Variable<M>> {
+    for part in parts {
+        assert!(
+            QUANTITIES.iter().any(|q| under(q.name, part)),
+            "the robot description has no quantity under '{part}'"
+        );
+    }
+    QUANTITIES
+        .iter()
+        .enumerate()
+        .filter(|(_, q)| parts.iter().any(|part| under(q.name, part)))
+        .map(|(i, q)| {
+            Variable::parameter_at(
+                q.name,
+                q.unit,
+                q.description,
+                i,
+                |m: &M, i| (QUANTITIES[i].get)(m.robot()),
+                |m: &mut M, i, v| (QUANTITIES[i].set)(m.robot_mut(), v),
+            )
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Default)]
+    struct Unit(Robot);
+
+    impl HoldsRobot for Unit {
+        fn robot(&self) -> &Robot {
+            &self.0
+        }
+        fn robot_mut(&mut self) -> &mut Robot {
+            &mut self.0
+        }
+    }
+
+    #[test]
+    fn parts_select_groups_subgroups_and_single_quantities() {
+        let names = |parts: &[&str]| -> Vec<&str> {
+            parameters::<Unit>(parts).iter().map(|v| v.name).collect()
+        };
+        assert_eq!(
+            names(&["transmission.n", "transmission.inertia"]),
+            [
+                "transmission.n",
+                "transmission.inertia.J_w",
+                "transmission.inertia.J_mot",
+                "transmission.inertia.J_rid"
+            ]
+        );
+        assert_eq!(names(&["g"]), ["g"]);
+        // `base` is not a prefix of `bearing`, nor `castor` of `castor_contact`.
+        assert!(names(&["castor"]).iter().all(|n| n.starts_with("castor.")));
+    }
+
+    #[test]
+    fn a_row_reads_and_writes_the_units_robot() {
+        let table = parameters::<Unit>(&["driving_wheel"]);
+        let radius = table.iter().find(|v| v.name == "driving_wheel.R").unwrap();
+        let mut unit = Unit::default();
+        assert_eq!(radius.read_real(&unit), Some(0.1));
+        assert!(radius.write_real(&mut unit, 0.125));
+        assert_eq!(unit.0.driving_wheel.R, 0.125);
+        assert_eq!(radius.unit, "m");
+    }
+
+    #[test]
+    #[should_panic(expected = "no quantity under 'wheel'")]
+    fn an_unknown_part_is_a_table_error() {
+        parameters::<Unit>(&["wheel"]);
+    }
+}

@@ -3,13 +3,19 @@
 //! step with `V_a` and `omega_m` held ([`agv_models::motor`]).
 #![allow(non_snake_case)]
 
-use agv_models::motor::{Motor, MotorParameters};
+use std::sync::LazyLock;
+
+use agv_models::motor::Motor;
+use agv_models::robot::Robot;
 use fmi2::{CoSimModel, ModelInfo, Variable};
+use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
-/// The unit's state: the motor and its two inputs.
+/// The unit's state: the robot it belongs to (its `motor` quantities are
+/// the parameters), the motor and its two inputs.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct BldcMotorFmu {
+    robot: Robot,
     motor: Motor,
     /// Armature voltage `V_a` \[V\].
     V_a: f64,
@@ -19,69 +25,43 @@ pub struct BldcMotorFmu {
 
 impl Default for BldcMotorFmu {
     fn default() -> Self {
-        Self { motor: Motor::new(MotorParameters::default()), V_a: 0.0, omega_m: 0.0 }
+        let robot = Robot::design();
+        Self { robot, motor: Motor::new(robot.motor), V_a: 0.0, omega_m: 0.0 }
+    }
+}
+
+impl HoldsRobot for BldcMotorFmu {
+    fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut Robot {
+        &mut self.robot
     }
 }
 
 type V = Variable<BldcMotorFmu>;
 
-static VARIABLES: [V; 11] = [
-    V::input("V_a", "V", "armature voltage", |m| m.V_a, |m, v| m.V_a = v),
-    V::input(
-        "omega_m",
-        "rad/s",
-        "motor shaft speed (held over a step)",
-        |m| m.omega_m,
-        |m, v| m.omega_m = v,
-    ),
-    V::output("i_a", "A", "armature current (eq. 7.17)", |m| m.motor.i_a()),
-    V::output("tau_m", "N.m", "motor torque tau_m = K_m i_a (eq. 7.17)", |m| m.motor.tau_m()),
-    V::output("emf", "V", "back EMF E = K_w omega_m (eq. 7.17)", |m| m.motor.emf(m.omega_m))
-        .depends_on(&["omega_m"]),
-    V::boolean_output("limited", "the current sits at the drive's limit i_max", |m| {
-        m.motor.is_limited()
-    }),
-    V::parameter(
-        "R_a",
-        "Ohm",
-        "equivalent terminal resistance (table 7.1)",
-        |m| m.motor.params.R_a,
-        |m, v| m.motor.params.R_a = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "L_a",
-        "H",
-        "equivalent terminal inductance (table 7.1)",
-        |m| m.motor.params.L_a,
-        |m, v| m.motor.params.L_a = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "K_m",
-        "N.m/A",
-        "torque constant (table 7.1)",
-        |m| m.motor.params.K_m,
-        |m, v| m.motor.params.K_m = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "K_w",
-        "V.s/rad",
-        "speed constant (table 7.1)",
-        |m| m.motor.params.K_w,
-        |m, v| m.motor.params.K_w = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "i_max",
-        "A",
-        "drive current limit; 0 = no limit",
-        |m| m.motor.params.i_max,
-        |m, v| m.motor.params.i_max = v,
-    )
-    .min(0.0),
-];
+static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
+    let mut table = vec![
+        V::input("V_a", "V", "armature voltage", |m| m.V_a, |m, v| m.V_a = v),
+        V::input(
+            "omega_m",
+            "rad/s",
+            "motor shaft speed (held over a step)",
+            |m| m.omega_m,
+            |m, v| m.omega_m = v,
+        ),
+        V::output("i_a", "A", "armature current (eq. 7.17)", |m| m.motor.i_a()),
+        V::output("tau_m", "N.m", "motor torque tau_m = K_m i_a (eq. 7.17)", |m| m.motor.tau_m()),
+        V::output("emf", "V", "back EMF E = K_w omega_m (eq. 7.17)", |m| m.motor.emf(m.omega_m))
+            .depends_on(&["omega_m"]),
+        V::boolean_output("limited", "the current sits at the drive's limit i_max", |m| {
+            m.motor.is_limited()
+        }),
+    ];
+    table.extend(robot_parameters::parameters(&["motor"]));
+    table
+});
 
 impl CoSimModel for BldcMotorFmu {
     const INFO: ModelInfo = ModelInfo {
@@ -95,15 +75,19 @@ impl CoSimModel for BldcMotorFmu {
                     i_ss = (V_a - K_w omega_m) / R_a\n\
                     i_a(t+h) = i_ss + (i_a(t) - i_ss) exp(-h R_a / L_a)\n\
                     with i_max > 0: i_a clamped to [-i_max, i_max]\n\
-                    time constant tau_arm = L_a / R_a = 2.73 ms   (eq. 7.19)",
+                    time constant tau_arm = L_a / R_a             (eq. 7.19)",
     };
 
     fn variables() -> &'static [V] {
         &VARIABLES
     }
 
+    fn on_parameter_change(&mut self) {
+        self.motor.params = self.robot.motor;
+    }
+
     fn initialize(&mut self) -> Result<(), String> {
-        self.motor.params.validate()
+        self.robot.motor.validate().map_err(|e| format!("motor.{e}"))
     }
 
     #[inline]

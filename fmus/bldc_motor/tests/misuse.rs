@@ -112,16 +112,16 @@ fn non_finite_and_out_of_range_values_are_refused_and_change_nothing() {
     let (f, c) = inst.raw();
     refused(
         &inst,
-        unsafe { (f.set_real)(c, &vr(&fmu, "R_a"), 1, &-1.0) },
-        "'R_a' = -1 is outside [0, inf] Ohm",
+        unsafe { (f.set_real)(c, &vr(&fmu, "motor.R_a"), 1, &-1.0) },
+        "'motor.R_a' = -1 is outside [0, inf] Ohm",
     );
     inst.reset().unwrap();
 
     // An impossible parameter passes its range but not the model's check.
-    inst.set_real(&[vr(&fmu, "R_a")], &[0.0]).unwrap();
+    inst.set_real(&[vr(&fmu, "motor.R_a")], &[0.0]).unwrap();
     inst.enter_initialization_mode().unwrap();
     let (f, c) = inst.raw();
-    refused(&inst, unsafe { (f.exit_initialization_mode)(c) }, "R_a must be finite and > 0");
+    refused(&inst, unsafe { (f.exit_initialization_mode)(c) }, "motor.R_a must be finite and > 0");
 }
 
 #[test]
@@ -131,8 +131,8 @@ fn parameters_and_outputs_cannot_be_set_when_not_allowed() {
     let (f, c) = inst.raw();
     refused(
         &inst,
-        unsafe { (f.set_real)(c, &vr(&fmu, "L_a"), 1, &1e-3) },
-        "parameter 'L_a' is fixed",
+        unsafe { (f.set_real)(c, &vr(&fmu, "motor.L_a"), 1, &1e-3) },
+        "parameter 'motor.L_a' is fixed",
     );
 
     let inst = fmu.instantiate("output", false).unwrap();

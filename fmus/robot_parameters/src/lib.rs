@@ -46,14 +46,18 @@ pub fn parameters<M: HoldsRobot>(parts: &[&str]) -> Vec<Variable<M>> {
         .enumerate()
         .filter(|(_, q)| parts.iter().any(|part| under(q.name, part)))
         .map(|(i, q)| {
-            Variable::parameter_at(
+            let v = Variable::parameter_at(
                 q.name,
                 q.unit,
                 q.description,
                 i,
                 |m: &M, i| (QUANTITIES[i].get)(m.robot()),
                 |m: &mut M, i, v| (QUANTITIES[i].set)(m.robot_mut(), v),
-            )
+            );
+            match q.min {
+                Some(min) => v.min(min),
+                None => v,
+            }
         })
         .collect()
 }

@@ -26,6 +26,11 @@ pub struct Quantity {
     pub unit: &'static str,
     /// Symbol, meaning and source (thesis table or equation).
     pub description: &'static str,
+    /// Smallest value: 0 for every quantity that is a size, a mass, an
+    /// inertia, a coefficient or a limit; none for the signed offsets and
+    /// positions. [`Robot::validate`] has the full rules (strictly
+    /// positive, `v_d > v_s`, …).
+    pub min: Option<f64>,
     pub get: fn(&Robot) -> f64,
     pub set: fn(&mut Robot, f64),
 }
@@ -39,13 +44,17 @@ impl Quantity {
 }
 
 /// A row: the path is written once, as Rust field access, and becomes the
-/// name.
+/// name. A row is `>= 0` unless marked `signed`.
 macro_rules! quantity {
+    (signed $first:ident $(. $rest:ident)*, $unit:literal, $description:literal) => {
+        Quantity { min: None, ..quantity!($first $(. $rest)*, $unit, $description) }
+    };
     ($first:ident $(. $rest:ident)*, $unit:literal, $description:literal) => {
         Quantity {
             name: concat!(stringify!($first) $(, ".", stringify!($rest))*),
             unit: $unit,
             description: $description,
+            min: Some(0.0),
             get: |r| r.$first $(. $rest)*,
             set: |r, v| r.$first $(. $rest)* = v,
         }
@@ -98,7 +107,7 @@ pub static QUANTITIES: &[Quantity] = &[
         "m",
         "forward offset d of the base mass centre from the logic centre (eq. 4.8)"
     ),
-    quantity!(base.h_b, "m", "depth h_b of the base mass centre below the axle (table A.6)"),
+    quantity!(signed base.h_b, "m", "depth h_b of the base mass centre below the axle (table A.6)"),
     // ---- the upper volume (tables 3.10, 6.3) ----
     quantity!(upper_volume.M_m, "kg", "upper volume's mass M_m (eq. 3.7, table 3.10)"),
     quantity!(
@@ -122,9 +131,9 @@ pub static QUANTITIES: &[Quantity] = &[
         "upper volume's vertical inertia I_mzz about its mass centre (eq. 3.9)"
     ),
     // ---- the tow point (table A.6) ----
-    quantity!(hitch.x_L, "m", "tow point ahead of the base mass centre, x_L (A.4)"),
-    quantity!(hitch.y_L, "m", "tow point left of the base mass centre, y_L (A.4)"),
-    quantity!(hitch.z_L, "m", "tow point's height above the ground, z_L (table A.6)"),
+    quantity!(signed hitch.x_L, "m", "tow point ahead of the base mass centre, x_L (A.4)"),
+    quantity!(signed hitch.y_L, "m", "tow point left of the base mass centre, y_L (A.4)"),
+    quantity!(signed hitch.z_L, "m", "tow point's height above the ground, z_L (table A.6)"),
     // ---- the transmission lines (ch. 4.3, eq. 6.6) ----
     quantity!(transmission.n, "", "gear ratio n of both lines (eq. 4.17)"),
     quantity!(
@@ -300,5 +309,16 @@ mod tests {
         }
         assert_eq!(quantity("transmission.left.f_visc").unwrap().group(), "transmission");
         assert!(quantity("wheel.R").is_none());
+    }
+
+    #[test]
+    fn the_lower_bounds_agree_with_validation() {
+        // A value just below a row's bound is one the robot refuses, by name.
+        for q in QUANTITIES.iter().filter(|q| q.min.is_some()) {
+            let mut robot = Robot::design();
+            (q.set)(&mut robot, -1e-9);
+            let err = robot.validate().unwrap_err();
+            assert!(err.starts_with(q.name), "{}: {err}", q.name);
+        }
     }
 }

@@ -103,7 +103,7 @@ pub static QUANTITIES: &[Quantity] = &[
     quantity!(base.I_byy, "kg.m2", "base's transversal inertia J_by (table 3.7)"),
     quantity!(base.I_bzz, "kg.m2", "base's vertical inertia I_bzz (table 3.7)"),
     quantity!(
-        base.d,
+        signed base.d,
         "m",
         "forward offset d of the base mass centre from the logic centre (eq. 4.8)"
     ),
@@ -111,17 +111,17 @@ pub static QUANTITIES: &[Quantity] = &[
     // ---- the upper volume (tables 3.10, 6.3) ----
     quantity!(upper_volume.M_m, "kg", "upper volume's mass M_m (eq. 3.7, table 3.10)"),
     quantity!(
-        upper_volume.x_m,
+        signed upper_volume.x_m,
         "m",
         "upper volume's mass centre ahead of the base's, x_m (table 3.10)"
     ),
     quantity!(
-        upper_volume.y_m,
+        signed upper_volume.y_m,
         "m",
         "upper volume's mass centre left of the base's, y_m (table 3.10)"
     ),
     quantity!(
-        upper_volume.z_m,
+        signed upper_volume.z_m,
         "m",
         "upper volume's mass centre above the base's, z_m (table 3.10)"
     ),
@@ -317,7 +317,7 @@ mod tests {
         for q in QUANTITIES.iter().filter(|q| q.min.is_some()) {
             let mut robot = Robot::design();
             (q.set)(&mut robot, -1e-9);
-            let err = robot.validate().unwrap_err();
+            let Err(err) = robot.validate() else { panic!("{} = -1e-9 passes", q.name) };
             assert!(err.starts_with(q.name), "{}: {err}", q.name);
         }
     }

@@ -23,7 +23,10 @@ SPEEDS = np.concatenate([-np.geomspace(166.4, 0.0101, 40), np.geomspace(0.0101, 
     [(0.0042, 0.207), (0.0043, 0.2065), (0.0029, 0.207)],  # eq. 6.5, 6.4 left, 6.9 left
 )
 def test_outputs_equal_eq_6_6_on_a_grid_of_speeds(gearbox, f_visc, f_coul):
-    g = Slave(gearbox, "gear").start(f_visc=f_visc, f_coul=f_coul)
+    # The left line's friction (the default wheel); the names are the robot file's.
+    g = Slave(gearbox, "gear").start(
+        **{"transmission.left.f_visc": f_visc, "transmission.left.f_coul": f_coul}
+    )
     tau_m = 0.5
     for omega_m in SPEEDS:
         g.set(tau_m=tau_m, omega_w=omega_m / N)

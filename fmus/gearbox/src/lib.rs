@@ -7,16 +7,32 @@
 //! communication step and `J_eff` (explicit coupling holds the wheel speed
 //! over a step, and a zone too stiff for that makes a wheel at standstill
 //! chatter) and logs a warning once per step size when it is not.
+//!
+//! # Parameters
+//!
+//! The ratio, the stiction zone and both lines' friction are the robot's
+//! (`transmission.n`, `transmission.omega_t`, `transmission.left.f_visc`,
+//! … as in the robot file), so one robot description binds every gearbox
+//! alike; the Enumeration `wheel` says which line this instance is. `J_eff`
+//! is the co-simulation's, not the robot's: the wheel-side inertia the
+//! stability check assumes.
 #![allow(non_snake_case)]
 
+use std::sync::LazyLock;
+
 use agv_models::gearbox::{Gearbox, GearboxParameters};
-use fmi2::{CoSimModel, ModelInfo, Variable};
+use agv_models::robot::{Robot, Wheel};
+use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
+use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
-/// The unit's state: the gearbox, its two inputs, and the step size last
-/// warned about.
+/// The unit's state: the robot whose transmission it is, which line, the
+/// gearbox built from them, its two inputs, and the step size last warned
+/// about.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct GearboxFmu {
+    robot: Robot,
+    wheel: Wheel,
     gearbox: Gearbox,
     /// Motor torque `tau_m` [N.m].
     tau_m: f64,
@@ -28,79 +44,81 @@ pub struct GearboxFmu {
 
 impl Default for GearboxFmu {
     fn default() -> Self {
-        Self {
+        let mut unit = Self {
+            robot: Robot::design(),
+            wheel: Wheel::Left,
             gearbox: Gearbox::new(GearboxParameters::default()),
             tau_m: 0.0,
             omega_w: 0.0,
             warned_for_h: None,
-        }
+        };
+        unit.on_parameter_change();
+        unit
     }
 }
 
+impl HoldsRobot for GearboxFmu {
+    fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut Robot {
+        &mut self.robot
+    }
+}
+
+static WHEEL: Enumeration = Enumeration {
+    name: "Wheel",
+    description: "which driving wheel's transmission line",
+    items: &[("left", "wheel 1, at +b1"), ("right", "wheel 2, at -b1")],
+};
+
 type V = Variable<GearboxFmu>;
 
-static VARIABLES: [V; 11] = [
-    V::input("tau_m", "N.m", "motor torque", |m| m.tau_m, |m, v| m.tau_m = v),
-    V::input("omega_w", "rad/s", "wheel speed", |m| m.omega_w, |m, v| m.omega_w = v),
-    V::output("tau_w", "N.m", "torque delivered to the wheel, n (tau_m - tau_f)", |m| {
-        m.gearbox.tau_w(m.tau_m, m.omega_w)
-    })
-    .depends_on(&["tau_m", "omega_w"]),
-    V::output("omega_m", "rad/s", "motor speed, n omega_w (eq. 4.17)", |m| {
-        m.gearbox.omega_m(m.omega_w)
-    })
-    .depends_on(&["omega_w"]),
-    V::output("tau_f", "N.m", "transmission friction at the motor side (eq. 6.6)", |m| {
-        m.gearbox.tau_f(m.gearbox.omega_m(m.omega_w))
-    })
-    .depends_on(&["omega_w"]),
-    V::boolean_output(
-        "stiction",
-        "the motor speed is inside the stiction zone |omega_m| < omega_t",
-        |m| m.gearbox.params.friction.in_stiction_zone(m.gearbox.omega_m(m.omega_w)),
-    )
-    .depends_on(&["omega_w"]),
-    V::parameter(
-        "n",
-        "",
-        "gear ratio omega_m / omega_w (ch. 4.3)",
-        |m| m.gearbox.params.n,
-        |m, v| m.gearbox.params.n = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "f_visc",
-        "N.m.s/rad",
-        "viscous friction slope at the motor side (eq. 6.5)",
-        |m| m.gearbox.params.friction.f_visc,
-        |m, v| m.gearbox.params.friction.f_visc = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "f_coul",
-        "N.m",
-        "Coulomb (breakaway) friction at the motor side (eq. 6.5)",
-        |m| m.gearbox.params.friction.f_coul,
-        |m, v| m.gearbox.params.friction.f_coul = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "omega_t",
-        "rad/s",
-        "half-width of the stiction zone at the motor side (eq. 6.6)",
-        |m| m.gearbox.params.friction.omega_t,
-        |m, v| m.gearbox.params.friction.omega_t = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "J_eff",
-        "kg.m2",
-        "wheel-side inertia the friction acts on (for the stability check)",
-        |m| m.gearbox.params.J_eff,
-        |m, v| m.gearbox.params.J_eff = v,
-    )
-    .min(0.0),
-];
+static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
+    let mut table = vec![
+        V::input("tau_m", "N.m", "motor torque", |m| m.tau_m, |m, v| m.tau_m = v),
+        V::input("omega_w", "rad/s", "wheel speed", |m| m.omega_w, |m, v| m.omega_w = v),
+        V::output("tau_w", "N.m", "torque delivered to the wheel, n (tau_m - tau_f)", |m| {
+            m.gearbox.tau_w(m.tau_m, m.omega_w)
+        })
+        .depends_on(&["tau_m", "omega_w"]),
+        V::output("omega_m", "rad/s", "motor speed, n omega_w (eq. 4.17)", |m| {
+            m.gearbox.omega_m(m.omega_w)
+        })
+        .depends_on(&["omega_w"]),
+        V::output("tau_f", "N.m", "transmission friction at the motor side (eq. 6.6)", |m| {
+            m.gearbox.tau_f(m.gearbox.omega_m(m.omega_w))
+        })
+        .depends_on(&["omega_w"]),
+        V::boolean_output(
+            "stiction",
+            "the motor speed is inside the stiction zone |omega_m| < omega_t",
+            |m| m.gearbox.params.friction.in_stiction_zone(m.gearbox.omega_m(m.omega_w)),
+        )
+        .depends_on(&["omega_w"]),
+        V::enumeration_parameter(
+            "wheel",
+            "which line this gearbox is: its friction is transmission.<wheel>.*",
+            &WHEEL,
+            |m| match m.wheel {
+                Wheel::Left => 1,
+                Wheel::Right => 2,
+            },
+            |m, v| m.wheel = if v == 2 { Wheel::Right } else { Wheel::Left },
+        ),
+        V::parameter(
+            "J_eff",
+            "kg.m2",
+            "wheel-side inertia the friction acts on (for the stability check)",
+            |m| m.gearbox.params.J_eff,
+            |m, v| m.gearbox.params.J_eff = v,
+        )
+        .min(0.0),
+    ];
+    table.extend(robot_parameters::parameters(&["transmission.n", "transmission.omega_t"]));
+    table.extend(robot_parameters::parameters(&["transmission.left", "transmission.right"]));
+    table
+});
 
 impl CoSimModel for GearboxFmu {
     const INFO: ModelInfo = ModelInfo {
@@ -112,8 +130,7 @@ impl CoSimModel for GearboxFmu {
                     tau_f   = (f_coul / omega_t) omega_m                  if |omega_m| < omega_t  (eq. 6.6)\n\
                     tau_f   = f_visc (omega_m - omega_t) + f_coul         if omega_m >= omega_t\n\
                     tau_f   = f_visc (omega_m + omega_t) - f_coul         if omega_m <= -omega_t\n\
-                    defaults: f_visc = 0.0042 N.m.s/rad, f_coul = 0.207 N.m (eq. 6.5), omega_t = 0.01 rad/s\n\
-                    presets: eq. 6.4 left 0.0043/0.2065, right 0.0041/0.2082; eq. 6.9 left 0.0029/0.207, right 0.0032/0.207\n\
+                    f_visc, f_coul: transmission.<wheel>.* (eq. 6.4-6.5, 6.9); n, omega_t: transmission.*\n\
                     explicit-coupling stability: omega_t >= h n^2 f_coul / J_eff (a warning is logged otherwise)",
     };
 
@@ -121,7 +138,15 @@ impl CoSimModel for GearboxFmu {
         &VARIABLES
     }
 
+    fn on_parameter_change(&mut self) {
+        let t = &self.robot.transmission;
+        let p = &mut self.gearbox.params;
+        p.n = t.n;
+        p.friction = t.friction(self.wheel);
+    }
+
     fn initialize(&mut self) -> Result<(), String> {
+        self.robot.transmission.validate().map_err(|e| format!("transmission.{e}"))?;
         self.gearbox.params.validate()
     }
 
@@ -141,3 +166,32 @@ impl CoSimModel for GearboxFmu {
 }
 
 fmi2::export_fmu!(GearboxFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::model::{check_table, get_real, set_real};
+
+    #[test]
+    fn table_is_valid() {
+        check_table::<GearboxFmu>().unwrap();
+    }
+
+    #[test]
+    fn the_wheel_picks_its_line_of_the_robot() {
+        // Eq. 6.9's lines; at omega_w = 4 rad/s the motor turns at 100 rad/s,
+        // outside the zone: tau_f = f_visc (100 - omega_t) + f_coul (eq. 6.6).
+        let mut m = GearboxFmu::default();
+        set_real(&mut m, "transmission.left.f_visc", 0.0029).unwrap();
+        set_real(&mut m, "transmission.right.f_visc", 0.0032).unwrap();
+        set_real(&mut m, "omega_w", 4.0).unwrap();
+        let tau_f = |f_visc: f64| f_visc * (100.0 - 0.01) + 0.207;
+        assert_eq!(get_real(&m, "tau_f").unwrap(), tau_f(0.0029));
+        m.wheel = Wheel::Right;
+        m.on_parameter_change();
+        assert_eq!(get_real(&m, "tau_f").unwrap(), tau_f(0.0032));
+        // One ratio for both lines.
+        set_real(&mut m, "transmission.n", 30.0).unwrap();
+        assert_eq!(get_real(&m, "omega_m").unwrap(), 120.0);
+    }
+}

@@ -9,7 +9,7 @@ fn gearbox(omega_t: f64) -> Instance {
     let vr = |name: &str| fmu.model_description().variable(name).unwrap().value_reference;
     let mut inst = fmu.instantiate("gear", false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.set_real(&[vr("omega_t")], &[omega_t]).unwrap();
+    inst.set_real(&[vr("transmission.omega_t")], &[omega_t]).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     inst

@@ -29,11 +29,22 @@
 //! # Initialization and errors
 //!
 //! The body is built in `fmi2ExitInitializationMode`
-//! ([`CoSimModel::initialize`]) from `Robot::design()` with the upper
-//! volume's `M_m`, `x_m`, `y_m`, `z_m`, the slope, the castor layout and
-//! castor friction, the tolerances and the initial pose `x0`, `y0`, `psi0`,
-//! settled at rest; a bad value is refused by name. Before that the outputs
-//! are those of the design robot at rest at the origin on flat ground.
+//! ([`CoSimModel::initialize`]) from its robot, the slope, the castor
+//! layout and castor friction, the tolerances and the initial pose `x0`,
+//! `y0`, `psi0`, settled at rest; a bad value is refused by name. Before
+//! that the outputs are those of the design robot at rest at the origin on
+//! flat ground.
+//!
+//! # The robot
+//!
+//! Every robot quantity the body uses is a parameter named as in the robot
+//! file (`upper_volume.M_m`, `driving_wheel.R`, `castor.b_c`,
+//! `wheel_contact.k`, `transmission.n`, `transmission.inertia.J_mot`, …):
+//! gravity, the driving wheels, the castors, the base, the upper volume,
+//! the transmission's ratio and inertias (the rotors' inertia reflected to
+//! the wheel, eq. 4.18), the vertical friction and both contacts. It has
+//! no transmission friction (the Gearbox unit's), no bearing friction and
+//! no motor data. The defaults are the design robot's.
 //!
 //! A step the body refuses (non-finite input, failed integration, runaway
 //! penetration) is the step's error: fmi2Error with the reason, the body
@@ -43,11 +54,13 @@
 #![allow(non_snake_case)]
 
 use std::f64::consts::FRAC_PI_2;
+use std::sync::LazyLock;
 
 use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
 use agv_models::kinematics::Pose;
-use agv_models::robot::{Robot, UpperVolume};
+use agv_models::robot::Robot;
 use fmi2::{CoSimModel, ModelInfo, Variable};
+use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the body, its parameters, its inputs, and which
@@ -56,17 +69,12 @@ use serde::{Deserialize, Serialize};
 pub struct AgvBodyFmu {
     body: Body,
     params: BodyParameters,
-    upper: UpperVolume,
+    robot: Robot,
     /// Initial pose `x0`, `y0`, `psi0`.
     start: Pose,
     inputs: BodyInputs,
     warned_lift: bool,
     warned_tip: bool,
-}
-
-/// The design robot with `upper` as its upper volume.
-fn robot(upper: UpperVolume) -> Robot {
-    Robot { upper_volume: upper, ..Robot::design() }
 }
 
 impl Default for AgvBodyFmu {
@@ -79,7 +87,7 @@ impl Default for AgvBodyFmu {
         Self {
             body: Body::new(&robot, params, start).expect("the design robot builds"),
             params,
-            upper: robot.upper_volume,
+            robot,
             start,
             inputs: BodyInputs::default(),
             warned_lift: false,
@@ -88,9 +96,33 @@ impl Default for AgvBodyFmu {
     }
 }
 
+impl HoldsRobot for AgvBodyFmu {
+    fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut Robot {
+        &mut self.robot
+    }
+}
+
+/// The robot quantities the body uses (see the module doc).
+const ROBOT_PARTS: &[&str] = &[
+    "g",
+    "driving_wheel",
+    "castor",
+    "base",
+    "upper_volume",
+    "transmission.n",
+    "transmission.inertia",
+    "vertical_friction",
+    "wheel_contact",
+    "castor_contact",
+];
+
 type V = Variable<AgvBodyFmu>;
 
-static VARIABLES: [V; 40] = [
+static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
+    let mut table = vec![
     V::input(
         "tau_L",
         "N.m",
@@ -234,37 +266,10 @@ static VARIABLES: [V; 40] = [
         |m, v| m.params.atol = v,
     )
     .min(0.0),
-    // ---- the robot ----
-    V::parameter(
-        "M_m",
-        "kg",
-        "upper volume's mass (table 3.10)",
-        |m| m.upper.M_m,
-        |m, v| m.upper.M_m = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "x_m",
-        "m",
-        "upper volume's mass centre ahead of the base's (table 3.10)",
-        |m| m.upper.x_m,
-        |m, v| m.upper.x_m = v,
-    ),
-    V::parameter(
-        "y_m",
-        "m",
-        "upper volume's mass centre left of the base's (table 3.10)",
-        |m| m.upper.y_m,
-        |m, v| m.upper.y_m = v,
-    ),
-    V::parameter(
-        "z_m",
-        "m",
-        "upper volume's mass centre above the base's (table 3.10)",
-        |m| m.upper.z_m,
-        |m, v| m.upper.z_m = v,
-    ),
-];
+    ];
+    table.extend(robot_parameters::parameters(ROBOT_PARTS));
+    table
+});
 
 impl CoSimModel for AgvBodyFmu {
     const INFO: ModelInfo = ModelInfo {
@@ -292,8 +297,8 @@ impl CoSimModel for AgvBodyFmu {
                 return Err(format!("AgvBody: parameter {name} = {value} must be finite"));
             }
         }
-        self.body = Body::new(&robot(self.upper), self.params, self.start)
-            .map_err(|e| format!("AgvBody: {e}"))?;
+        self.body =
+            Body::new(&self.robot, self.params, self.start).map_err(|e| format!("AgvBody: {e}"))?;
         self.warned_lift = false;
         self.warned_tip = false;
         Ok(())
@@ -378,6 +383,66 @@ mod tests {
         assert!(!get_bool(&m, "wheel_lifted") && !get_bool(&m, "tipped_over"));
     }
 
+    /// The prototype set through the unit's parameters stands as the
+    /// inverse model with the same robot says. The wheels within 1 %. The
+    /// castor that touches (the rear one: table 6.3's mass centre is 4.3 mm
+    /// behind the base's) trails outward, at L1 + b_c; the 0.5 mm castor
+    /// lift tilts the robot back by `theta = (lift - delta_w + delta_c) /
+    /// (L1 + b_c)` (the contacts' static penetrations), which moves the
+    /// prototype's high mass centre back by `h_G theta` over the wheels'
+    /// contact line. So the castor carries `(f_t3z L1 + W h_G theta) /
+    /// (L1 + b_c)`: 1.7 % above the inverse model's `f_t3z`, which sits at L1
+    /// on a level robot.
+    #[test]
+    fn the_prototype_through_the_parameters_stands_as_the_inverse_model_says() {
+        use agv_models::inverse::{InverseModel, Slope, Tow};
+        use agv_models::robot::QUANTITIES;
+        use agv_models::trajectory::Motion;
+
+        let proto = Robot::prototype();
+        let mut m = AgvBodyFmu::default();
+        let mut count = 0;
+        for q in QUANTITIES {
+            if fmi2::model::variable::<AgvBodyFmu>(q.name).is_ok() {
+                set(&mut m, q.name, (q.get)(&proto));
+                count += 1;
+            }
+        }
+        // g; the driving wheel's 6; the castor's 9; the base's 6; the upper
+        // volume's 5; the ratio and 3 inertias; the vertical friction; two
+        // contacts of 8.
+        assert_eq!(count, 1 + 6 + 9 + 6 + 5 + 4 + 1 + 2 * 8);
+        m.initialize().unwrap();
+        steps(&mut m, 1000, 1e-3);
+
+        let rest = InverseModel::new(&proto).solve(
+            &Motion::default(),
+            Slope::default().gravity(proto.g, 0.0),
+            &Tow::default(),
+        );
+        let f = rest.forces;
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        let (fz_l, fz_r, fz_rear) = (get(&m, "Fz_L"), get(&m, "Fz_R"), get(&m, "Fz_rear"));
+        assert!(rel(fz_l, f.f_c1[2]) < 0.01, "{fz_l} vs {}", f.f_c1[2]);
+        assert!(rel(fz_r, f.f_c2[2]) < 0.01, "{fz_r} vs {}", f.f_c2[2]);
+        assert!(!rest.castor_front);
+        assert_eq!(get(&m, "Fz_front"), 0.0);
+
+        let (c, wc, cc) = (proto.castor, proto.wheel_contact, proto.castor_contact);
+        let arm = c.L1 + c.b_c;
+        let delta_w = 0.5 * (wc.static_penetration(fz_l) + wc.static_penetration(fz_r));
+        let lift = BodyParameters::default().castor_lift;
+        let theta = (lift - delta_w + cc.static_penetration(fz_rear)) / arm;
+        // Nose up (pitch is positive nose down).
+        assert!(rel(-get(&m, "pitch"), theta) < 0.05, "{} vs {theta}", get(&m, "pitch"));
+        let weight = proto.M_with_castors() * proto.g;
+        let h_g = proto.driving_wheel.R + proto.mass_centre()[2];
+        let rear = (f.f_t3z * c.L1 + weight * h_g * theta) / arm;
+        assert!(rel(fz_rear, rear) < 0.01, "{fz_rear} vs {rear}");
+        // The whole weight, castors included.
+        assert!(rel(fz_l + fz_r + fz_rear, weight) < 1e-5);
+    }
+
     #[test]
     fn four_castors_share_the_merged_front_castors_load() {
         let mut merged = AgvBodyFmu::default();
@@ -423,8 +488,13 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_refused_by_name() {
-        let bad =
-            [("rtol", 0.0), ("atol", -1.0), ("M_m", -1.0), ("x0", f64::NAN), ("castor_y", 0.0)];
+        let bad = [
+            ("rtol", 0.0),
+            ("atol", -1.0),
+            ("upper_volume.M_m", -1.0),
+            ("x0", f64::NAN),
+            ("castor_y", 0.0),
+        ];
         for (name, value) in bad {
             let mut m = AgvBodyFmu::default();
             set(&mut m, name, value);

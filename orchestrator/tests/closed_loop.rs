@@ -141,7 +141,7 @@ fmu = "{{BldcMotor}}"
 
 [components.gear]
 fmu = "{{Gearbox}}"
-parameters = {{ f_visc = 0.0, f_coul = 0.0 }}
+parameters = {{ "transmission.left.f_visc" = 0.0, "transmission.left.f_coul" = 0.0 }}
 
 [components.wheel]
 fmu = "{{FirstOrder}}"

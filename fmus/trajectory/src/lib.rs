@@ -16,12 +16,10 @@
 //!
 //! # The family and the thesis tests
 //!
-//! The nine phases are: rest `t_rest`; `v` ramps to `v_max` at `a_max`;
-//! cruise `t_cruise`; `omega` ramps to `+-omega_max` at `alpha_max`; a
-//! constant turn; `omega` ramps back; cruise `t_cruise`; `v` ramps to 0;
-//! rest `t_rest`. The turn is given by its angle (`turn_angle`, negative
-//! turns right); the constant turn lasts `|turn_angle|/omega_max -
-//! omega_max/alpha_max`. Checked against `TurnTest` and `Profile`:
+//! The parameters are a `TurnTest`'s: the turn is given by its angle
+//! (`turn_angle`, negative turns right); `turn_angle = 0` is the straight run
+//! (tests 2, 3) whose single cruise lasts `2 t_cruise`. Checked against
+//! `Profile`:
 //!
 //! | test | parameters (others = test 4) | same profile as |
 //! |---|---|---|
@@ -34,20 +32,14 @@
 //! | 2 (straight) | `turn_angle = 0`, `v_max = 0.1`, `t_cruise = 3` | `Profile::test2()` |
 //! | 3 (straight) | `turn_angle = 0`, `v_max = 1.0`, `t_cruise = 3` | `Profile::test3()` |
 //!
-//! Tests 6a-6d and 7 are `TurnTest` constants. Tests 2 and 3 fit the family
-//! only with a zero turn, which `TurnTest` refuses (it requires
-//! `|turn_angle| >= omega_max^2/alpha_max`, what the two `omega` ramps alone
-//! turn): with `turn_angle = 0` this unit builds the straight run of
-//! `StraightTest` instead, whose single cruise lasts `2 t_cruise` (the two
-//! cruise phases merge), so test 2's and 3's 6 s cruise is `t_cruise = 3`.
-//! With `turn_angle = 0` and `v_max = 0` the robot rests for `2 (t_rest +
-//! t_cruise)` (test 1). A nonzero turn smaller than `omega_max^2/alpha_max`
-//! is refused. Not in the family: the jerk-limited third-degree profile of
-//! ch. 8.2 (`StraightTest::JERK_LIMITED`) and the lap of ch. 6.3 (`Lap`).
+//! The family, its straight run at `turn_angle = 0` and the checks are
+//! [`agv_models::trajectory::nine_phase_profile`]'s. Not in the family: the
+//! jerk-limited third-degree profile of ch. 8.2 (`StraightTest::JERK_LIMITED`)
+//! and the lap of ch. 6.3 (`Lap`).
 //!
 //! # Reference step
 //!
-//! `step_size` \[rad/s\] is added to both motor-speed references
+//! `step_size` \[rad/s\] ([`ReferenceStep`]) is added to both motor-speed references
 //! `omega_mL_ref`, `omega_mR_ref` from `step_time` on: the speed loop's
 //! step test of ch. 7.4 (fig. 7.6), here on top of the profile so that it
 //! can start from cruise. The nominal motion, pose and wheel references
@@ -65,7 +57,7 @@
 #![allow(non_snake_case)]
 
 use agv_models::kinematics::{DriveGeometry, Wheels};
-use agv_models::trajectory::{Motion, Phase, Profile, StraightTest, TurnTest};
+use agv_models::trajectory::{nine_phase_profile, Motion, Profile, ReferenceStep, TurnTest};
 use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -88,28 +80,6 @@ pub struct TrajectoryFmu {
     step: ReferenceStep,
 }
 
-/// A step of the motor-speed references, the speed loop's test signal of
-/// ch. 7.4 (fig. 7.6): `size` \[rad/s\] from `time` \[s\] on; `size = 0` is
-/// none.
-#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
-pub struct ReferenceStep {
-    pub time: f64,
-    pub size: f64,
-}
-
-impl ReferenceStep {
-    /// The step's value at `t`: `size` from `time` on, the instant itself
-    /// included to a relative 1e-9 (so a step at a sample instant `k Ts`
-    /// is taken there whatever rounding `t` carries).
-    fn at(&self, t: f64) -> f64 {
-        if t >= self.time - 1e-9 * self.time.abs().max(1.0) {
-            self.size
-        } else {
-            0.0
-        }
-    }
-}
-
 impl Default for TrajectoryFmu {
     /// Test 4 on the design robot (`R = 0.1 m`, `b1 = 0.25 m`, `n = 25`).
     fn default() -> Self {
@@ -121,31 +91,6 @@ impl Default for TrajectoryFmu {
             t: 0.0,
             step: ReferenceStep::default(),
         }
-    }
-}
-
-/// The profile of the nine-phase family for `test`; `turn_angle = 0` is the
-/// straight run (see the crate doc). The error names the parameter.
-pub fn profile(test: &TurnTest) -> Result<Profile, String> {
-    if test.turn_angle != 0.0 {
-        return test.profile();
-    }
-    // TurnTest's checks of every other parameter: it checks the turn last,
-    // and the ramps' own angle always passes.
-    let ramps = test.omega_max * test.omega_max / test.alpha_max;
-    TurnTest { turn_angle: ramps, ..*test }.validate()?;
-    if test.v_max > 0.0 {
-        StraightTest {
-            v_max: test.v_max,
-            a_max: test.a_max,
-            j_max: 0.0,
-            t_rest: test.t_rest,
-            t_cruise: 2.0 * test.t_cruise,
-        }
-        .profile()
-    } else {
-        let rest = Phase { duration: 2.0 * (test.t_rest + test.t_cruise), ..Default::default() };
-        Profile::new(Default::default(), vec![rest])
     }
 }
 
@@ -177,7 +122,7 @@ impl TrajectoryFmu {
     /// Rebuilds the profile if the parameters so far make a valid one
     /// ([`CoSimModel::initialize`] reports it otherwise).
     fn rebuild(&mut self) {
-        if let Ok(p) = profile(&self.test) {
+        if let Ok(p) = nine_phase_profile(&self.test) {
             self.profile = p;
         }
     }
@@ -395,12 +340,8 @@ impl CoSimModel for TrajectoryFmu {
         if !(self.n.is_finite() && self.n > 0.0) {
             return Err(format!("n must be finite and > 0, got {}", self.n));
         }
-        for (name, value) in [("step_time", self.step.time), ("step_size", self.step.size)] {
-            if !value.is_finite() {
-                return Err(format!("{name} must be finite, got {value}"));
-            }
-        }
-        self.profile = profile(&self.test)?;
+        self.step.validate()?;
+        self.profile = nine_phase_profile(&self.test)?;
         Ok(())
     }
 
@@ -451,7 +392,7 @@ mod tests {
     fn table_is_valid_and_defaults_are_test_4() {
         fmi2::model::check_table::<TrajectoryFmu>().unwrap();
         let m = TrajectoryFmu::default();
-        assert_eq!(profile(&m.test).unwrap(), Profile::test4());
+        assert_eq!(nine_phase_profile(&m.test).unwrap(), Profile::test4());
         assert_close(TEST4_DURATION, Profile::test4().duration(), 1e-12);
         assert_close(TEST4_DURATION, 24.488, 1e-3);
         for name in ["v", "omega", "x", "y", "psi", "omega_L_ref", "omega_mR_ref"] {

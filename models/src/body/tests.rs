@@ -1,5 +1,10 @@
+use super::outputs::wrap;
 use super::*;
+use crate::inverse::{InverseModel, Slope, Tow};
+use crate::kinematics::Pose;
+use crate::robot::Robot;
 use crate::testing::{assert_close, assert_rel};
+use crate::trajectory::Motion;
 
 pub(super) const H: f64 = 1e-3;
 

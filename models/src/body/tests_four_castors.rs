@@ -1,9 +1,14 @@
 //! The four-castor layout (`castor` module) against statics, the merged
 //! layout and kinematics; the figures print with `-- --nocapture`.
 
+use super::outputs::wrap;
 use super::tests::{accelerating, design_body, drive, spin_up, H};
 use super::*;
+use crate::inverse::{InverseModel, Tow};
+use crate::kinematics::Pose;
+use crate::robot::Robot;
 use crate::testing::{assert_close, assert_rel};
+use crate::trajectory::Motion;
 
 fn four() -> BodyParameters {
     BodyParameters { castor_layout: CastorLayout::Four, ..Default::default() }

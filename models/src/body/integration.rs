@@ -1,0 +1,195 @@
+//! One communication step of the forward model, and its errors.
+//!
+//! [`Body::step`] holds the inputs over a communication step `h` and
+//! integrates with the embedded Dormand–Prince 5(4) pair with PI step-size
+//! control of the `ode_solvers` crate (0.6, `Dopri5`, Hairer's DOPRI5: error
+//! norm `√(mean((err_i/(atol + rtol |y_i|))²)) <= 1`), without its
+//! stiffness detection. The contacts make the problem mildly stiff: the
+//! stiction branch of the friction law is a damper of `1.5 μ_s F_n / v_s ≈
+//! 27 kN·s/m` at each driving wheel, which couples spin and chassis at about
+//! −2100 1/s, and the contact's vertical modes are at −130…−200 1/s (contact
+//! module). DOPRI5 is stable to `h |λ| ≈ 3.3`, i.e. to steps of about 1.5
+//! ms (with 10 ms communication steps it takes about 1.25 ms), so a 1 ms
+//! communication step is usually one internal step. With castor friction
+//! on, the swivel's stiction (`1.5 μ_s F_n b_c² / (v_s I_czz) ≈ 7400 1/s`,
+//! the same with four castors: each has half the load and half the
+//! inertia) brings the steps down to about 0.6 ms. The step size is carried
+//! from one communication step to the next. The crate has no hook to change
+//! the state between accepted steps, so the attitude quaternion is
+//! renormalised after every communication step, and the right-hand side
+//! uses the normalised quaternion for the rotation (its norm's drift inside
+//! a step has no effect on the physics).
+//!
+//! Tolerances ([`BodyParameters::rtol`], [`BodyParameters::atol`]):
+//! `rtol = 1e-6`, `atol = 1e-8` (positions in m, velocities in m/s, angles
+//! in rad). The steps they allow are longer than those the communication
+//! step (`h_max = h`) and stability already impose, so the results hardly
+//! depend on them: halving both moves the end pose of a 10 s run of ch. 5
+//! test 4 (1 ms steps, inverse-model torques) by 3e-12 m, and of the tests'
+//! 0.5 s acceleration by 3e-16 m; even `rtol = 1e-4`, `atol = 1e-6` stays
+//! within 4e-10 m of `1e-9`/`1e-11`, and with 10 ms communication steps
+//! (stability-bound internal steps of about 1.25 ms) within 4e-9 m.
+//!
+//! `step` counts accepted and rejected steps and right-hand-side
+//! evaluations ([`Body::stats`]); each communication step also evaluates the
+//! forces once at its end for the outputs.
+//!
+//! # Errors
+//!
+//! A non-finite input or step size, a failed integration (which a NaN in
+//! the right-hand side causes), a non-finite state after a step, or a
+//! penetration beyond [`BodyParameters::max_penetration`] (5 cm, a hundred
+//! times the static ones) is an `Err` that names the quantity and the time;
+//! the body then keeps the state it had before the step, so its outputs are
+//! never garbage.
+
+use nalgebra::SVector;
+use ode_solvers::{Dopri5, OutputType};
+use serde::{Deserialize, Serialize};
+
+use super::dynamics::Rhs;
+use super::{state, Body, CastorLayout, State};
+
+/// Most internal steps in one communication step before it is an error.
+const MAX_STEPS: u32 = 100_000;
+
+/// The inputs, held over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct BodyInputs {
+    /// Torque on the left wheel \[N·m\] (wheel side), positive forward.
+    pub tau_L: f64,
+    /// Torque on the right wheel \[N·m\].
+    pub tau_R: f64,
+    /// Scale of the driving wheels' friction \[1\] (1: table 3.11's).
+    pub mu_scale: f64,
+}
+
+impl Default for BodyInputs {
+    /// No torque, full grip.
+    fn default() -> Self {
+        Self { tau_L: 0.0, tau_R: 0.0, mu_scale: 1.0 }
+    }
+}
+
+impl BodyInputs {
+    /// Finite torques, `mu_scale` finite and `>= 0`; the error names the
+    /// input and the time `t` \[s\].
+    fn validate(&self, t: f64) -> Result<(), String> {
+        for (name, value) in [("tau_L", self.tau_L), ("tau_R", self.tau_R)] {
+            if !value.is_finite() {
+                return Err(format!("AgvBody: input {name} = {value} at t = {t} s is not finite"));
+            }
+        }
+        if !(self.mu_scale.is_finite() && self.mu_scale >= 0.0) {
+            return Err(format!(
+                "AgvBody: input mu_scale = {} at t = {t} s must be finite and >= 0",
+                self.mu_scale
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Integrator work since the start.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BodyStats {
+    /// Communication steps taken.
+    pub communication_steps: u64,
+    /// Accepted internal steps.
+    pub accepted_steps: u64,
+    /// Rejected internal steps.
+    pub rejected_steps: u64,
+    /// Right-hand-side evaluations by the integrator.
+    pub rhs_evaluations: u64,
+}
+
+impl Body {
+    /// Integrates over one communication step of `h` \[s\] with `inputs`
+    /// held. On error the body keeps the state it had (module doc).
+    pub fn step(&mut self, inputs: BodyInputs, h: f64) -> Result<(), String> {
+        inputs.validate(self.t)?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("AgvBody: step size h = {h} s at t = {} s must be > 0", self.t));
+        }
+        let t_end = self.t + h;
+        let (state, stats, h_next) = match self.model.castors.layout {
+            CastorLayout::Merged => {
+                self.integrate::<{ state::len(CastorLayout::Merged.count()) }>(inputs, t_end, h)?
+            }
+            CastorLayout::Four => {
+                self.integrate::<{ state::len(CastorLayout::Four.count()) }>(inputs, t_end, h)?
+            }
+        };
+        let saved = (self.state, self.t, self.out, self.h_next);
+        self.state = state;
+        self.t = t_end;
+        self.h_next = h_next;
+        if let Err(e) = self.refresh(&inputs) {
+            (self.state, self.t, self.out, self.h_next) = saved;
+            return Err(e);
+        }
+        self.stats.communication_steps += 1;
+        self.stats.accepted_steps += u64::from(stats.accepted_steps);
+        self.stats.rejected_steps += u64::from(stats.rejected_steps);
+        self.stats.rhs_evaluations += u64::from(stats.num_eval);
+        Ok(())
+    }
+
+    /// DOPRI5 from the current state to `t_end` with `inputs` held and steps
+    /// of at most `h` \[s\], on the state vector of length `S` (the layout's):
+    /// the end state, the integrator's counts, and the step to try next.
+    fn integrate<const S: usize>(
+        &self,
+        inputs: BodyInputs,
+        t_end: f64,
+        h: f64,
+    ) -> Result<(State, ode_solvers::dop_shared::Stats, f64), String> {
+        let p = self.model.params;
+        let rhs = Rhs { model: &self.model, inputs };
+        let h0 = self.h_next.min(h);
+        let y0: SVector<f64, S> = self.state.to_vector();
+        let mut solver = Dopri5::from_param(
+            rhs,
+            self.t,
+            t_end,
+            h,
+            y0,
+            p.rtol,
+            p.atol,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            h,
+            h0,
+            MAX_STEPS,
+            u32::MAX,
+            OutputType::Sparse,
+        );
+        let stats = solver.integrate().map_err(|e| self.diagnose(&inputs, &e.to_string()))?;
+        let ts = solver.x_out();
+        let n = ts.len();
+        let last = if n >= 2 { ts[n - 1] - ts[n - 2] } else { h };
+        let before = if n >= 3 { ts[n - 2] - ts[n - 3] } else { last };
+        let y = solver.y_out().last().expect("the integrator stores the end state");
+        Ok((State::from_vector(y), stats, 1.2 * last.max(before)))
+    }
+
+    /// The error for a failed integration from the current state: the
+    /// integrator's reason and the first non-finite rate there, if any.
+    fn diagnose(&self, inputs: &BodyInputs, reason: &str) -> String {
+        let castors = self.model.castors;
+        let n = state::len(castors.count());
+        let mut rates = [0.0; state::MAX_LEN];
+        let e = self.model.evaluate_state(&self.state, inputs);
+        e.rates.write(&mut rates[..n], castors.count());
+        let culprit = match rates[..n].iter().position(|v| !v.is_finite()) {
+            Some(i) => {
+                format!("; the rate of the {} is {}", state::name(castors.layout, i), rates[i])
+            }
+            None => String::new(),
+        };
+        format!("AgvBody: integration failed in the step from t = {} s: {reason}{culprit}", self.t)
+    }
+}

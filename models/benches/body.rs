@@ -9,7 +9,8 @@
 #![allow(non_snake_case)]
 
 use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
-use agv_models::inverse::{InverseModel, Slope, Tow};
+use agv_models::environment::{Slope, Tow};
+use agv_models::inverse::InverseModel;
 use agv_models::kinematics::Pose;
 use agv_models::robot::Robot;
 use agv_models::trajectory::Profile;

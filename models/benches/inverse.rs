@@ -2,9 +2,11 @@
 //! 200 ns each): the design robot on test 4's turn, sampled along the
 //! profile so every solve sees a different motion, plus the same with the
 //! bearing friction's fixed-point iteration on.
-use agv_models::inverse::{InverseModel, Slope, Tow};
+use agv_models::environment::{Slope, Tow};
+use agv_models::inverse::InverseModel;
+use agv_models::kinematics::Motion;
 use agv_models::robot::{BearingFriction, Robot};
-use agv_models::trajectory::{Motion, Profile};
+use agv_models::trajectory::Profile;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 

@@ -5,9 +5,9 @@
 //! the robot's motion.
 #![allow(non_snake_case)]
 
-use crate::inverse::Tow;
+use crate::environment::Tow;
+use crate::kinematics::Motion;
 use crate::robot::Hitch;
-use crate::trajectory::Motion;
 use serde::{Deserialize, Serialize};
 
 /// The cart and its payload, and where it is hitched.

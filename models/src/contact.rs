@@ -170,7 +170,131 @@
 // Thesis symbols (F_n, T_d, R, L, …) keep their capitals.
 #![allow(non_snake_case)]
 
-use crate::robot::{Contact, VerticalFriction};
+use serde::{Deserialize, Serialize};
+
+/// Vertical friction torque at a driving wheel's contact (thesis ch. 5, test
+/// 5b; DESIGN §8): `μ_v = c ω`, torque `μ_v f_cz`, opposing the yaw rate `ω`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct VerticalFriction {
+    /// Slope `c` [m·s/rad], tuned against Adams. The thesis reads it as `c =
+    /// μ R_contact` with a circular footprint `R_contact = 0.02 m` and `μ =
+    /// 0.45`.
+    pub c: f64,
+}
+
+impl Default for VerticalFriction {
+    /// Test 5b: `c = 0.009 m·s/rad`.
+    fn default() -> Self {
+        Self { c: 0.009 }
+    }
+}
+
+impl VerticalFriction {
+    /// Checks `c` finite and `>= 0`.
+    pub fn validate(&self) -> Result<(), String> {
+        crate::non_negative("c", self.c)
+    }
+
+    /// Friction arm `μ_v = c ω` \[m\] at yaw rate `omega` [rad/s].
+    pub fn mu_v(&self, omega: f64) -> f64 {
+        self.c * omega
+    }
+}
+
+/// Wheel–ground contact of the Adams model (thesis ch. 3.1, table 3.11): an
+/// impact force `k δ^e` plus damping that ramps up to `c_max` over the
+/// penetration `d`, and a Coulomb friction with stiction.
+///
+/// Table 3.11 gives `k` in N/cm^e; in SI `k [N/m^e] = k [N/cm^e] · 100^e`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Contact {
+    /// Spring stiffness `k` [N/m^e].
+    pub k: f64,
+    /// Spring exponent `e` \[1\].
+    pub e: f64,
+    /// Maximum damping coefficient `c_max` [N·s/m].
+    pub c_max: f64,
+    /// Damping ramp-up distance `d` \[m\]: the penetration at which damping
+    /// reaches `c_max`.
+    pub d: f64,
+    /// Static friction coefficient `μ_s` \[1\].
+    pub mu_s: f64,
+    /// Dynamic friction coefficient `μ_d` \[1\].
+    pub mu_d: f64,
+    /// Stiction transition velocity `v_s` [m/s]: slip speed of peak friction
+    /// `μ_s`.
+    pub v_s: f64,
+    /// Friction transition velocity `v_d` [m/s]: slip speed from which the
+    /// friction is `μ_d`.
+    pub v_d: f64,
+}
+
+impl Default for Contact {
+    /// The driving wheels' contact, [`Contact::driving_wheel`].
+    fn default() -> Self {
+        Self::driving_wheel()
+    }
+}
+
+impl Contact {
+    /// Driving wheel–ground contact (table 3.11, upper half).
+    pub fn driving_wheel() -> Self {
+        Self::from_table_3_11(1e4, 1.1, 1e2, 0.01, 0.6, 0.1, 1.0, 10.0)
+    }
+
+    /// Castor–ground contact (table 3.11, lower half).
+    pub fn castor() -> Self {
+        Self::from_table_3_11(900.0, 1.1, 10.0, 0.01, 0.2, 0.1, 1.0, 10.0)
+    }
+
+    /// From table 3.11's units: `k` [N/cm^e], `c_max` [N/(cm/s)], `d` [cm],
+    /// `v_s`, `v_d` [cm/s].
+    #[allow(clippy::too_many_arguments)]
+    fn from_table_3_11(
+        k: f64,
+        e: f64,
+        c_max: f64,
+        d: f64,
+        mu_s: f64,
+        mu_d: f64,
+        v_s: f64,
+        v_d: f64,
+    ) -> Self {
+        const CM: f64 = 0.01;
+        Self {
+            k: k * (1.0 / CM).powf(e),
+            e,
+            c_max: c_max / CM,
+            d: d * CM,
+            mu_s,
+            mu_d,
+            v_s: v_s * CM,
+            v_d: v_d * CM,
+        }
+    }
+
+    /// Checks `k`, `e`, `d`, `v_s` finite and `> 0`, `c_max`, `μ_s`, `μ_d`
+    /// finite and `>= 0`, and `v_d > v_s` (the friction curve needs the
+    /// friction transition above the stiction one); the error names the first
+    /// bad field.
+    pub fn validate(&self) -> Result<(), String> {
+        crate::positive("k", self.k)?;
+        crate::positive("e", self.e)?;
+        crate::non_negative("c_max", self.c_max)?;
+        crate::positive("d", self.d)?;
+        crate::non_negative("mu_s", self.mu_s)?;
+        crate::non_negative("mu_d", self.mu_d)?;
+        crate::positive("v_s", self.v_s)?;
+        crate::require(
+            self.v_d.is_finite() && self.v_d > self.v_s,
+            "v_d",
+            self.v_d,
+            &format!("finite and > v_s = {}", self.v_s),
+        )
+    }
+}
 
 /// Adams's STEP function: a cubic from `(x0, h0)` to `(x1, h1)`, constant
 /// outside.
@@ -710,5 +834,23 @@ mod tests {
             // The thesis reads c = μ R_contact with R_contact = 2 cm.
             assert_close(rho, 0.017, 1e-3);
         }
+    }
+
+    #[test]
+    fn contact_units_are_converted_from_table_3_11() {
+        let w = Contact::driving_wheel();
+        // 10⁴ N/cm^1.1 = 10⁴ · 100^1.1 N/m^1.1; the force at 1 mm is unit-free.
+        let force_at_1_mm = w.k * 1e-3f64.powf(w.e);
+        assert_close(force_at_1_mm, 1e4 * 0.1f64.powf(1.1), 1e-9);
+        assert_close(w.c_max, 1e4, 1e-9);
+        assert_close(w.d, 1e-4, 1e-18);
+        assert_eq!((w.mu_s, w.mu_d), (0.6, 0.1));
+        assert_close(w.v_s, 0.01, 1e-15);
+        assert_close(w.v_d, 0.1, 1e-15);
+        let c = Contact::castor();
+        assert_close(c.k / w.k, 0.09, 1e-12);
+        assert_close(c.c_max, 1e3, 1e-9);
+        assert_eq!((c.mu_s, c.mu_d), (0.2, 0.1));
+        assert_eq!(Contact::default(), w);
     }
 }

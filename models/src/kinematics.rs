@@ -195,6 +195,21 @@ fn sinc(u: f64) -> f64 {
     }
 }
 
+/// Reference motion of the logic centre at one instant: the inputs of the
+/// inverse dynamics.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Motion {
+    /// Longitudinal speed `v` [m/s].
+    pub v: f64,
+    /// Longitudinal acceleration `v'` [m/s²].
+    pub v_dot: f64,
+    /// Yaw rate `ω = psi'` [rad/s], counter-clockwise.
+    pub omega: f64,
+    /// Yaw acceleration `ω'` [rad/s²].
+    pub omega_dot: f64,
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -35,10 +35,11 @@
 use std::f64::consts::FRAC_PI_2;
 
 use agv_models::cart::Cart;
+use agv_models::environment::Slope;
 use agv_models::gearbox::TransmissionInertia;
-use agv_models::inverse::{InverseModel, Slope, Solution};
+use agv_models::inverse::{InverseModel, Solution};
+use agv_models::kinematics::Motion;
 use agv_models::robot::{BearingFriction, Hitch, Robot};
-use agv_models::trajectory::Motion;
 use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 

@@ -56,8 +56,9 @@
 //! before any set they are the test-4 profile's.
 #![allow(non_snake_case)]
 
+use agv_models::kinematics::Motion;
 use agv_models::kinematics::{DriveGeometry, Wheels};
-use agv_models::trajectory::{nine_phase_profile, Motion, Profile, ReferenceStep, TurnTest};
+use agv_models::trajectory::{nine_phase_profile, Profile, ReferenceStep, TurnTest};
 use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 

@@ -18,7 +18,8 @@ use super::chassis::{Chassis, ChassisMotion};
 use super::state::{self, State};
 use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::{BodyInputs, BodyParameters};
-use crate::robot::{Contact, Robot, VerticalFriction};
+use crate::contact::{Contact, VerticalFriction};
+use crate::robot::Robot;
 
 /// The constants of one body model, gathered once.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -18,10 +18,11 @@ use nalgebra::{UnitQuaternion, Vector3};
 use super::castor::MAX_CASTORS;
 use super::dynamics::Model;
 use super::{Body, BodyInputs, BodyParameters, BodyStats, Outputs, State};
-use crate::inverse::{InverseModel, Tow};
+use crate::environment::Tow;
+use crate::inverse::InverseModel;
+use crate::kinematics::Motion;
 use crate::kinematics::Pose;
 use crate::robot::{CastorSide, Robot};
-use crate::trajectory::Motion;
 
 impl Body {
     /// The robot at rest at `start` on the slope of `params`, settled at the

@@ -262,7 +262,7 @@ impl Frame {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::inverse::Slope;
+    use crate::environment::Slope;
     use crate::testing::{assert_close, assert_rel};
 
     fn cruise() -> (Body, Linearisation) {

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::CastorLayout;
-use crate::inverse::Slope;
+use crate::environment::Slope;
 
 /// What the forward model needs beyond the robot set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -1,10 +1,11 @@
 use super::outputs::wrap;
 use super::*;
-use crate::inverse::{InverseModel, Slope, Tow};
+use crate::environment::{Slope, Tow};
+use crate::inverse::InverseModel;
+use crate::kinematics::Motion;
 use crate::kinematics::Pose;
 use crate::robot::Robot;
 use crate::testing::{assert_close, assert_rel};
-use crate::trajectory::Motion;
 
 pub(super) const H: f64 = 1e-3;
 

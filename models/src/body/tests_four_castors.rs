@@ -4,11 +4,12 @@
 use super::outputs::wrap;
 use super::tests::{accelerating, design_body, drive, spin_up, H};
 use super::*;
-use crate::inverse::{InverseModel, Tow};
+use crate::environment::Tow;
+use crate::inverse::InverseModel;
+use crate::kinematics::Motion;
 use crate::kinematics::Pose;
 use crate::robot::Robot;
 use crate::testing::{assert_close, assert_rel};
-use crate::trajectory::Motion;
 
 fn four() -> BodyParameters {
     BodyParameters { castor_layout: CastorLayout::Four, ..Default::default() }

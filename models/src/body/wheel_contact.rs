@@ -71,7 +71,7 @@
 
 use nalgebra::Vector3;
 
-use crate::robot::{Contact, VerticalFriction};
+use crate::contact::{Contact, VerticalFriction};
 
 /// Ground normal `n`.
 #[inline]

@@ -76,13 +76,13 @@ mod parts;
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::contact::{Contact, VerticalFriction};
 pub use mass::{
     design_components, mass, mass_centre, prototype_battery_I_zz, prototype_components,
     vertical_inertia, Component,
 };
 pub use parts::{
-    Base, BearingFriction, Castor, CastorSide, Contact, DrivingWheel, Hitch, Transmission,
-    UpperVolume, VerticalFriction,
+    Base, BearingFriction, Castor, CastorSide, DrivingWheel, Hitch, Transmission, UpperVolume,
 };
 
 /// Gravitational acceleration `g` [m/s²] (test 1 reproduces with 9.81).

@@ -21,8 +21,9 @@ mod scenarios;
 #[cfg(test)]
 mod testing;
 
+pub use crate::kinematics::Motion;
 pub use family::{nine_phase_profile, ReferenceStep};
-pub use profile::{Motion, Phase, Profile};
+pub use profile::{Phase, Profile};
 pub use scenarios::{Lap, StraightTest, TurnTest};
 
 fn finite(name: &str, value: f64) -> Result<(), String> {

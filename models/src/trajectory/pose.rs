@@ -23,7 +23,8 @@
 //! boundary is stored, so a sample costs one panel, eight `sin_cos`, however
 //! long the phase (the storage is one pose per third of a radian turned).
 
-use super::profile::{Motion, Phase};
+use super::profile::Phase;
+use crate::kinematics::Motion;
 use crate::kinematics::Pose;
 
 /// A phase with its start state, ready to evaluate.

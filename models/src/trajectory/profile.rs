@@ -34,22 +34,7 @@ use serde::{Deserialize, Serialize};
 
 use super::finite;
 use super::pose::Segment;
-use crate::kinematics::Pose;
-
-/// Reference motion of the logic centre at one instant: the inputs of the
-/// inverse dynamics.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Motion {
-    /// Longitudinal speed `v` [m/s].
-    pub v: f64,
-    /// Longitudinal acceleration `v'` [m/s²].
-    pub v_dot: f64,
-    /// Yaw rate `ω = psi'` [rad/s], counter-clockwise.
-    pub omega: f64,
-    /// Yaw acceleration `ω'` [rad/s²].
-    pub omega_dot: f64,
-}
+use crate::kinematics::{Motion, Pose};
 
 /// One phase of a profile: a duration with constant jerks (see the module
 /// doc). The default is a phase of zero length with everything zero, so

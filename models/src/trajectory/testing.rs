@@ -1,7 +1,8 @@
 //! Helpers the trajectory tests share: the scenarios, and references
 //! independent of the module's evaluation.
 
-use super::{Lap, Motion, Profile};
+use super::{Lap, Profile};
+use crate::kinematics::Motion;
 use crate::kinematics::Pose;
 use crate::testing::assert_close;
 

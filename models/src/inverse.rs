@@ -63,9 +63,10 @@
 //!   at `z_L = 0` changes the traction forces but not the normal forces.
 #![allow(non_snake_case)]
 
+use crate::cart::Cart;
 use crate::gearbox::TransmissionFriction;
 use crate::kinematics::Motion;
-use crate::robot::{BearingFriction, Robot};
+use crate::robot::{BearingFriction, Hitch, Robot};
 use serde::{Deserialize, Serialize};
 
 pub use crate::environment::{Slope, Tow};
@@ -254,6 +255,24 @@ impl InverseModel {
             friction.validate()?;
         }
         Ok(())
+    }
+
+    /// The load case composed and solved: gravity in the robot frame at
+    /// heading `psi` \[rad\] on `slope` ([`Slope::gravity`], ch. 4.1 item 6),
+    /// the tow of `cart` hitched at the model's `x_L`, `y_L`, `z_L` (eq.
+    /// 4.25–4.26; `None`: no cart, no tow), and table A.3 solved for
+    /// `motion` ([`Self::solve`]). Returns the solution and the tow it used.
+    pub fn solve_towing(
+        &self,
+        motion: &Motion,
+        slope: &Slope,
+        psi: f64,
+        cart: Option<&Cart>,
+    ) -> (Solution, Tow) {
+        let g = slope.gravity(self.g, psi);
+        let hitch = Hitch { x_L: self.x_L, y_L: self.y_L, z_L: self.z_L };
+        let tow = cart.map_or(Tow::default(), |c| c.tow(motion, g, &hitch));
+        (self.solve(motion, g, &tow), tow)
     }
 
     /// Solves table A.3 for `motion`, with gravity `g_r` in the robot frame

@@ -39,7 +39,7 @@ use agv_models::environment::Slope;
 use agv_models::gearbox::TransmissionInertia;
 use agv_models::inverse::{InverseModel, Solution};
 use agv_models::kinematics::Motion;
-use agv_models::robot::{BearingFriction, Hitch, Robot};
+use agv_models::robot::{BearingFriction, Robot};
 use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -80,10 +80,7 @@ impl Default for InverseDynamicsFmu {
 impl InverseDynamicsFmu {
     /// Table A.3 solved for the inputs and parameters.
     pub fn solution(&self) -> Solution {
-        let g = self.slope.gravity(self.model.g, self.psi);
-        let hitch = Hitch { x_L: self.model.x_L, y_L: self.model.y_L, z_L: self.model.z_L };
-        let tow = self.cart.tow(&self.motion, g, &hitch);
-        self.model.solve(&self.motion, g, &tow)
+        self.model.solve_towing(&self.motion, &self.slope, self.psi, Some(&self.cart)).0
     }
 
     /// `J_spin = J_w + n^2 (J_mot + J_rid)` after a change of `n`, `J_mot`

@@ -3,11 +3,11 @@
 //! at 50 ms (frequency figures, exact step and ramp responses), the full
 //! side-by-side report, and the synthesis at the thesis's Ts = 0.05 s (which
 //! fails there and searches Ts downward).
-use agv_models::control::{
+use agv_models::loop_design::{
     analyse, synthesise, ContinuousLoop, LoopReport, Plant, Requirements, SampledLoop,
     Specification,
 };
-use agv_models::controller::Controller;
+use agv_models::speed_controller::Controller;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 

@@ -7,15 +7,15 @@
 pub mod body;
 pub mod cart;
 pub mod contact;
-pub mod control;
-pub mod control_model;
-pub mod controller;
 pub mod environment;
 pub mod gearbox;
 pub mod inverse;
+pub mod joint_inertia;
 pub mod kinematics;
+pub mod loop_design;
 pub mod motor;
 pub mod robot;
+pub mod speed_controller;
 pub mod trajectory;
 
 /// `Ok` when `value` is finite and `> 0`; otherwise an error naming the parameter.

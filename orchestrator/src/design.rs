@@ -4,7 +4,7 @@
 //! eq. 7.18, in continuous time and sampled at `Ts` (Tustin controller,
 //! held plant), against the requirements of eq. 7.22-7.28, or, with
 //! `--synthesize`, searches one that meets them all in the sampled loop
-//! (`agv_models::control::synthesis`). `--plant robot` analyses the loop
+//! (`agv_models::loop_design::synthesis`). `--plant robot` analyses the loop
 //! around the co-simulated robot instead (`RobotPlant`: AgvBody, the
 //! motors and gearboxes linearised at cruise).
 //!
@@ -12,11 +12,11 @@
 //! `nichols.svg` (with the `S_p` and `T_p` loci), `step.svg`, `ramp.svg`,
 //! and `controller.toml`, the SpeedController's parameters, which
 //! `--controller` reads back and a system file can copy.
-use agv_models::control::frequency::BodePoint;
-use agv_models::control::report::LoopReport;
-use agv_models::control::synthesis::synthesise;
-use agv_models::control::{Plant, PlantForm, PlantModel, RobotPlant, Specification};
-use agv_models::controller::{Controller, Discretisation, Implementation};
+use agv_models::loop_design::frequency::BodePoint;
+use agv_models::loop_design::report::LoopReport;
+use agv_models::loop_design::synthesis::synthesise;
+use agv_models::loop_design::{Plant, PlantForm, PlantModel, RobotPlant, Specification};
+use agv_models::speed_controller::{Controller, Discretisation, Implementation};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 

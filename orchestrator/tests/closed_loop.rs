@@ -98,10 +98,10 @@ fn at_rest_with_a_zero_reference_the_wheels_stay_still_without_chatter() {
 
 /// The sampled-loop analysis of eq. 7.30 on the thesis's plant (eq. 7.18,
 /// `agvsim design`): Tustin controller at Ts = 50 ms around the held plant.
-fn sampled_step_analysis() -> agv_models::control::response::StepFigures {
-    use agv_models::control::report::LoopReport;
-    use agv_models::control::{Plant, Specification};
-    use agv_models::controller::Controller;
+fn sampled_step_analysis() -> agv_models::loop_design::response::StepFigures {
+    use agv_models::loop_design::report::LoopReport;
+    use agv_models::loop_design::{Plant, Specification};
+    use agv_models::speed_controller::Controller;
     LoopReport::new(Plant::default(), Controller::eq7_30(), Specification::default())
         .unwrap()
         .sampled
@@ -176,10 +176,10 @@ connections = [
 /// The sampled-loop analysis of eq. 7.30 on the robot's drive train
 /// linearised about the cruise of the run below (1 m/s straight, castor
 /// friction on, eq. 6.5's gearbox friction).
-fn robot_step_analysis() -> agv_models::control::response::StepFigures {
-    use agv_models::control::report::LoopReport;
-    use agv_models::control::{RobotPlant, Specification};
-    use agv_models::controller::Controller;
+fn robot_step_analysis() -> agv_models::loop_design::response::StepFigures {
+    use agv_models::loop_design::report::LoopReport;
+    use agv_models::loop_design::{RobotPlant, Specification};
+    use agv_models::speed_controller::Controller;
     let plant = RobotPlant::closed_loop_cruise().unwrap();
     LoopReport::new(plant, Controller::eq7_30(), Specification::default())
         .unwrap()

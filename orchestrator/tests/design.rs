@@ -1,10 +1,10 @@
 //! `agvsim design` (issue 6): the report, the plots and the controller file
 //! of the speed-controller design of ch. 7.3-7.4. The figures themselves are
-//! tested against the thesis in `agv_models::control`; here the command
+//! tested against the thesis in `agv_models::loop_design`; here the command
 //! must carry them, write what it promises, and read its own output back.
 mod common;
 
-use agv_models::controller::Controller;
+use agv_models::speed_controller::Controller;
 use common::{agvsim, stderr};
 
 /// Runs `agvsim design` with `args` into a new directory.

@@ -1,6 +1,6 @@
 //! The `SpeedController` FMU: the velocity-loop controller of thesis ch. 7.4
 //! (eq. 7.30 by default) sampled at `Ts`, with the voltage limit `V_max`,
-//! anti-windup and the feedforward `u_ff` ([`agv_models::controller`]).
+//! anti-windup and the feedforward `u_ff` ([`agv_models::speed_controller`]).
 //!
 //! # Sampling
 //!
@@ -31,7 +31,7 @@
 //! set, so the outputs in initialization mode already use them.
 #![allow(non_snake_case)]
 
-use agv_models::controller::{Controller, DiscreteController, Discretisation};
+use agv_models::speed_controller::{Controller, DiscreteController, Discretisation};
 use fmi2::schema::Variability;
 use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
@@ -86,8 +86,8 @@ impl Default for SpeedControllerFmu {
             p1: c.lags[0].p,
             z2: c.lags[1].z,
             p2: c.lags[1].p,
-            Ts: agv_models::controller::parameters::DEFAULT_TS,
-            V_max: agv_models::controller::parameters::DEFAULT_V_MAX,
+            Ts: agv_models::speed_controller::parameters::DEFAULT_TS,
+            V_max: agv_models::speed_controller::parameters::DEFAULT_V_MAX,
             method: Discretisation::Tustin,
             omega_ref: 0.0,
             omega_meas: 0.0,
@@ -283,8 +283,7 @@ impl CoSimModel for SpeedControllerFmu {
         description: "Speed controller of the Agilino AGV's drives (thesis eq. 7.30) sampled at Ts, with voltage limit, anti-windup and feedforward",
         default_experiment: (0.0, 1.0, 0.05),
         equations: "C(s) = K/s (1 + s/z1)/(1 + s/p1) (1 + s/z2)/(1 + s/p2)   (eq. 7.29-7.30)\n\
-                    defaults K = 23.75 V/rad (eq. 7.22), z1 = 0.004, p1 = 0.001, z2 = 0.0004, p2 = 0.0001 rad/s\n\
-                    sampled at t_k = t_0 + k Ts (Ts = 0.05 s) by method (Tustin without prewarping by default):\n\
+                    sampled at t_k = t_0 + k Ts by method (Tustin without prewarping by default):\n\
                     x[k+1] = x[k] + Psi x[k] + Gamma e[k],  u[k] = C x[k] + D e[k],  e = omega_ref - omega_meas\n\
                     V_a[k] = clamp(u[k] + u_ff[k], -V_max, V_max), held until t_(k+1)\n\
                     anti-windup: the integrator state is set so that u[k] = V_a[k] - u_ff[k], and at the limit\n\

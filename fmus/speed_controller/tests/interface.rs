@@ -3,7 +3,7 @@
 //! through `fmi2SetInteger`, and FMU states that repeat a run bit for bit.
 mod common;
 
-use agv_models::controller::{Controller, DiscreteController, Discretisation};
+use agv_models::speed_controller::{Controller, DiscreteController, Discretisation};
 use common::{fmu, get, initializing, running, set_inputs, vr};
 
 const TS: f64 = 0.05;

@@ -1,6 +1,6 @@
 //! The forward model linearised about straight cruise on flat ground: `ξ' =
 //! A δξ + B δτ` in a minimal set of coordinates `ξ`, for the analysis of
-//! the loops that drive the body (`control::robot_plant`).
+//! the loops that drive the body (`loop_design::robot_plant`).
 //!
 //! # Cruise
 //!
@@ -142,7 +142,7 @@ impl Body {
             B.set_column(i, &d);
         }
         if let Some(i) = A.iter().chain(B.iter()).position(|x| !x.is_finite()) {
-            return Err(format!("AgvBody: linearisation: entry {i} is not finite"));
+            return Err(format!("linearisation: entry {i} is not finite"));
         }
         Ok(Linearisation { cruise: self.state, A, B, names: frame.names(), spin: [SPIN, SPIN + 1] })
     }

@@ -99,7 +99,7 @@
 //! [`Body::cruising`] and [`Body::linearise`] (`linear`): the straight
 //! cruise at zero torque and the right-hand side's Jacobian about it in a
 //! minimal set of coordinates, for the analysis of the speed loop around
-//! the robot (`control::robot_plant`).
+//! the robot (`loop_design::robot_plant`).
 //!
 //! # Left out
 //!

@@ -207,7 +207,7 @@ impl Robot {
     /// ```
     ///
     /// This is the complete robot's; ch. 7 uses the upper volume's `I_mzz`
-    /// alone (see [`crate::control_model`]).
+    /// alone (see [`crate::joint_inertia`]).
     pub fn J(&self) -> f64 {
         let (b, m, w) = (&self.base, &self.upper_volume, &self.driving_wheel);
         let x = b.d + m.x_m;

@@ -24,7 +24,7 @@ use super::plant::Plant;
 use super::plant_model::PlantModel;
 use super::requirements::{Requirements, RiseTime, Specification};
 use super::sampled::SampledLoop;
-use crate::controller::Controller;
+use crate::speed_controller::Controller;
 
 /// What a requirement asks of a figure.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -120,7 +120,7 @@ impl Controller {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::controller::Lag;
+    use crate::speed_controller::Lag;
 
     #[test]
     fn the_thesis_controller_round_trips() {

@@ -1,5 +1,5 @@
 //! The speed loop in continuous time, as the thesis designs it: `L(s) =
-//! C(s) G_w(s)` with the controller of [`crate::controller`] and the plant of
+//! C(s) G_w(s)` with the controller of [`crate::speed_controller`] and the plant of
 //! eq. 7.18 (ch. 7.4).
 //!
 //! The closed loop is the controller's cascade realisation
@@ -19,7 +19,7 @@ use super::plant::Plant;
 use super::plant_model::PlantModel;
 use super::response::{tail_end, Reference, Response};
 use super::state_space::{self, feedback, StateSpace};
-use crate::controller::Controller;
+use crate::speed_controller::Controller;
 
 /// `L(s) = C(s) G_w(s)` and its unity-feedback loop, around eq. 7.18's
 /// plant unless told otherwise.

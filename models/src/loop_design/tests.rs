@@ -11,8 +11,8 @@ use nalgebra::{Complex, DMatrix};
 use super::frequency::dB;
 use super::response::{Reference, Response};
 use super::*;
-use crate::controller::{Controller, DiscreteController, Discretisation};
 use crate::motor::{Motor, MotorParameters, J_T};
+use crate::speed_controller::{Controller, DiscreteController, Discretisation};
 use crate::testing::{assert_close, assert_rel};
 
 fn continuous(controller: Controller, form: PlantForm) -> LoopAnalysis {

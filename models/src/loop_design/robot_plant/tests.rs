@@ -1,14 +1,14 @@
 use nalgebra::DMatrix;
 
 use super::*;
-use crate::control::analysis::Loop;
-use crate::control::plant::Plant;
-use crate::control::report::LoopReport;
-use crate::control::requirements::Specification;
-use crate::control::response::StepFigures;
-use crate::control::sampled::SampledLoop;
-use crate::control::state_space::zoh;
-use crate::controller::{Controller, DiscreteController, Discretisation};
+use crate::loop_design::analysis::Loop;
+use crate::loop_design::plant::Plant;
+use crate::loop_design::report::LoopReport;
+use crate::loop_design::requirements::Specification;
+use crate::loop_design::response::StepFigures;
+use crate::loop_design::sampled::SampledLoop;
+use crate::loop_design::state_space::zoh;
+use crate::speed_controller::{Controller, DiscreteController, Discretisation};
 use crate::testing::{assert_close, assert_rel};
 
 /// The gearbox of systems/closed_loop.toml.

@@ -57,7 +57,7 @@ use super::report::{checks, Bound, LoopReport};
 use super::requirements::{Requirements, Specification};
 use super::sampled::SampledLoop;
 use super::simplex::minimise;
-use crate::controller::{Controller, Lag};
+use crate::speed_controller::{Controller, Lag};
 
 /// Margin on every requirement at which the search stops \[1\].
 const MARGIN: f64 = 0.01;

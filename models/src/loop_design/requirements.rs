@@ -217,8 +217,8 @@ impl Requirements {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::frequency::dB;
-    use crate::control::plant::Plant;
+    use crate::loop_design::frequency::dB;
+    use crate::loop_design::plant::Plant;
     use crate::testing::assert_rel;
     use nalgebra::Complex;
 

@@ -3,7 +3,7 @@
 //! response, transfer-function polynomials, unity-feedback closure,
 //! zero-order-hold sampling, removal of the states the output cannot see.
 //!
-//! The model type is [`crate::controller::StateSpace`], the controller's own;
+//! The model type is [`crate::speed_controller::StateSpace`], the controller's own;
 //! here it also holds the plant, the closed loops and discrete models (the
 //! caller knows the time domain).
 //!
@@ -24,8 +24,8 @@
 
 use nalgebra::{Complex, DMatrix, DVector, RowDVector};
 
-pub use crate::controller::StateSpace;
-use crate::controller::{evaluate, DiscreteStateSpace};
+pub use crate::speed_controller::StateSpace;
+use crate::speed_controller::{evaluate, DiscreteStateSpace};
 
 /// Transfer function `C (x I − A)⁻¹ B + D` of `ss` at the complex point `x`
 /// (`s = jω`, or `z = e^{jω Ts}` for a discrete model). Infinite at a pole.
@@ -160,8 +160,8 @@ pub fn poles(ss: &StateSpace) -> Vec<Complex<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::plant::Plant;
-    use crate::controller::{Controller, Discretisation};
+    use crate::loop_design::plant::Plant;
+    use crate::speed_controller::{Controller, Discretisation};
     use crate::testing::assert_close;
 
     /// `(2s + 3)/(s + 0.5) = 2 + 2/(s + 0.5)`: a controller with feedthrough.

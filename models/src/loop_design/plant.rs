@@ -37,7 +37,7 @@ use nalgebra::{Complex, DMatrix, DVector, RowDVector};
 use serde::{Deserialize, Serialize};
 
 use super::state_space::StateSpace;
-use crate::control_model::ControlModel;
+use crate::joint_inertia::ControlModel;
 use crate::motor::{MotorParameters, J_T};
 use crate::robot::Robot;
 
@@ -147,7 +147,7 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::state_space::response;
+    use crate::loop_design::state_space::response;
     use crate::testing::{assert_close, assert_rel};
 
     #[test]

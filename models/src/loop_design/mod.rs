@@ -23,7 +23,7 @@
 //! ```
 //!
 //! The controller itself, `C(s) = K/s · Π (1 + s/z_i)/(1 + s/p_i)`, its
-//! realisation and its discretisation are [`crate::controller`]'s.
+//! realisation and its discretisation are [`crate::speed_controller`]'s.
 //!
 //! # Thesis against this module (tables 7.2–7.3)
 //!

@@ -214,7 +214,7 @@ impl DifferenceEquation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::controller::Lag;
+    use crate::speed_controller::Lag;
     use crate::testing::{assert_close, assert_rel};
 
     const TS: f64 = 0.05;

@@ -1,5 +1,5 @@
 //! The speed loop as the drive runs it: the controller sampled at `Ts` (by
-//! Tustin unless told otherwise, [`crate::controller::sampling`]), its output
+//! Tustin unless told otherwise, [`crate::speed_controller::sampling`]), its output
 //! held over each period, and the continuous motor in between (thesis ch.
 //! 7.3: `Ts = 50 ms`).
 //!
@@ -39,7 +39,7 @@ use super::plant::Plant;
 use super::plant_model::PlantModel;
 use super::response::{tail_end, Reference, Response};
 use super::state_space::{self, feedback, from_discrete, rational, zoh, StateSpace};
-use crate::controller::{Controller, DiscreteStateSpace, Discretisation};
+use crate::speed_controller::{Controller, DiscreteStateSpace, Discretisation};
 
 /// The loop with the controller sampled at `Ts` and the plant held (eq.
 /// 7.18's unless told otherwise).

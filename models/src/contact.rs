@@ -65,7 +65,7 @@
 //! left driving wheel   296.26    0.4080   7.99e5
 //! right driving wheel  312.84    0.4287   8.03e5
 //! front castor          30.71    0.4639   7.28e4
-//! front castor          32.9     0.4938   (the trailing-castor load, issue 5)
+//! front castor          32.9     0.4938   (the trailing-castor load)
 //! ```
 //!
 //! Every static penetration is about four times the ramp `d = 0.1 mm`, so
@@ -112,7 +112,7 @@
 //! `μ(|v|)/|v| = μ_s (3 − u²)/(2 v_s)` is bounded as `|v| → 0`, so the force
 //! is evaluated through that ratio: exactly zero at zero slip, no division
 //! by zero, and linear in `v` near it (a damper of `1.5 μ_s F_n / v_s`).
-//! A drop of grip by a factor (issue 5's `mu_scale`) is the force times that
+//! A drop of grip by a factor (the input `mu_scale`) is the force times that
 //! factor: `μ` is linear in `(μ_s, μ_d)`, so this equals scaling both.
 //!
 //! # Vertical friction torque (test 5b, DESIGN §8)

@@ -276,9 +276,8 @@ impl CoSimModel for AgvBodyFmu {
                     drive reaction -tau a on the chassis (eq. 4.23)\n\
                     contact normal force: impact function of eq. 3.1 (k, e, c_max, d of table 3.11)\n\
                     contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
-                    castors: merged front and rear at +-L1 with trail b_c, lifted 0.5 mm (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
-                    integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)\n\
-                    at rest on flat ground: Fz_L = 296.5 N, Fz_R = 314.3 N, Fz_front = 32.9 N",
+                    castors: merged front and rear at +-L1 with trail b_c, lifted castor_lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
+                    integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
     };
 
     fn variables() -> &'static [V] {

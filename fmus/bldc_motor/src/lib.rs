@@ -95,7 +95,7 @@ impl CoSimModel for BldcMotorFmu {
                     i_ss = (V_a - K_w omega_m) / R_a\n\
                     i_a(t+h) = i_ss + (i_a(t) - i_ss) exp(-h R_a / L_a)\n\
                     with i_max > 0: i_a clamped to [-i_max, i_max]\n\
-                    time constant tau_arm = L_a / R_a = 2.73 ms   (eq. 7.19)",
+                    time constant tau_arm = L_a / R_a   (eq. 7.19)",
     };
 
     fn variables() -> &'static [V] {

@@ -112,7 +112,6 @@ impl CoSimModel for GearboxFmu {
                     tau_f   = (f_coul / omega_t) omega_m                  if |omega_m| < omega_t  (eq. 6.6)\n\
                     tau_f   = f_visc (omega_m - omega_t) + f_coul         if omega_m >= omega_t\n\
                     tau_f   = f_visc (omega_m + omega_t) - f_coul         if omega_m <= -omega_t\n\
-                    defaults: f_visc = 0.0042 N.m.s/rad, f_coul = 0.207 N.m (eq. 6.5), omega_t = 0.01 rad/s\n\
                     presets: eq. 6.4 left 0.0043/0.2065, right 0.0041/0.2082; eq. 6.9 left 0.0029/0.207, right 0.0032/0.207\n\
                     explicit-coupling stability: omega_t >= h n^2 f_coul / J_eff (a warning is logged otherwise)",
     };

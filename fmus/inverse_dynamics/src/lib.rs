@@ -524,8 +524,7 @@ impl CoSimModel for InverseDynamicsFmu {
                     gravity in the robot frame: g sin(slope_angle) [cos(slope_direction - psi), sin(slope_direction - psi)], -g cos(slope_angle)\n\
                     cart (eq. 4.25-4.26): f_tL = -m_L (a_cart - g), tau_tLz = -(I_Lzz omega_dot + x_mL f_Ly - y_mL f_Lx)\n\
                     use_i = sqrt(Fx_i^2 + Fy_i^2) / (mu_s Fz_i)   (eq. 4.3; 1e6 if Fz_i <= 0)\n\
-                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)\n\
-                    at rest on flat ground (test 1): Fz_L = 296.26 N, Fz_R = 312.84 N, front castor 30.71 N",
+                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)",
     };
 
     fn variables() -> &'static [V] {

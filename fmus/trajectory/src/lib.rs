@@ -328,8 +328,7 @@ impl CoSimModel for TrajectoryFmu {
                     omega_L_ref = (v - b1 omega)/R,  omega_R_ref = (v + b1 omega)/R   (eq. 5.1; L = left at +b1)\n\
                     omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17), each + step_size for t >= step_time\n\
                     omega_L_dot_ref = (v_dot - b1 omega_dot)/R,  omega_R_dot_ref = (v_dot + b1 omega_dot)/R\n\
-                    outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end\n\
-                    defaults: test 4, v_max = 1 m/s, a_max = 0.25 m/s2, omega_max = 0.35 rad/s, alpha_max = 0.35 rad/s2, 90 deg, 24.49 s",
+                    outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end",
     };
 
     fn variables() -> &'static [V] {

@@ -111,7 +111,7 @@ impl Body {
         let layout = self.model.castors.layout;
         if angles.len() != layout.count() {
             return Err(format!(
-                "AgvBody: set_swivel: {} angles for the {} castors of castor_layout {layout:?}",
+                "set_swivel: {} angles for the {} castors of castor_layout {layout:?}",
                 angles.len(),
                 layout.count()
             ));

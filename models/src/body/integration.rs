@@ -78,12 +78,12 @@ impl BodyInputs {
     fn validate(&self, t: f64) -> Result<(), String> {
         for (name, value) in [("tau_L", self.tau_L), ("tau_R", self.tau_R)] {
             if !value.is_finite() {
-                return Err(format!("AgvBody: input {name} = {value} at t = {t} s is not finite"));
+                return Err(format!("input {name} = {value} at t = {t} s is not finite"));
             }
         }
         if !(self.mu_scale.is_finite() && self.mu_scale >= 0.0) {
             return Err(format!(
-                "AgvBody: input mu_scale = {} at t = {t} s must be finite and >= 0",
+                "input mu_scale = {} at t = {t} s must be finite and >= 0",
                 self.mu_scale
             ));
         }
@@ -110,7 +110,7 @@ impl Body {
     pub fn step(&mut self, inputs: BodyInputs, h: f64) -> Result<(), String> {
         inputs.validate(self.t)?;
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!("AgvBody: step size h = {h} s at t = {} s must be > 0", self.t));
+            return Err(format!("step size h = {h} s at t = {} s must be > 0", self.t));
         }
         let t_end = self.t + h;
         let (state, stats, h_next) = match self.model.castors.layout {
@@ -190,6 +190,6 @@ impl Body {
             }
             None => String::new(),
         };
-        format!("AgvBody: integration failed in the step from t = {} s: {reason}{culprit}", self.t)
+        format!("integration failed in the step from t = {} s: {reason}{culprit}", self.t)
     }
 }

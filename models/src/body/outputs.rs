@@ -65,7 +65,7 @@ impl Body {
         self.state.write(&mut y[..n], castors.count());
         if let Some(i) = y[..n].iter().position(|v| !v.is_finite()) {
             return Err(format!(
-                "AgvBody: state {} = {} at t = {t} s is not finite",
+                "state {} = {} at t = {t} s is not finite",
                 state::name(castors.layout, i),
                 y[i]
             ));
@@ -91,7 +91,7 @@ impl Body {
                     _ => castors.layout.name(i - 2),
                 };
                 return Err(format!(
-                    "AgvBody: runaway penetration of the {name}: {depth} m (limit {} m) at t = {t} s",
+                    "runaway penetration of the {name}: {depth} m (limit {} m) at t = {t} s",
                     self.model.params.max_penetration
                 ));
             }

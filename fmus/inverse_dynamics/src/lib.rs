@@ -35,10 +35,11 @@
 use std::f64::consts::FRAC_PI_2;
 
 use agv_models::cart::Cart;
+use agv_models::environment::Slope;
 use agv_models::gearbox::TransmissionInertia;
-use agv_models::inverse::{InverseModel, Slope, Solution};
-use agv_models::robot::{BearingFriction, Hitch, Robot};
-use agv_models::trajectory::Motion;
+use agv_models::inverse::{InverseModel, Solution};
+use agv_models::kinematics::Motion;
+use agv_models::robot::{BearingFriction, Robot};
 use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -79,10 +80,7 @@ impl Default for InverseDynamicsFmu {
 impl InverseDynamicsFmu {
     /// Table A.3 solved for the inputs and parameters.
     pub fn solution(&self) -> Solution {
-        let g = self.slope.gravity(self.model.g, self.psi);
-        let hitch = Hitch { x_L: self.model.x_L, y_L: self.model.y_L, z_L: self.model.z_L };
-        let tow = self.cart.tow(&self.motion, g, &hitch);
-        self.model.solve(&self.motion, g, &tow)
+        self.model.solve_towing(&self.motion, &self.slope, self.psi, Some(&self.cart)).0
     }
 
     /// `J_spin = J_w + n^2 (J_mot + J_rid)` after a change of `n`, `J_mot`
@@ -526,8 +524,7 @@ impl CoSimModel for InverseDynamicsFmu {
                     gravity in the robot frame: g sin(slope_angle) [cos(slope_direction - psi), sin(slope_direction - psi)], -g cos(slope_angle)\n\
                     cart (eq. 4.25-4.26): f_tL = -m_L (a_cart - g), tau_tLz = -(I_Lzz omega_dot + x_mL f_Ly - y_mL f_Lx)\n\
                     use_i = sqrt(Fx_i^2 + Fy_i^2) / (mu_s Fz_i)   (eq. 4.3; 1e6 if Fz_i <= 0)\n\
-                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)\n\
-                    at rest on flat ground (test 1): Fz_L = 296.26 N, Fz_R = 312.84 N, front castor 30.71 N",
+                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)",
     };
 
     fn variables() -> &'static [V] {

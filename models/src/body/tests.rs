@@ -1,4 +1,10 @@
+use super::outputs::wrap;
 use super::*;
+use crate::environment::{Slope, Tow};
+use crate::inverse::InverseModel;
+use crate::kinematics::Motion;
+use crate::kinematics::Pose;
+use crate::robot::Robot;
 use crate::testing::{assert_close, assert_rel};
 
 pub(super) const H: f64 = 1e-3;

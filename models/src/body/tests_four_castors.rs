@@ -1,8 +1,14 @@
 //! The four-castor layout (`castor` module) against statics, the merged
 //! layout and kinematics; the figures print with `-- --nocapture`.
 
+use super::outputs::wrap;
 use super::tests::{accelerating, design_body, drive, spin_up, H};
 use super::*;
+use crate::environment::Tow;
+use crate::inverse::InverseModel;
+use crate::kinematics::Motion;
+use crate::kinematics::Pose;
+use crate::robot::Robot;
 use crate::testing::{assert_close, assert_rel};
 
 fn four() -> BodyParameters {

@@ -77,15 +77,15 @@ mod quantities;
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::contact::{Contact, VerticalFriction};
 use crate::motor::MotorParameters;
-
 pub use mass::{
     design_components, mass, mass_centre, prototype_battery_I_zz, prototype_components,
     vertical_inertia, Component,
 };
 pub use parts::{
-    Base, BearingFriction, Castor, CastorSide, Contact, DrivingWheel, FrictionLine, Hitch, Supply,
-    Transmission, UpperVolume, VerticalFriction, Wheel,
+    Base, BearingFriction, Castor, CastorSide, DrivingWheel, FrictionLine, Hitch, Supply,
+    Transmission, UpperVolume, Wheel,
 };
 pub use quantities::{quantity, Quantity, QUANTITIES};
 
@@ -219,7 +219,7 @@ impl Robot {
     /// ```
     ///
     /// This is the complete robot's; ch. 7 uses the upper volume's `I_mzz`
-    /// alone (see [`crate::control_model`]).
+    /// alone (see [`crate::joint_inertia`]).
     pub fn J(&self) -> f64 {
         let (b, m, w) = (&self.base, &self.upper_volume, &self.driving_wheel);
         let x = b.d + m.x_m;

@@ -1,5 +1,5 @@
 """Shared fixtures: where the packaged FMUs are (`cargo xtask fmus`) and the
-`agvsim` binary is (`cargo build -p orchestrator`)."""
+`agvsim` binary is (`cargo build -p agvsim`)."""
 import os
 import pathlib
 
@@ -16,7 +16,7 @@ def agvsim_bin() -> str:
         os.environ.get("AGVSIM_BIN", pathlib.Path(__file__).parent.parent / "target" / "debug" / "agvsim")
     )
     if not path.is_file():
-        pytest.fail(f"{path} is missing: run `cargo build -p orchestrator` first (or set AGVSIM_BIN)")
+        pytest.fail(f"{path} is missing: run `cargo build -p agvsim` first (or set AGVSIM_BIN)")
     return str(path)
 
 

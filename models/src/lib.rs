@@ -10,6 +10,7 @@ pub mod contact;
 pub mod control;
 pub mod control_model;
 pub mod controller;
+pub mod envelope;
 pub mod gearbox;
 pub mod inverse;
 pub mod kinematics;

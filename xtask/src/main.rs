@@ -33,13 +33,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("fmus") => build_fmus().map(|_| ()),
         Some("demo") => build_fmus().and_then(|fmus| {
-            run(Command::new(cargo()).args([
-                "build",
-                "--release",
-                "--quiet",
-                "-p",
-                "orchestrator",
-            ]))?;
+            run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "agvsim"]))?;
             let agvsim = target_dir().join("release").join("agvsim");
             demo::run(&root(), &fmus, &agvsim, &target_dir().join("demo"))
         }),
@@ -105,7 +99,7 @@ fn build_fmus() -> Result<PathBuf, String> {
 fn test() -> Result<(), String> {
     let fmus = build_fmus()?;
     run(Command::new(cargo()).args(["test", "--workspace"]).env("AGVSIM_FMU_DIR", &fmus))?;
-    run(Command::new(cargo()).args(["build", "--quiet", "-p", "orchestrator"]))?;
+    run(Command::new(cargo()).args(["build", "--quiet", "-p", "agvsim"]))?;
     let venv = target_dir().join("venv");
     let python = venv.join("bin").join("python");
     if !python.exists() {
@@ -130,7 +124,7 @@ fn test() -> Result<(), String> {
 /// with the FMUs in `fmus` into `target/ssp/<system>.ssp`, through the
 /// orchestrator's own packer (`agvsim export-ssp DIR --fmus`).
 fn pack_ssps(fmus: &Path) -> Result<(), String> {
-    run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "orchestrator"]))?;
+    run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "agvsim"]))?;
     let agvsim = target_dir().join("release").join("agvsim");
     let sources = root().join("ssp");
     let mut systems: Vec<PathBuf> = std::fs::read_dir(&sources)

@@ -1,0 +1,17 @@
+//! The `agvsim` command line over the engine ([`agvsim_engine`]) and the
+//! models ([`agv_models`]).
+//!
+//! - [`run`]: `agvsim run` and `agvsim check`, through the engine, with
+//!   the progress bar; [`plot`] draws the plots (the engine hands it the
+//!   rows it collected) and the domain commands' charts;
+//! - the domain commands, on [`agv_models`] directly, without FMUs:
+//!   [`inverse`] (`agvsim inverse`, the inverse dynamics along a profile),
+//!   [`envelope`] (`agvsim envelope`, the safe limits) and [`design`]
+//!   (`agvsim design`, the speed controller of ch. 7), with the options
+//!   they share in [`options`].
+pub mod design;
+pub mod envelope;
+pub mod inverse;
+pub mod options;
+pub mod plot;
+pub mod run;

@@ -1,0 +1,114 @@
+//! `agvsim`: the command line, parsed by clap and handed to the commands.
+// The clap help texts (doc comments) give units in brackets, like [kg].
+#![allow(rustdoc::broken_intra_doc_links)]
+use agvsim::{design, envelope, inverse, run};
+use agvsim_engine::load::Overrides;
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "agvsim",
+    version,
+    about = "Co-simulation of differential-drive AGVs with FMI 2.0 units"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(clap::Args)]
+struct Changes {
+    /// Stop time [s].
+    #[arg(long)]
+    stop: Option<f64>,
+    /// Macro step [s].
+    #[arg(long)]
+    step: Option<f64>,
+    /// gauss-seidel or jacobi.
+    #[arg(long)]
+    algorithm: Option<String>,
+    /// Worker threads for Jacobi.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// component.variable=value: a parameter or an input's start value.
+    #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
+    set: Vec<String>,
+}
+
+impl From<Changes> for Overrides {
+    fn from(c: Changes) -> Self {
+        Self { stop: c.stop, step: c.step, algorithm: c.algorithm, threads: c.threads, set: c.set }
+    }
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Runs a system: DIR/results.csv, DIR/summary.json and its plots.
+    Run {
+        system: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// No progress bar, no summary line.
+        #[arg(long)]
+        quiet: bool,
+        #[command(flatten)]
+        changes: Changes,
+    },
+    /// Validates a system and lists its unconnected inputs.
+    Check {
+        system: PathBuf,
+        #[command(flatten)]
+        changes: Changes,
+    },
+    /// Variables (causality, type, unit, start, description) and capability
+    /// flags of an FMU.
+    Inspect { fmu: PathBuf },
+    /// Inverse dynamics along a profile: DIR/inverse.csv (forces, torques,
+    /// friction use, safety per sample) and five plots.
+    Inverse(inverse::InverseOptions),
+    /// Safe acceleration and speed limits per load case and heading on the
+    /// slope: DIR/envelope.csv, a table, and the safe region per load case.
+    Envelope(envelope::EnvelopeOptions),
+    /// Writes a system (TOML or SSP) as an SSP 1.0 archive, or packs an SSP
+    /// source directory with its FMUs.
+    ExportSsp {
+        system: PathBuf,
+        /// The .ssp archive to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Where a source directory's FMUs are (e.g. target/fmus).
+        #[arg(long)]
+        fmus: Option<PathBuf>,
+    },
+    /// Speed-controller design (ch. 7.3-7.4): requirements, continuous and
+    /// sampled loop analysis or synthesis; DIR/report.md, plots, controller.toml.
+    Design(design::DesignOptions),
+}
+
+fn main() -> ExitCode {
+    let result = match Cli::parse().command {
+        Command::Run { system, out, quiet, changes } => {
+            run::run(&system, &out, &changes.into(), quiet)
+        }
+        Command::Check { system, changes } => run::check(&system, &changes.into()),
+        Command::Inspect { fmu } => {
+            agvsim_engine::inspect::inspect(&fmu).map(|report| print!("{report}"))
+        }
+        Command::Inverse(options) => inverse::run(&options),
+        Command::Envelope(options) => envelope::run(&options),
+        Command::ExportSsp { system, out, fmus } => {
+            agvsim_engine::ssp::write::command(&system, &out, fmus.as_deref())
+        }
+        Command::Design(options) => design::run(&options),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("agvsim: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

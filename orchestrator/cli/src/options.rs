@@ -1,0 +1,163 @@
+//! What the domain commands (`inverse`, `envelope`, `design`) share from
+//! the command line: the robot set, the profile, the cart and the safety
+//! settings of the inverse model.
+// The clap help texts (doc comments) give units in brackets, like [kg].
+#![allow(rustdoc::broken_intra_doc_links)]
+use agv_models::cart::Cart;
+use agv_models::inverse::{InverseModel, Slope};
+use agv_models::robot::Robot;
+use agv_models::trajectory::Profile;
+use std::path::Path;
+
+/// A constructor of a named profile.
+pub type NamedProfile = (&'static str, fn() -> Profile);
+
+/// The profiles known by name.
+pub const PROFILES: &[NamedProfile] = &[
+    ("test2", Profile::test2),
+    ("test3", Profile::test3),
+    ("test4", Profile::test4),
+    ("test6a", Profile::test6a),
+    ("test6b", Profile::test6b),
+    ("test6c", Profile::test6c),
+    ("test6d", Profile::test6d),
+    ("test7", Profile::test7),
+    ("lap", Profile::lap),
+    ("jerk-limited", Profile::jerk_limited),
+];
+
+/// A profile by name ([`PROFILES`]) or from a profile TOML file
+/// ([`Profile::from_toml`]); the error names the profile or the file.
+pub fn load_profile(spec: &str) -> Result<Profile, String> {
+    if let Some((_, make)) = PROFILES.iter().find(|(name, _)| *name == spec) {
+        return Ok(make());
+    }
+    if is_file_spec(spec) {
+        let text =
+            std::fs::read_to_string(spec).map_err(|e| format!("profile file {spec}: {e}"))?;
+        return Profile::from_toml(&text).map_err(|e| format!("profile file {spec}: {e}"));
+    }
+    let names: Vec<&str> = PROFILES.iter().map(|(name, _)| *name).collect();
+    Err(format!("unknown profile '{spec}': expected {} or a profile .toml file", names.join(", ")))
+}
+
+/// The robot set `design`, `prototype`, or a robot TOML file whose keys
+/// replace the design robot's ([`Robot::from_toml`]); the error names the
+/// set or the file.
+pub fn load_robot(spec: &str) -> Result<Robot, String> {
+    match spec {
+        "design" => Ok(Robot::design()),
+        "prototype" => Ok(Robot::prototype()),
+        _ if is_file_spec(spec) => {
+            let text =
+                std::fs::read_to_string(spec).map_err(|e| format!("robot file {spec}: {e}"))?;
+            Robot::from_toml(&text).map_err(|e| format!("robot file {spec}: {e}"))
+        }
+        _ => {
+            Err(format!("unknown robot '{spec}': expected design, prototype or a robot .toml file"))
+        }
+    }
+}
+
+fn is_file_spec(spec: &str) -> bool {
+    spec.ends_with(".toml") || Path::new(spec).is_file()
+}
+
+/// `Ok` when `value` is finite and `ok`; otherwise an error naming the flag
+/// and its `rule`.
+pub fn check(flag: &str, value: f64, ok: bool, rule: &str) -> Result<(), String> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{flag} must be finite and {rule}, got {value}"))
+    }
+}
+
+/// The robot and the safety check of the inverse model (ch. 4.1 (a)).
+#[derive(Debug, Clone, clap::Args)]
+pub struct ModelOptions {
+    /// design, prototype, or a robot TOML file (keys it leaves out keep the
+    /// design robot's values).
+    #[arg(long, default_value = "design", value_name = "design|prototype|FILE.toml")]
+    pub robot: String,
+    /// Margin kept below the friction circle: safe while the use is at most
+    /// 1 - margin.
+    #[arg(long, default_value_t = 0.1)]
+    pub margin: f64,
+    /// Motor torque limit [N m] of the safety check; 0: none.
+    #[arg(long, default_value_t = 0.0, value_name = "NM")]
+    pub tau_m_max: f64,
+    /// Resolve the wheel-bearing friction of eq. 4.4-4.5 in the solve (off
+    /// by default: the Gearbox unit carries the transmission losses).
+    #[arg(long)]
+    pub bearing_friction: bool,
+}
+
+impl ModelOptions {
+    /// The robot and its inverse model with friction coefficient `mu`.
+    pub fn build(&self, mu: f64) -> Result<(Robot, InverseModel), String> {
+        let robot = load_robot(&self.robot)?;
+        let model = self.model(&robot, mu)?;
+        Ok((robot, model))
+    }
+
+    /// The inverse model of `robot` with these settings and friction
+    /// coefficient `mu`.
+    pub fn model(&self, robot: &Robot, mu: f64) -> Result<InverseModel, String> {
+        check("--mu", mu, mu > 0.0, "> 0")?;
+        check("--margin", self.margin, (0.0..1.0).contains(&self.margin), "in [0, 1)")?;
+        check("--tau-m-max", self.tau_m_max, self.tau_m_max >= 0.0, ">= 0")?;
+        let mut model = InverseModel::new(robot);
+        model.mu_s = mu;
+        model.margin = self.margin;
+        model.tau_m_max = self.tau_m_max;
+        if self.bearing_friction {
+            model.bearing = Some(robot.bearing);
+        }
+        Ok(model)
+    }
+}
+
+/// The towed cart's inertia and mass centre (its mass is given apart).
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct CartGeometry {
+    /// Cart's vertical inertia about its mass centre [kg m^2].
+    #[arg(long, default_value_t = 0.0, value_name = "KGM2")]
+    pub cart_inertia: f64,
+    /// Cart's mass centre ahead of the hitch [m] (negative: behind).
+    #[arg(long, default_value_t = 0.0, value_name = "M", allow_negative_numbers = true)]
+    pub cart_x: f64,
+    /// Cart's mass centre left of the hitch [m].
+    #[arg(long, default_value_t = 0.0, value_name = "M", allow_negative_numbers = true)]
+    pub cart_y: f64,
+}
+
+impl CartGeometry {
+    /// The cart of mass `mass` [kg], checked.
+    pub fn cart(&self, mass: f64) -> Result<Cart, String> {
+        let cart =
+            Cart { m_L: mass, I_Lzz: self.cart_inertia, x_mL: self.cart_x, y_mL: self.cart_y };
+        cart.validate().map_err(|e| {
+            let flag = |field: &str| match field {
+                "cart.m_L" => "--cart-mass",
+                "cart.I_Lzz" => "--cart-inertia",
+                "cart.x_mL" => "--cart-x",
+                _ => "--cart-y",
+            };
+            let field = e.split_whitespace().next().unwrap_or_default();
+            format!("{} ({field}){}", flag(field), &e[field.len()..])
+        })?;
+        Ok(cart)
+    }
+
+    pub fn is_default(&self) -> bool {
+        self.cart_inertia == 0.0 && self.cart_x == 0.0 && self.cart_y == 0.0
+    }
+}
+
+/// The slope of the ground from the command line, in degrees.
+pub fn slope(angle_deg: f64, fall_direction_deg: f64) -> Result<Slope, String> {
+    check("--slope-deg", angle_deg, (0.0..90.0).contains(&angle_deg), "in [0, 90)")?;
+    check("--slope-direction-deg", fall_direction_deg, true, "")?;
+    Ok(Slope { angle: angle_deg.to_radians(), fall_direction: fall_direction_deg.to_radians() })
+}

@@ -1,0 +1,94 @@
+//! Helpers of the orchestrator's tests: the packaged FMUs, systems written
+//! to a temporary directory, the `agvsim` binary, and results.csv.
+#![allow(dead_code)] // each test binary uses a part
+
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+/// Where `cargo xtask fmus` packages the FMUs: `$AGVSIM_FMU_DIR` or
+/// `target/fmus`.
+fn fmu_dir() -> PathBuf {
+    std::env::var_os("AGVSIM_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/fmus"))
+}
+
+/// The packaged FMU `id` from `cargo xtask fmus`: `cargo xtask test`
+/// packages them before the tests.
+pub fn fmu(id: &str) -> String {
+    let path = fmu_dir().join(format!("{id}.fmu"));
+    assert!(
+        path.exists(),
+        "{} is missing: run `cargo xtask fmus` (or `cargo xtask test`)",
+        path.display()
+    );
+    path.canonicalize().unwrap().to_string_lossy().into_owned()
+}
+
+/// Writes `toml` as `system.toml` in a new temporary directory; `{Name}`
+/// is replaced by the path of the FMU `Name`.
+pub fn system(toml: &str) -> (tempfile::TempDir, PathBuf) {
+    let mut text = toml.to_owned();
+    for id in ["BldcMotor", "Gearbox", "SpeedController", "FirstOrder", "Gain", "Failing", "Relay"]
+    {
+        text = text.replace(&format!("{{{id}}}"), &fmu(id));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("system.toml");
+    std::fs::write(&path, text).unwrap();
+    (dir, path)
+}
+
+/// The project's system file `systems/<file>` copied into a new temporary
+/// directory, its FMUs (`"../target/fmus/<id>.fmu"`) pointing at the
+/// packaged ones and each `(from, to)` of `edits` replaced (each must
+/// occur).
+pub fn project_system(file: &str, edits: &[(&str, &str)]) -> (tempfile::TempDir, PathBuf) {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../systems").join(file);
+    let mut text = std::fs::read_to_string(&source).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "{} has no {from:?}", source.display());
+        text = text.replace(from, to);
+    }
+    let dir = fmu_dir().canonicalize().expect("the packaged FMUs: run `cargo xtask fmus`");
+    let text = text.replace("\"../target/fmus/", &format!("\"{}/", dir.display()));
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join(file);
+    std::fs::write(&path, text).unwrap();
+    (tmp, path)
+}
+
+/// Runs `agvsim` with `args`.
+pub fn agvsim(args: &[&str]) -> Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_agvsim")).args(args).output().unwrap()
+}
+
+/// Runs `agvsim run system --out dir/out --quiet` plus `extra`.
+pub fn run(system: &Path, extra: &[&str]) -> (Output, PathBuf) {
+    let out = system.parent().unwrap().join("out");
+    let mut args = vec!["run", system.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"];
+    args.extend_from_slice(extra);
+    (agvsim(args.as_slice()), out)
+}
+
+/// The header and rows of a results.csv.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    let header = reader.headers().unwrap().iter().map(str::to_owned).collect();
+    let rows =
+        reader.records().map(|r| r.unwrap().iter().map(|f| f.parse().unwrap()).collect()).collect();
+    (header, rows)
+}
+
+/// The column of `name`.
+pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let i = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    rows.iter().map(|r| r[i]).collect()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}

@@ -1,0 +1,33 @@
+//! The co-simulation algorithms (masters): what a macro step does with the
+//! coupled units. The execution ([`crate::execution`]) owns the time loop
+//! and asks its master for one macro step at a time, in the style of
+//! libcosim's split of execution and algorithm.
+//!
+//! - [`GaussSeidel`]: units step in [`crate::graph::stepping_order`], each
+//!   reading the newest outputs of those before it;
+//! - [`Jacobi`]: every unit steps from the previous point's outputs
+//!   (optionally on a thread pool: the inputs are gathered before any unit
+//!   steps, so the result is the same as serial);
+//! - [`MultiRate`]: wraps either; a unit with `every = N` steps once per
+//!   N macro steps with communication step N h and holds its outputs
+//!   between.
+mod gauss_seidel;
+mod jacobi;
+mod multi_rate;
+
+pub use gauss_seidel::GaussSeidel;
+pub use jacobi::Jacobi;
+pub use multi_rate::MultiRate;
+
+use crate::coupling::Coupling;
+use crate::execution::RunError;
+
+/// A fixed-step master.
+pub trait Master {
+    /// Macro step `k`, from `t = t0 + k h`: steps every unit the
+    /// coupling's schedule has due, over its communication step.
+    fn step(&mut self, coupling: &mut Coupling, k: u64, t: f64) -> Result<(), RunError>;
+
+    /// The units (by index) in the order they step, for the run report.
+    fn order(&self) -> Vec<usize>;
+}

@@ -1,0 +1,36 @@
+//! Multi-rate stepping around another master: a unit with `every = N`
+//! steps at every N-th macro step with communication step N h, and holds
+//! its outputs in between (the units reading them see the held values).
+use super::Master;
+use crate::coupling::Coupling;
+use crate::execution::RunError;
+
+pub struct MultiRate {
+    inner: Box<dyn Master>,
+    /// Per unit, its rate: it steps every `every` macro steps…
+    every: Vec<u64>,
+    /// …of this length.
+    h: f64,
+}
+
+impl MultiRate {
+    /// `inner` stepping the units at the rates `every` (per unit, in macro
+    /// steps of `h`).
+    pub fn new(inner: Box<dyn Master>, every: Vec<u64>, h: f64) -> Self {
+        Self { inner, every, h }
+    }
+}
+
+impl Master for MultiRate {
+    #[inline]
+    fn step(&mut self, coupling: &mut Coupling, k: u64, t: f64) -> Result<(), RunError> {
+        for (due, every) in coupling.schedule.iter_mut().zip(&self.every) {
+            *due = k.is_multiple_of(*every).then(|| *every as f64 * self.h);
+        }
+        self.inner.step(coupling, k, t)
+    }
+
+    fn order(&self) -> Vec<usize> {
+        self.inner.order()
+    }
+}

@@ -1,0 +1,61 @@
+//! The units of a run and how they are coupled: where each input's value
+//! comes from, and which units step in the current macro step. The
+//! masters ([`crate::algorithm`]) decide when values are gathered; the
+//! coupling knows how.
+use crate::execution::RunError;
+use crate::unit::Unit;
+
+/// Where an input's value comes from: `factor * values[slot] + offset` of
+/// another unit.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Source {
+    pub unit: usize,
+    pub slot: usize,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+pub struct Coupling {
+    pub(crate) units: Vec<Unit>,
+    /// Per unit, the sources of its inputs (Real, Integer, Boolean order)…
+    pub(crate) sources: Vec<Vec<Source>>,
+    /// …and their gathered values.
+    pub(crate) inputs: Vec<Vec<f64>>,
+    /// Per unit, its communication step in the current macro step; `None`
+    /// while it holds its outputs (see [`crate::algorithm::MultiRate`]).
+    pub(crate) schedule: Vec<Option<f64>>,
+}
+
+impl Coupling {
+    /// Every unit stepping every macro step of `h`.
+    pub(crate) fn new(units: Vec<Unit>, sources: Vec<Vec<Source>>, h: f64) -> Self {
+        Self {
+            inputs: sources.iter().map(|s| vec![0.0; s.len()]).collect(),
+            schedule: vec![Some(h); units.len()],
+            units,
+            sources,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.units.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.units.is_empty()
+    }
+
+    /// The input values of unit `u` from the current outputs.
+    #[inline]
+    pub(crate) fn gather(&mut self, u: usize) {
+        for (x, s) in self.inputs[u].iter_mut().zip(&self.sources[u]) {
+            *x = s.factor * self.units[s.unit].values[s.slot] + s.offset;
+        }
+    }
+
+    /// Unit `u`'s gathered inputs set, and `u` stepped from `t` over `h`.
+    #[inline]
+    pub(crate) fn advance(&mut self, u: usize, t: f64, h: f64) -> Result<(), RunError> {
+        self.units[u].advance(&self.inputs[u], t, h)
+    }
+}

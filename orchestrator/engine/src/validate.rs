@@ -1,0 +1,415 @@
+//! Checks a [`System`] against the model descriptions of its FMUs before
+//! anything runs, and resolves every name into a value reference: the
+//! result, a [`Plan`], is what the execution runs.
+//!
+//! [`plan`] goes through the description in the order of its sections:
+//! the experiment, the components (their FMUs loaded), their start values,
+//! the connections, then what is recorded. Each error names where it was
+//! written (file and line) and the variable.
+use crate::plan::{Link, Plan, PlannedComponent, VarRef};
+use crate::system::*;
+use fmi2::import::Fmu;
+use fmi2::schema::{Causality, ScalarVariable, Variability, VariableType};
+
+/// The relative tolerance to which the macro step must divide the
+/// experiment's span, so the last step ends at the stop time for the FMUs.
+pub const STEP_DIVIDES_SPAN: f64 = 1e-9;
+
+/// Loads the FMUs of `system` and checks everything the run will rely on.
+pub fn plan(system: &System) -> Result<Plan, SystemError> {
+    let steps = check_experiment(system)?;
+    let mut components = load_components(system, steps)?;
+    let lookup = Lookup { system, components: &components };
+    let settings = resolve_settings(system, &lookup)?;
+    let links = resolve_connections(system, &lookup)?;
+    let recorded = resolve_recorded(system, &lookup)?;
+    let unconnected_inputs = unconnected_inputs(&components, &links);
+    let names = variable_names(&components);
+    for (c, s) in components.iter_mut().zip(settings) {
+        c.settings = s;
+    }
+    Ok(Plan {
+        components,
+        links,
+        experiment: system.experiment.clone(),
+        steps,
+        recorded,
+        record_every: system.recording.every,
+        unconnected_inputs,
+        names,
+    })
+}
+
+/// Each component with its FMU loaded, its rate checked against the
+/// number of macro steps, and no start values yet.
+fn load_components(system: &System, steps: u64) -> Result<Vec<PlannedComponent>, SystemError> {
+    let mut components = Vec::new();
+    for c in &system.components {
+        let fmu = Fmu::load(&c.fmu)
+            .map_err(|e| SystemError::at(&c.at, format!("component '{}': {e}", c.name)))?;
+        if !steps.is_multiple_of(c.every) {
+            return Err(SystemError::at(
+                &c.at,
+                format!(
+                    "component '{}': every = {} does not divide the {steps} macro steps",
+                    c.name, c.every
+                ),
+            ));
+        }
+        components.push(PlannedComponent {
+            name: c.name.clone(),
+            fmu,
+            every: c.every,
+            settings: Vec::new(),
+        });
+    }
+    Ok(components)
+}
+
+/// Per component, its start values: each a parameter or an input as its
+/// setting asks, converted to the variable's type and within its range; a
+/// later setting of a variable replaces an earlier one.
+fn resolve_settings(
+    system: &System,
+    lookup: &Lookup,
+) -> Result<Vec<Vec<(VarRef, Value)>>, SystemError> {
+    let mut settings = vec![Vec::new(); system.components.len()];
+    for (i, c) in system.components.iter().enumerate() {
+        for s in &c.settings {
+            let (v, sv) = lookup.variable(
+                &Endpoint { component: c.name.clone(), variable: s.variable.clone() },
+                &s.at,
+            )?;
+            let expected: &[Causality] = match s.kind {
+                SettingKind::Parameter => &[Causality::Parameter],
+                SettingKind::Input => &[Causality::Input],
+                SettingKind::ParameterOrInput => &[Causality::Parameter, Causality::Input],
+            };
+            if !expected.contains(&sv.causality) || sv.variability == Variability::Constant {
+                let wanted = match s.kind {
+                    SettingKind::Parameter => "a parameter",
+                    SettingKind::Input => "an input",
+                    SettingKind::ParameterOrInput => "a parameter or an input",
+                };
+                return Err(SystemError::at(
+                    &s.at,
+                    format!(
+                        "'{}.{}' is not {wanted} (it is {}, {:?})",
+                        c.name,
+                        s.variable,
+                        article(sv.causality),
+                        sv.variability
+                    ),
+                ));
+            }
+            let value = coerce(&s.value, sv)
+                .map_err(|m| SystemError::at(&s.at, format!("'{}.{}': {m}", c.name, s.variable)))?;
+            let setting: &mut Vec<(VarRef, Value)> = &mut settings[i];
+            setting.retain(|(w, _)| *w != v);
+            setting.push((v, value));
+        }
+    }
+    Ok(settings)
+}
+
+/// The connections as links: each from an output to an input driven only
+/// by it, with compatible types.
+fn resolve_connections(system: &System, lookup: &Lookup) -> Result<Vec<Link>, SystemError> {
+    let mut links: Vec<(Link, &Location)> = Vec::new();
+    for c in &system.connections {
+        let (from, fsv) = lookup.variable(&c.from, &c.at)?;
+        let (to, tsv) = lookup.variable(&c.to, &c.at)?;
+        if fsv.causality != Causality::Output {
+            return Err(SystemError::at(
+                &c.at,
+                format!(
+                    "'{}' is {}, not an output: only outputs drive connections",
+                    c.from,
+                    article(fsv.causality)
+                ),
+            ));
+        }
+        if tsv.causality != Causality::Input {
+            return Err(SystemError::at(
+                &c.at,
+                format!(
+                    "'{}' is {}, not an input: connections drive inputs",
+                    c.to,
+                    article(tsv.causality)
+                ),
+            ));
+        }
+        if let Some((_, first)) = links.iter().find(|(l, _)| l.to == to) {
+            return Err(SystemError::at(
+                &c.at,
+                format!("input '{}' is driven twice (first at {first})", c.to),
+            ));
+        }
+        check_types(c, from.kind, to.kind)?;
+        links.push((Link { from, to, factor: c.factor, offset: c.offset }, &c.at));
+    }
+    Ok(links.into_iter().map(|(l, _)| l).collect())
+}
+
+/// The recorded variables with their column names: those the recording
+/// lists (by default every non-String output), then whatever the plots
+/// draw that is not among them.
+fn resolve_recorded(
+    system: &System,
+    lookup: &Lookup,
+) -> Result<Vec<(VarRef, String)>, SystemError> {
+    let mut recorded = Vec::new();
+    match &system.recording.variables {
+        Some(vars) => {
+            for (e, at) in vars {
+                recorded.push((lookup.variable(e, at)?.0, e.to_string()));
+            }
+        }
+        None => {
+            for (i, c) in lookup.components.iter().enumerate() {
+                for v in &c.fmu.model_description().model_variables.variables {
+                    if v.causality == Causality::Output
+                        && v.kind().is_some_and(|k| k != VariableType::String)
+                    {
+                        let kind = v.kind().expect("checked");
+                        recorded.push((
+                            VarRef { component: i, vr: v.value_reference, kind },
+                            format!("{}.{}", c.name, v.name),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    for p in &system.plots {
+        for e in p.x.iter().chain(&p.y) {
+            let v = lookup.variable(e, &p.at)?.0;
+            if !recorded.iter().any(|(r, _)| *r == v) {
+                recorded.push((v, e.to_string()));
+            }
+        }
+    }
+    if let Some((v, name)) = recorded.iter().find(|(v, _)| v.kind == VariableType::String) {
+        let at = &system.components[v.component].at;
+        return Err(SystemError::at(
+            at,
+            format!("'{name}' is a String; only numbers and Booleans can be recorded"),
+        ));
+    }
+    Ok(recorded)
+}
+
+/// `component.variable` of every input no link drives.
+fn unconnected_inputs(components: &[PlannedComponent], links: &[Link]) -> Vec<String> {
+    let mut unconnected = Vec::new();
+    for (i, c) in components.iter().enumerate() {
+        for v in &c.fmu.model_description().model_variables.variables {
+            if v.causality == Causality::Input
+                && !links.iter().any(|l| l.to.component == i && l.to.vr == v.value_reference)
+            {
+                unconnected.push(format!("{}.{}", c.name, v.name));
+            }
+        }
+    }
+    unconnected
+}
+
+/// Per component, each typed variable's reference, type and name.
+fn variable_names(components: &[PlannedComponent]) -> Vec<Vec<(u32, VariableType, String)>> {
+    components
+        .iter()
+        .map(|c| {
+            c.fmu
+                .model_description()
+                .model_variables
+                .variables
+                .iter()
+                .filter_map(|v| Some((v.value_reference, v.kind()?, v.name.clone())))
+                .collect()
+        })
+        .collect()
+}
+
+/// "an input", "a parameter", … for messages.
+fn article(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "a parameter",
+        Causality::CalculatedParameter => "a calculated parameter",
+        Causality::Input => "an input",
+        Causality::Output => "an output",
+        Causality::Local => "a local variable",
+        Causality::Independent => "the independent variable",
+    }
+}
+
+/// Step, start and stop; returns the number of macro steps.
+fn check_experiment(system: &System) -> Result<u64, SystemError> {
+    let e = &system.experiment;
+    let here = || Location { file: system.source.clone(), line: 0 };
+    if !(e.step.is_finite() && e.step > 0.0) {
+        return Err(SystemError::at(
+            &here(),
+            format!("experiment.step = {} s must be positive", e.step),
+        ));
+    }
+    if !(e.start.is_finite() && e.stop.is_finite() && e.stop > e.start) {
+        return Err(SystemError::at(
+            &here(),
+            format!("experiment: stop = {} s must be after start = {} s", e.stop, e.start),
+        ));
+    }
+    let span = e.stop - e.start;
+    let steps = (span / e.step).round();
+    if (steps * e.step - span).abs() > STEP_DIVIDES_SPAN * span {
+        return Err(SystemError::at(
+            &here(),
+            format!("experiment.step = {} s does not divide stop - start = {span} s (to a relative {STEP_DIVIDES_SPAN:e})", e.step),
+        ));
+    }
+    Ok(steps as u64)
+}
+
+struct Lookup<'a> {
+    system: &'a System,
+    components: &'a [PlannedComponent],
+}
+
+impl Lookup<'_> {
+    /// Resolves `component.variable`, or names what is unknown.
+    fn variable(
+        &self,
+        e: &Endpoint,
+        at: &Location,
+    ) -> Result<(VarRef, &ScalarVariable), SystemError> {
+        let Some(i) = self.system.components.iter().position(|c| c.name == e.component) else {
+            let known: Vec<&str> = self.system.components.iter().map(|c| c.name.as_str()).collect();
+            return Err(SystemError::at(
+                at,
+                format!(
+                    "unknown component '{}' in '{e}' (components: {})",
+                    e.component,
+                    known.join(", ")
+                ),
+            ));
+        };
+        let md = self.components[i].fmu.model_description();
+        let sv = md.variable(&e.variable).ok_or_else(|| {
+            SystemError::at(
+                at,
+                format!(
+                    "unknown variable '{}' in '{e}': {} has no such variable",
+                    e.variable, md.model_name
+                ),
+            )
+        })?;
+        let kind = sv.kind().ok_or_else(|| {
+            SystemError::at(at, format!("'{e}' has no type element in its model description"))
+        })?;
+        Ok((VarRef { component: i, vr: sv.value_reference, kind }, sv))
+    }
+}
+
+/// The value converted to the variable's type, and within its [min, max].
+fn coerce(value: &Value, sv: &ScalarVariable) -> Result<Value, String> {
+    let kind = sv.kind().expect("resolved variables have a type");
+    let v = match (kind, value) {
+        (VariableType::Real, Value::Real(x)) => Value::Real(*x),
+        (VariableType::Real, Value::Integer(i)) => Value::Real(*i as f64),
+        (VariableType::Integer | VariableType::Enumeration, Value::Integer(i)) => {
+            Value::Integer(*i)
+        }
+        (VariableType::Boolean, Value::Boolean(b)) => Value::Boolean(*b),
+        (VariableType::String, Value::String(s)) => Value::String(s.clone()),
+        (kind, value) => return Err(format!("{value} is not a value of a {kind:?} variable")),
+    };
+    let (min, max) = match (&v, &sv.real, sv.integer.as_ref().or(sv.enumeration.as_ref())) {
+        (Value::Real(x), Some(r), _) => (r.min.filter(|m| x < m), r.max.filter(|m| x > m)),
+        (Value::Integer(i), _, Some(a)) => (
+            a.min.filter(|m| i < &(*m as i64)).map(f64::from),
+            a.max.filter(|m| i > &(*m as i64)).map(f64::from),
+        ),
+        _ => (None, None),
+    };
+    if min.is_some() || max.is_some() {
+        let (lo, hi) = match (&sv.real, sv.integer.as_ref().or(sv.enumeration.as_ref())) {
+            (Some(r), _) => (r.min, r.max),
+            (_, Some(a)) => (a.min.map(f64::from), a.max.map(f64::from)),
+            _ => (None, None),
+        };
+        return Err(format!(
+            "{v} is outside [{}, {}]",
+            lo.map_or("-inf".into(), |m| m.to_string()),
+            hi.map_or("inf".into(), |m| m.to_string())
+        ));
+    }
+    Ok(v)
+}
+
+fn check_types(c: &Connection, from: VariableType, to: VariableType) -> Result<(), SystemError> {
+    use VariableType::*;
+    let numeric = |k| matches!(k, Integer | Enumeration);
+    let ok = match (from, to) {
+        (Real, Real) | (Boolean, Boolean) | (String, String) => true,
+        (a, b) if numeric(a) && numeric(b) => true,
+        (a, Real) if numeric(a) => c.convert,
+        _ => false,
+    };
+    if !ok {
+        let hint = if numeric(from) && to == Real {
+            " (write the connection as a table with convert = true)"
+        } else {
+            ""
+        };
+        return Err(SystemError::at(
+            &c.at,
+            format!("'{}' is a {from:?} but '{}' is a {to:?}{hint}", c.from, c.to),
+        ));
+    }
+    // A Boolean connection may carry one of the four maps of {0, 1} onto
+    // itself (SSP's BooleanMappingTransformation): identity, negation,
+    // constant false, constant true.
+    let boolean_map = to == Boolean
+        && matches!((c.factor, c.offset), (1.0, 0.0) | (-1.0, 1.0) | (0.0, 0.0) | (0.0, 1.0));
+    if to != Real && !boolean_map && (c.factor != 1.0 || c.offset != 0.0) {
+        return Err(SystemError::at(
+            &c.at,
+            format!("factor and offset apply to Real inputs only; '{}' is a {to:?}", c.to),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use VariableType::*;
+
+    fn link(convert: bool, factor: f64) -> Connection {
+        Connection {
+            from: Endpoint::parse("a.n").unwrap(),
+            to: Endpoint::parse("b.u").unwrap(),
+            factor,
+            offset: 0.0,
+            convert,
+            at: Location { file: "s.toml".into(), line: 3 },
+        }
+    }
+
+    #[test]
+    fn integer_to_real_needs_an_explicit_conversion() {
+        let refused = check_types(&link(false, 1.0), Integer, Real).unwrap_err();
+        assert_eq!(refused.to_string(), "s.toml:3: 'a.n' is a Integer but 'b.u' is a Real (write the connection as a table with convert = true)");
+        assert!(check_types(&link(true, 1.0), Integer, Real).is_ok());
+        assert!(check_types(&link(true, 2.0), Enumeration, Real).is_ok());
+        assert!(check_types(&link(false, 1.0), Enumeration, Integer).is_ok());
+    }
+
+    #[test]
+    fn reals_never_drive_integers_or_booleans_and_factors_need_reals() {
+        assert!(check_types(&link(true, 1.0), Real, Integer).is_err());
+        assert!(check_types(&link(false, 1.0), Real, Boolean).is_err());
+        assert!(check_types(&link(false, 1.0), Boolean, Boolean).is_ok());
+        let scaled = check_types(&link(false, 2.0), Integer, Integer).unwrap_err();
+        assert!(scaled.message.contains("factor and offset apply to Real inputs only"), "{scaled}");
+    }
+}

@@ -25,7 +25,7 @@ impl Master for MultiRate {
     #[inline]
     fn step(&mut self, coupling: &mut Coupling, k: u64, t: f64) -> Result<(), RunError> {
         for (due, every) in coupling.schedule.iter_mut().zip(&self.every) {
-            *due = k.is_multiple_of(*every).then(|| *every as f64 * self.h);
+            *due = k.is_multiple_of(*every).then_some(*every as f64 * self.h);
         }
         self.inner.step(coupling, k, t)
     }

@@ -7,6 +7,7 @@
 pub mod body;
 pub mod cart;
 pub mod contact;
+pub mod envelope;
 pub mod environment;
 pub mod gearbox;
 pub mod inverse;

@@ -23,9 +23,9 @@
 //! The turning limits are searched both ways (left and right); the smaller
 //! is the limit.
 use crate::cart::Cart;
-use crate::inverse::{InverseModel, Tow};
-use crate::robot::Hitch;
-use crate::trajectory::Motion;
+use crate::environment::Slope;
+use crate::inverse::InverseModel;
+use crate::kinematics::Motion;
 use std::cell::Cell;
 use std::f64::consts::TAU;
 
@@ -119,23 +119,22 @@ impl Orientation {
 /// One load case at one heading: what a safety query needs.
 pub struct Problem {
     pub model: InverseModel,
-    /// Gravity in the robot frame.
-    pub g: [f64; 3],
+    pub slope: Slope,
+    /// Heading on the slope \[rad\] ([`Orientation::heading_deg`]).
+    pub psi: f64,
     pub cart: Option<Cart>,
-    pub hitch: Hitch,
     solves: Cell<u64>,
 }
 
 impl Problem {
-    pub fn new(model: InverseModel, g: [f64; 3], cart: Option<Cart>, hitch: Hitch) -> Self {
-        Self { model, g, cart, hitch, solves: Cell::new(0) }
+    pub fn new(model: InverseModel, slope: Slope, psi: f64, cart: Option<Cart>) -> Self {
+        Self { model, slope, psi, cart, solves: Cell::new(0) }
     }
 
     /// Whether `m` is safe (with the cart's tow, if any).
     pub fn safe(&self, m: Motion) -> bool {
         self.solves.set(self.solves.get() + 1);
-        let tow = self.cart.map_or(Tow::default(), |c| c.tow(&m, self.g, &self.hitch));
-        self.model.solve(&m, self.g, &tow).safe
+        self.model.solve_towing(&m, &self.slope, self.psi, self.cart.as_ref()).0.safe
     }
 
     /// How many safety queries (inverse solves) were made so far.

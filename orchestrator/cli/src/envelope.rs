@@ -135,8 +135,8 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
                 let slope = Slope { angle: slope_deg.to_radians(), fall_direction: 0.0 };
                 let mut region = Vec::new();
                 for orientation in Orientation::ALL {
-                    let g = slope.gravity(robot.g, orientation.heading_deg().to_radians());
-                    let problem = Problem::new(model, g, cart, robot.hitch);
+                    let psi = orientation.heading_deg().to_radians();
+                    let problem = Problem::new(model, slope, psi, cart);
                     let limits = limits(&problem, o.cruise, o.radius, o.tolerance);
                     region.push((
                         orientation,

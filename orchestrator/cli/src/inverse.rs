@@ -158,7 +158,7 @@ impl Extreme {
 /// `agvsim inverse`: see the module doc.
 pub fn run(o: &InverseOptions) -> Result<(), String> {
     let profile = load_profile(&o.profile)?;
-    let (robot, model) = o.model.build(o.mu)?;
+    let model = o.model.build(o.mu)?;
     let cart = match o.cart_mass {
         Some(mass) => Some(o.cart.cart(mass)?),
         None if !o.cart.is_default() => {
@@ -183,9 +183,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
     for &t in &times {
         let pose = profile.pose(t);
         let motion = profile.motion(t);
-        let g = slope.gravity(robot.g, pose.psi);
-        let tow = cart.map_or(Tow::default(), |c| c.tow(&motion, g, &robot.hitch));
-        let s = model.solve(&motion, g, &tow);
+        let (s, tow) = model.solve_towing(&motion, &slope, pose.psi, cart.as_ref());
         let values = row(&pose, &motion, &s, &tow);
         writer.row(t, &values)?;
         rows.push(std::iter::once(t).chain(values).collect());

@@ -94,11 +94,9 @@ pub struct ModelOptions {
 }
 
 impl ModelOptions {
-    /// The robot and its inverse model with friction coefficient `mu`.
-    pub fn build(&self, mu: f64) -> Result<(Robot, InverseModel), String> {
-        let robot = load_robot(&self.robot)?;
-        let model = self.model(&robot, mu)?;
-        Ok((robot, model))
+    /// The inverse model of the chosen robot with friction coefficient `mu`.
+    pub fn build(&self, mu: f64) -> Result<InverseModel, String> {
+        self.model(&load_robot(&self.robot)?, mu)
     }
 
     /// The inverse model of `robot` with these settings and friction

@@ -229,7 +229,7 @@ impl<M: CoSimModel> Instance<M> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("fmi2DoStep: communicationStepSize = {h} is not a positive step"));
         }
-        let tolerance = 1e-9 * t.abs().max(h);
+        let tolerance = crate::TIME_TOLERANCE * t.abs().max(h);
         if !t.is_finite() || (t - self.time).abs() > tolerance {
             return Err(format!(
                 "fmi2DoStep: currentCommunicationPoint = {t} s, but the FMU is at t = {} s",
@@ -237,7 +237,7 @@ impl<M: CoSimModel> Instance<M> {
             ));
         }
         if let Some(stop) = self.stop_time {
-            if t + h > stop + 1e-9 * stop.abs().max(h) {
+            if t + h > stop + crate::TIME_TOLERANCE * stop.abs().max(h) {
                 return Err(format!("fmi2DoStep: t + h = {} s is past stopTime = {stop} s", t + h));
             }
         }

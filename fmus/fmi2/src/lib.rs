@@ -21,6 +21,13 @@ pub mod units;
 
 pub use model::{Access, CoSimModel, Enumeration, ModelInfo, Variable};
 
+/// The relative tolerance to which an instance takes the master's time:
+/// `fmi2DoStep` accepts a current communication point within `TIME_TOLERANCE
+/// max(|t|, h)` of its own time (masters that add `h` repeatedly drift by a
+/// few ULPs) and a step that ends that close past the stop time. Masters and
+/// units that need the same notion of "the same instant" use this one.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
 /// Emits every FMI 2.0 Co-Simulation entry point for the model type `$m`
 /// (plus the two describing functions the packager reads the
 /// `modelDescription.xml` and documentation from). Each shim only forwards

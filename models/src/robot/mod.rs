@@ -64,8 +64,20 @@
 //! ([`Robot::from_toml`], [`Robot::to_toml`]); a partial file changes only the
 //! keys it names.
 //!
+//! # One description for every unit
+//!
+//! The workspace's `robots/design.toml` and `robots/prototype.toml` are the
+//! two sets as files, every quantity with its unit and source; the tests
+//! check that they read back as [`Robot::design`] and [`Robot::prototype`]
+//! and hold every quantity. [`QUANTITIES`] names each quantity by its path
+//! in the file (`transmission.left.f_visc`), and the FMU units use those
+//! names for their parameters, so a robot file binds to all of them by name.
+//! The code keeps the thesis's values with their tables (and unit
+//! conversions, as table 3.11's), the files the SI numbers users edit.
+//!
 //! The parts are in `parts.rs`, the upper volume from its components in
-//! `mass.rs`, the TOML file format in `file.rs`.
+//! `mass.rs`, the TOML file format in `file.rs`, the named quantities in
+//! `quantities.rs`.
 
 // Thesis symbols (R, M_m, I_mzz, J_mot, …) keep their capitals.
 #![allow(non_snake_case)]

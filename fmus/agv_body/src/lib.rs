@@ -60,7 +60,6 @@ use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
 use agv_models::kinematics::Pose;
 use agv_models::robot::Robot;
 use fmi2::{CoSimModel, ModelInfo, Variable};
-use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the body, its parameters, its inputs, and which
@@ -96,14 +95,7 @@ impl Default for AgvBodyFmu {
     }
 }
 
-impl HoldsRobot for AgvBodyFmu {
-    fn robot(&self) -> &Robot {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut Robot {
-        &mut self.robot
-    }
-}
+robot_parameters::holds_robot!(AgvBodyFmu, robot);
 
 /// The robot quantities the body uses (see the module doc).
 const ROBOT_PARTS: &[&str] = &[

@@ -8,7 +8,6 @@ use std::sync::LazyLock;
 use agv_models::motor::Motor;
 use agv_models::robot::Robot;
 use fmi2::{CoSimModel, ModelInfo, Variable};
-use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the robot it belongs to (its `motor` quantities are
@@ -30,14 +29,7 @@ impl Default for BldcMotorFmu {
     }
 }
 
-impl HoldsRobot for BldcMotorFmu {
-    fn robot(&self) -> &Robot {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut Robot {
-        &mut self.robot
-    }
-}
+robot_parameters::holds_robot!(BldcMotorFmu, robot);
 
 type V = Variable<BldcMotorFmu>;
 

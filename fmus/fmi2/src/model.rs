@@ -153,17 +153,7 @@ impl<M> Variable<M> {
         get: fn(&M, usize) -> f64,
         set: fn(&mut M, usize, f64),
     ) -> Self {
-        Self {
-            name,
-            description,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            unit,
-            min: None,
-            max: None,
-            depends_on: &[],
-            access: Access::RealAt(index, get, Some(set)),
-        }
+        Self::fixed_parameter(name, unit, description, Access::RealAt(index, get, Some(set)))
     }
 
     /// A continuous Real input.
@@ -203,16 +193,31 @@ impl<M> Variable<M> {
         get: fn(&M) -> i32,
         set: fn(&mut M, i32),
     ) -> Self {
+        Self::fixed_parameter(
+            name,
+            "",
+            description,
+            Access::Enumeration(enumeration, get, Some(set)),
+        )
+    }
+
+    /// A fixed parameter of any access, without range or dependencies.
+    const fn fixed_parameter(
+        name: &'static str,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<M>,
+    ) -> Self {
         Self {
             name,
             description,
             causality: Causality::Parameter,
             variability: Variability::Fixed,
-            unit: "",
+            unit,
             min: None,
             max: None,
             depends_on: &[],
-            access: Access::Enumeration(enumeration, get, Some(set)),
+            access,
         }
     }
 

@@ -23,7 +23,6 @@ use std::sync::LazyLock;
 use agv_models::gearbox::{Gearbox, GearboxParameters};
 use agv_models::robot::{Robot, Wheel};
 use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
-use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the robot whose transmission it is, which line, the
@@ -57,14 +56,7 @@ impl Default for GearboxFmu {
     }
 }
 
-impl HoldsRobot for GearboxFmu {
-    fn robot(&self) -> &Robot {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut Robot {
-        &mut self.robot
-    }
-}
+robot_parameters::holds_robot!(GearboxFmu, robot);
 
 static WHEEL: Enumeration = Enumeration {
     name: "Wheel",

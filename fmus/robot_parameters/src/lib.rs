@@ -11,13 +11,30 @@
 //!
 //! A set changes the unit's robot; the unit checks the robot as a whole
 //! ([`Robot::validate`], which names the bad quantity) when it initializes.
-use agv_models::robot::{Robot, QUANTITIES};
+pub use agv_models::robot::Robot;
+
+use agv_models::robot::QUANTITIES;
 use fmi2::Variable;
 
 /// A unit that holds a robot description.
 pub trait HoldsRobot {
     fn robot(&self) -> &Robot;
     fn robot_mut(&mut self) -> &mut Robot;
+}
+
+/// `impl HoldsRobot for $unit` through its field `$field: Robot`.
+#[macro_export]
+macro_rules! holds_robot {
+    ($unit:ty, $field:ident) => {
+        impl $crate::HoldsRobot for $unit {
+            fn robot(&self) -> &$crate::Robot {
+                &self.$field
+            }
+            fn robot_mut(&mut self) -> &mut $crate::Robot {
+                &mut self.$field
+            }
+        }
+    };
 }
 
 /// Whether quantity `name` lies under `part`: the part itself
@@ -67,16 +84,10 @@ mod tests {
     use super::*;
 
     #[derive(Default)]
-    struct Unit(Robot);
-
-    impl HoldsRobot for Unit {
-        fn robot(&self) -> &Robot {
-            &self.0
-        }
-        fn robot_mut(&mut self) -> &mut Robot {
-            &mut self.0
-        }
+    struct Unit {
+        robot: Robot,
     }
+    holds_robot!(Unit, robot);
 
     #[test]
     fn parts_select_groups_subgroups_and_single_quantities() {
@@ -104,7 +115,7 @@ mod tests {
         let mut unit = Unit::default();
         assert_eq!(radius.read_real(&unit), Some(0.1));
         assert!(radius.write_real(&mut unit, 0.125));
-        assert_eq!(unit.0.driving_wheel.R, 0.125);
+        assert_eq!(unit.robot.driving_wheel.R, 0.125);
         assert_eq!(radius.unit, "m");
     }
 

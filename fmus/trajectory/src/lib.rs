@@ -48,32 +48,43 @@
 //!
 //! # Parameters and time
 //!
+//! The wheel radius, the half track and the gear ratio are the robot's
+//! (`driving_wheel.R`, `driving_wheel.b1`, `transmission.n`, as in the robot
+//! file), so one robot description binds this unit and the others alike;
+//! the profile and the reference step are the unit's own.
+//!
 //! The profile is built from the parameters in `fmi2ExitInitializationMode`
 //! ([`CoSimModel::initialize`]), which refuses a bad combination by naming
 //! the parameter. Each parameter set also rebuilds it when the values so far
-//! form a valid profile, so outputs read in initialization mode (at the
-//! start time of `fmi2SetupExperiment`) already follow the parameters;
-//! before any set they are the test-4 profile's.
+//! form a valid profile ([`CoSimModel::on_parameter_change`]), so outputs
+//! read in initialization mode (at the start time of `fmi2SetupExperiment`)
+//! already follow the parameters; before any set they are the test-4
+//! profile's.
 #![allow(non_snake_case)]
+
+use std::sync::LazyLock;
 
 use agv_models::kinematics::Motion;
 use agv_models::kinematics::{DriveGeometry, Wheels};
+use agv_models::robot::Robot;
 use agv_models::trajectory::{nine_phase_profile, Profile, ReferenceStep, TurnTest};
 use fmi2::{CoSimModel, ModelInfo, Variable};
+use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the profile's parameters and the profile built from
-/// them, the drive geometry, the gear ratio and the time.
+/// them, the robot and the drive geometry built from it, and the time.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct TrajectoryFmu {
     /// The nine-phase profile's parameters (`turn_angle = 0`: straight).
     test: TurnTest,
-    /// Wheel radius `R` and half track `b1` for eq. 5.1.
-    geometry: DriveGeometry,
-    /// Gear ratio `n` = motor speed / wheel speed (eq. 4.17).
-    n: f64,
     /// The profile of `test`, rebuilt when a parameter is set.
     profile: Profile,
+    /// The robot: `driving_wheel.R`, `driving_wheel.b1` and
+    /// `transmission.n` (eq. 5.1, 4.17) are parameters.
+    robot: Robot,
+    /// Wheel radius `R` and half track `b1` of `robot` for eq. 5.1.
+    geometry: DriveGeometry,
     /// The FMU's time \[s\]: 0 until the first step, `t + h` after one.
     t: f64,
     /// Reference step: `size` \[rad/s\] added to both motor-speed references
@@ -84,14 +95,25 @@ pub struct TrajectoryFmu {
 impl Default for TrajectoryFmu {
     /// Test 4 on the design robot (`R = 0.1 m`, `b1 = 0.25 m`, `n = 25`).
     fn default() -> Self {
-        Self {
+        let mut unit = Self {
             test: TurnTest::TEST4,
-            geometry: DriveGeometry::default(),
-            n: 25.0,
             profile: Profile::test4(),
+            robot: Robot::design(),
+            geometry: DriveGeometry::default(),
             t: 0.0,
             step: ReferenceStep::default(),
-        }
+        };
+        unit.on_parameter_change();
+        unit
+    }
+}
+
+impl HoldsRobot for TrajectoryFmu {
+    fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut Robot {
+        &mut self.robot
     }
 }
 
@@ -109,7 +131,7 @@ impl TrajectoryFmu {
 
     /// Motor-speed references [rad/s] (eq. 4.17) with the reference step.
     fn motor_references(&self) -> Wheels {
-        let w = self.wheels().to_motor(self.n);
+        let w = self.wheels().to_motor(self.robot.transmission.n);
         let step = self.step.at(self.t);
         Wheels { left: w.left + step, right: w.right + step }
     }
@@ -119,19 +141,12 @@ impl TrajectoryFmu {
         let m = self.motion();
         self.geometry.wheel_accelerations(m.v_dot, m.omega_dot)
     }
-
-    /// Rebuilds the profile if the parameters so far make a valid one
-    /// ([`CoSimModel::initialize`] reports it otherwise).
-    fn rebuild(&mut self) {
-        if let Ok(p) = nine_phase_profile(&self.test) {
-            self.profile = p;
-        }
-    }
 }
 
 type V = Variable<TrajectoryFmu>;
 
-static VARIABLES: [V; 25] = [
+static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
+    let mut table = vec![
     V::output("v", "m/s", "longitudinal speed of the logic centre", |m| {
         m.motion().v
     }),
@@ -197,10 +212,7 @@ static VARIABLES: [V; 25] = [
         "m/s",
         "cruise and turn speed; 0 = spin in place (test 7)",
         |m| m.test.v_max,
-        |m, v| {
-            m.test.v_max = v;
-            m.rebuild();
-        },
+        |m, v| m.test.v_max = v,
     )
     .min(0.0),
     V::parameter(
@@ -208,10 +220,7 @@ static VARIABLES: [V; 25] = [
         "m/s2",
         "longitudinal acceleration and deceleration |v_dot| (> 0)",
         |m| m.test.a_max,
-        |m, v| {
-            m.test.a_max = v;
-            m.rebuild();
-        },
+        |m, v| m.test.a_max = v,
     )
     .min(0.0),
     V::parameter(
@@ -219,10 +228,7 @@ static VARIABLES: [V; 25] = [
         "rad/s",
         "yaw rate of the constant turn (> 0)",
         |m| m.test.omega_max,
-        |m, v| {
-            m.test.omega_max = v;
-            m.rebuild();
-        },
+        |m, v| m.test.omega_max = v,
     )
     .min(0.0),
     V::parameter(
@@ -230,10 +236,7 @@ static VARIABLES: [V; 25] = [
         "rad/s2",
         "yaw acceleration and deceleration |omega_dot| (> 0)",
         |m| m.test.alpha_max,
-        |m, v| {
-            m.test.alpha_max = v;
-            m.rebuild();
-        },
+        |m, v| m.test.alpha_max = v,
     )
     .min(0.0),
     V::parameter(
@@ -241,20 +244,14 @@ static VARIABLES: [V; 25] = [
         "rad",
         "total turn, negative turns right; 0 = straight (tests 2, 3), else |turn_angle| >= omega_max^2/alpha_max",
         |m| m.test.turn_angle,
-        |m, v| {
-            m.test.turn_angle = v;
-            m.rebuild();
-        },
+        |m, v| m.test.turn_angle = v,
     ),
     V::parameter(
         "t_rest",
         "s",
         "rest at the start and at the end (phases 1 and 9)",
         |m| m.test.t_rest,
-        |m, v| {
-            m.test.t_rest = v;
-            m.rebuild();
-        },
+        |m, v| m.test.t_rest = v,
     )
     .min(0.0),
     V::parameter(
@@ -262,34 +259,7 @@ static VARIABLES: [V; 25] = [
         "s",
         "cruise before and after the turn (phases 3 and 7)",
         |m| m.test.t_cruise,
-        |m, v| {
-            m.test.t_cruise = v;
-            m.rebuild();
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "R",
-        "m",
-        "driving-wheel radius (table 3.5)",
-        |m| m.geometry.R,
-        |m, v| m.geometry.R = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "b1",
-        "m",
-        "half the distance between the wheel centres (table A.6)",
-        |m| m.geometry.b1,
-        |m, v| m.geometry.b1 = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "n",
-        "",
-        "gear ratio omega_m / omega_w (eq. 4.17)",
-        |m| m.n,
-        |m, v| m.n = v,
+        |m, v| m.test.t_cruise = v,
     )
     .min(0.0),
     V::parameter(
@@ -307,6 +277,13 @@ static VARIABLES: [V; 25] = [
         |m, v| m.step.size = v,
     ),
 ];
+    table.extend(robot_parameters::parameters(&[
+        "driving_wheel.R",
+        "driving_wheel.b1",
+        "transmission.n",
+    ]));
+    table
+});
 
 /// Test 4's duration \[s\]: the default stop time.
 const TEST4_DURATION: f64 = {
@@ -327,6 +304,7 @@ impl CoSimModel for TrajectoryFmu {
                     x' = v cos psi,  y' = v sin psi,  psi' = omega   (eq. 5.2: psi exact, x, y exact on arcs, Gauss-Legendre on ramps)\n\
                     omega_L_ref = (v - b1 omega)/R,  omega_R_ref = (v + b1 omega)/R   (eq. 5.1; L = left at +b1)\n\
                     omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17), each + step_size for t >= step_time\n\
+                    R, b1: driving_wheel.*; n: transmission.n (the robot's)\n\
                     omega_L_dot_ref = (v_dot - b1 omega_dot)/R,  omega_R_dot_ref = (v_dot + b1 omega_dot)/R\n\
                     outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end",
     };
@@ -335,11 +313,18 @@ impl CoSimModel for TrajectoryFmu {
         &VARIABLES
     }
 
-    fn initialize(&mut self) -> Result<(), String> {
-        self.geometry.validate()?;
-        if !(self.n.is_finite() && self.n > 0.0) {
-            return Err(format!("n must be finite and > 0, got {}", self.n));
+    /// Rebuilds the geometry, and the profile if the parameters so far make
+    /// a valid one ([`CoSimModel::initialize`] reports it otherwise).
+    fn on_parameter_change(&mut self) {
+        let w = &self.robot.driving_wheel;
+        self.geometry = DriveGeometry { R: w.R, b1: w.b1 };
+        if let Ok(p) = nine_phase_profile(&self.test) {
+            self.profile = p;
         }
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        self.robot.validate()?;
         self.step.validate()?;
         self.profile = nine_phase_profile(&self.test)?;
         Ok(())
@@ -507,9 +492,9 @@ mod tests {
             ("omega_max", 0.0),
             ("alpha_max", 0.0),
             ("turn_angle", 0.1),
-            ("R", 0.0),
-            ("b1", 0.0),
-            ("n", 0.0),
+            ("driving_wheel.R", 0.0),
+            ("driving_wheel.b1", 0.0),
+            ("transmission.n", 0.0),
         ] {
             let mut m = TrajectoryFmu::default();
             set(&mut m, name, value);
@@ -521,5 +506,39 @@ mod tests {
         set(&mut m, "turn_angle", 0.0);
         set(&mut m, "alpha_max", 0.0);
         assert!(m.initialize().unwrap_err().starts_with("alpha_max"));
+    }
+
+    #[test]
+    fn the_robots_wheel_and_ratio_set_the_wheel_and_motor_references() {
+        // The prototype through the parameters: it keeps the design's
+        // wheel and ratio, so test 4's cruise references stay.
+        let proto = Robot::prototype();
+        let mut m = TrajectoryFmu::default();
+        let mut count = 0;
+        for q in agv_models::robot::QUANTITIES {
+            if fmi2::model::variable::<TrajectoryFmu>(q.name).is_ok() {
+                set(&mut m, q.name, (q.get)(&proto));
+                count += 1;
+            }
+        }
+        assert_eq!(count, 3);
+        m.initialize().unwrap();
+        m.do_step(0.0, 12.0, &mut Vec::new()).unwrap();
+        let turn = at(&[], 12.0);
+        for name in ["omega_L_ref", "omega_R_ref", "omega_mL_ref", "omega_mR_ref"] {
+            assert_eq!(get(&m, name), get(&turn, name), "{name}");
+        }
+        // A larger wheel, a wider track and another ratio in the constant
+        // turn (v = 1 m/s, omega = 0.35 rad/s): eq. 5.1 and 4.17 by hand.
+        let (R, b1, n) = (0.125, 0.3, 30.0);
+        set(&mut m, "driving_wheel.R", R);
+        set(&mut m, "driving_wheel.b1", b1);
+        set(&mut m, "transmission.n", n);
+        let (v, omega) = (get(&m, "v"), get(&m, "omega"));
+        assert_eq!((v, omega), (1.0, 0.35));
+        assert_close(get(&m, "omega_L_ref"), (v - b1 * omega) / R, 1e-12);
+        assert_close(get(&m, "omega_R_ref"), (v + b1 * omega) / R, 1e-12);
+        assert_close(get(&m, "omega_mL_ref"), (v - b1 * omega) / R * n, 1e-10);
+        assert_close(get(&m, "omega_mR_ref"), (v + b1 * omega) / R * n, 1e-10);
     }
 }

@@ -38,16 +38,20 @@
 //!   and as the difference equation in `z⁻¹`.
 //! - [`saturation`]: the controller as the drive runs it, with the voltage
 //!   limit `V_max`, anti-windup and the feedforward `u_ff`.
+//! - [`clock`]: the controller on the drive's sample clock `t_0 + k Ts`,
+//!   as the `SpeedController` unit steps it.
 //! - [`parameters`]: the TOML form, in the `SpeedController` unit's
 //!   parameter names.
 
 // Thesis symbols (K, V_a, A, B, C, D) keep their capitals.
 #![allow(non_snake_case)]
 
+pub mod clock;
 pub mod parameters;
 pub mod sampling;
 pub mod saturation;
 
+pub use clock::{Sample, SampleClock};
 pub use parameters::Implementation;
 pub use sampling::{DifferenceEquation, DiscreteStateSpace, Discretisation};
 pub use saturation::DiscreteController;

@@ -6,10 +6,8 @@
 //!
 //! The samples are at `t_k = t_0 + k Ts`, `t_0` the start time of
 //! `fmi2SetupExperiment` (the drive's clock starts with the experiment), `k`
-//! an integer counter: `Ts` is never accumulated. A time `t` is on sample `k`
-//! when `|(t − t_0)/Ts − k| <= 1e-9 max(k, 1)`, the relative tolerance of the
-//! instance's own time check, so a master that adds `h` repeatedly still
-//! meets the samples.
+//! an integer counter, with the tolerance and the rules of
+//! [`agv_models::speed_controller::clock`]:
 //!
 //! - Sample `k` is taken in the `fmi2DoStep` that starts at `t_c = t_k`, from
 //!   the inputs set for `t_c`: `e[k] = omega_ref − omega_meas` and `u_ff`.
@@ -27,24 +25,26 @@
 //!   not set, and is refused with `fmi2Error` naming `t_c`, `h` and `Ts`: use
 //!   `h = Ts` or an integer fraction of it.
 //!
+//! # Parameters
+//!
+//! The voltage limit is the robot's `supply.V_max` (as in the robot file;
+//! `0` = no limit), so one robot description binds this unit and the
+//! others alike; the controller and its sampling are the unit's own.
 //! Parameters are fixed: the controller is rebuilt, at rest, whenever one is
-//! set, so the outputs in initialization mode already use them.
+//! set ([`CoSimModel::on_parameter_change`]), so the outputs in
+//! initialization mode already use them.
 #![allow(non_snake_case)]
 
-use agv_models::speed_controller::{Controller, DiscreteController, Discretisation};
+use std::sync::LazyLock;
+
+use agv_models::robot::Robot;
+use agv_models::speed_controller::{
+    Controller, DiscreteController, Discretisation, Sample, SampleClock,
+};
 use fmi2::schema::Variability;
 use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
+use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
-
-/// One sample of the controller: what the outputs show.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-struct Sample {
-    /// Armature voltage `V_a` \[V\].
-    V_a: f64,
-    /// Speed error `e = omega_ref − omega_meas` [rad/s].
-    error: f64,
-    saturated: bool,
-}
 
 /// The unit's state: parameters, inputs, the running controller and its clock.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -58,26 +58,21 @@ pub struct SpeedControllerFmu {
     p2: f64,
     /// Sample period `Ts` \[s\].
     Ts: f64,
-    /// Supply limit `V_max` \[V\]; `0` means none.
-    V_max: f64,
     method: Discretisation,
+    /// The robot: its `supply.V_max` is the limit.
+    robot: Robot,
     /// Reference and measured motor speed [rad/s], feedforward voltage \[V\].
     omega_ref: f64,
     omega_meas: f64,
     u_ff: f64,
     /// The controller the parameters give, or why they give none.
     controller: Result<DiscreteController, String>,
-    /// Start time `t_0` \[s\] and the unit's time \[s\].
-    t0: f64,
-    time: f64,
-    /// Index of the next sample to take.
-    next: u64,
-    /// The last sample taken.
-    held: Sample,
+    /// The sample clock and the sample last taken.
+    clock: SampleClock,
 }
 
 impl Default for SpeedControllerFmu {
-    /// Eq. 7.30 at `Ts = 0.05 s`, Tustin, `V_max = 48 V`.
+    /// Eq. 7.30 at `Ts = 0.05 s`, Tustin, on the design robot (`V_max = 48 V`).
     fn default() -> Self {
         let c = Controller::eq7_30();
         let mut m = Self {
@@ -87,45 +82,39 @@ impl Default for SpeedControllerFmu {
             z2: c.lags[1].z,
             p2: c.lags[1].p,
             Ts: agv_models::speed_controller::parameters::DEFAULT_TS,
-            V_max: agv_models::speed_controller::parameters::DEFAULT_V_MAX,
             method: Discretisation::Tustin,
+            robot: Robot::design(),
             omega_ref: 0.0,
             omega_meas: 0.0,
             u_ff: 0.0,
             controller: Err(String::new()),
-            t0: 0.0,
-            time: 0.0,
-            next: 0,
-            held: Sample::default(),
+            clock: SampleClock::default(),
         };
-        m.rebuild();
+        m.on_parameter_change();
         m
     }
 }
 
-impl SpeedControllerFmu {
-    /// Builds the controller from the parameters, at rest.
-    fn rebuild(&mut self) {
-        self.controller = Controller::from_pairs(self.K, &[(self.z1, self.p1), (self.z2, self.p2)])
-            .and_then(|c| DiscreteController::new(&c, self.method, self.Ts, self.V_max));
+impl HoldsRobot for SpeedControllerFmu {
+    fn robot(&self) -> &Robot {
+        &self.robot
     }
+    fn robot_mut(&mut self) -> &mut Robot {
+        &mut self.robot
+    }
+}
 
-    /// Whether `t` \[s\] is on sample `k` (crate doc).
-    #[inline]
-    fn on_sample(&self, t: f64, k: u64) -> bool {
-        ((t - self.t0) / self.Ts - k as f64).abs() <= 1e-9 * k.max(1) as f64
+impl SpeedControllerFmu {
+    /// The speed error `omega_ref − omega_meas` [rad/s].
+    fn error(&self) -> f64 {
+        self.omega_ref - self.omega_meas
     }
 
     /// What the outputs show now (crate doc); NaN while the parameters give
     /// no controller (initialization mode only: leaving it then fails).
     fn now(&self) -> Sample {
         match &self.controller {
-            Ok(c) if self.on_sample(self.time, self.next) => {
-                let error = self.omega_ref - self.omega_meas;
-                let V_a = c.output(error, self.u_ff);
-                Sample { V_a, error, saturated: c.is_saturated(V_a) }
-            }
-            Ok(_) => self.held,
+            Ok(c) => self.clock.now(c, self.error(), self.u_ff),
             Err(_) => Sample { V_a: f64::NAN, error: f64::NAN, saturated: false },
         }
     }
@@ -152,130 +141,86 @@ type V = Variable<SpeedControllerFmu>;
 
 const INPUTS: &[&str] = &["omega_ref", "omega_meas", "u_ff"];
 
-static VARIABLES: [V; 14] = [
-    V::input(
-        "omega_ref",
-        "rad/s",
-        "reference motor speed",
-        |m| m.omega_ref,
-        |m, v| m.omega_ref = v,
-    ),
-    V::input(
-        "omega_meas",
-        "rad/s",
-        "measured motor speed",
-        |m| m.omega_meas,
-        |m, v| m.omega_meas = v,
-    ),
-    V::input(
-        "u_ff",
-        "V",
-        "feedforward voltage, added before the limit",
-        |m| m.u_ff,
-        |m, v| m.u_ff = v,
-    ),
-    // Piecewise constant between samples: discrete, not continuous.
-    V {
-        variability: Variability::Discrete,
-        ..V::output("V_a", "V", "armature voltage of the last sample, held until the next", |m| {
-            m.now().V_a
-        })
-        .depends_on(INPUTS)
-    },
-    V {
-        variability: Variability::Discrete,
-        ..V::output(
-            "error",
+static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
+    let mut table = vec![
+        V::input(
+            "omega_ref",
             "rad/s",
-            "speed error omega_ref - omega_meas of the last sample",
-            |m| m.now().error,
+            "reference motor speed",
+            |m| m.omega_ref,
+            |m, v| m.omega_ref = v,
+        ),
+        V::input(
+            "omega_meas",
+            "rad/s",
+            "measured motor speed",
+            |m| m.omega_meas,
+            |m, v| m.omega_meas = v,
+        ),
+        V::input(
+            "u_ff",
+            "V",
+            "feedforward voltage, added before the limit",
+            |m| m.u_ff,
+            |m, v| m.u_ff = v,
+        ),
+        // Piecewise constant between samples: discrete, not continuous.
+        V {
+            variability: Variability::Discrete,
+            ..V::output(
+                "V_a",
+                "V",
+                "armature voltage of the last sample, held until the next",
+                |m| m.now().V_a,
+            )
+            .depends_on(INPUTS)
+        },
+        V {
+            variability: Variability::Discrete,
+            ..V::output(
+                "error",
+                "rad/s",
+                "speed error omega_ref - omega_meas of the last sample",
+                |m| m.now().error,
+            )
+            .depends_on(&["omega_ref", "omega_meas"])
+        },
+        V::boolean_output("saturated", "V_a sits at the limit +-V_max", |m| m.now().saturated)
+            .depends_on(INPUTS),
+        V::parameter(
+            "K",
+            "V/rad",
+            "velocity constant K_cw (eq. 7.22, 7.30)",
+            |m| m.K,
+            |m, v| m.K = v,
         )
-        .depends_on(&["omega_ref", "omega_meas"])
-    },
-    V::boolean_output("saturated", "V_a sits at the limit +-V_max", |m| m.now().saturated)
-        .depends_on(INPUTS),
-    V::parameter(
-        "K",
-        "V/rad",
-        "velocity constant K_cw (eq. 7.22, 7.30)",
-        |m| m.K,
-        |m, v| {
-            m.K = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "z1",
-        "rad/s",
-        "zero of lag 1 (eq. 7.30); z1 = p1 = 0: absent",
-        |m| m.z1,
-        |m, v| {
-            m.z1 = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "p1",
-        "rad/s",
-        "pole of lag 1 (eq. 7.30)",
-        |m| m.p1,
-        |m, v| {
-            m.p1 = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "z2",
-        "rad/s",
-        "zero of lag 2 (eq. 7.30); z2 = p2 = 0: absent",
-        |m| m.z2,
-        |m, v| {
-            m.z2 = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "p2",
-        "rad/s",
-        "pole of lag 2 (eq. 7.30)",
-        |m| m.p2,
-        |m, v| {
-            m.p2 = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "Ts",
-        "s",
-        "sample period (ch. 7.3)",
-        |m| m.Ts,
-        |m, v| {
-            m.Ts = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "V_max",
-        "V",
-        "supply limit on |V_a|; 0 = no limit",
-        |m| m.V_max,
-        |m, v| {
-            m.V_max = v;
-            m.rebuild()
-        },
-    )
-    .min(0.0),
-    V::enumeration_parameter("method", "discretisation", &METHOD, method_value, |m, v| {
-        m.method = Discretisation::ALL[v as usize - 1];
-        m.rebuild()
-    }),
-];
+        .min(0.0),
+        V::parameter(
+            "z1",
+            "rad/s",
+            "zero of lag 1 (eq. 7.30); z1 = p1 = 0: absent",
+            |m| m.z1,
+            |m, v| m.z1 = v,
+        )
+        .min(0.0),
+        V::parameter("p1", "rad/s", "pole of lag 1 (eq. 7.30)", |m| m.p1, |m, v| m.p1 = v).min(0.0),
+        V::parameter(
+            "z2",
+            "rad/s",
+            "zero of lag 2 (eq. 7.30); z2 = p2 = 0: absent",
+            |m| m.z2,
+            |m, v| m.z2 = v,
+        )
+        .min(0.0),
+        V::parameter("p2", "rad/s", "pole of lag 2 (eq. 7.30)", |m| m.p2, |m, v| m.p2 = v).min(0.0),
+        V::parameter("Ts", "s", "sample period (ch. 7.3)", |m| m.Ts, |m, v| m.Ts = v).min(0.0),
+        V::enumeration_parameter("method", "discretisation", &METHOD, method_value, |m, v| {
+            m.method = Discretisation::ALL[v as usize - 1]
+        }),
+    ];
+    table.extend(robot_parameters::parameters(&["supply.V_max"]));
+    table
+});
 
 impl CoSimModel for SpeedControllerFmu {
     const INFO: ModelInfo = ModelInfo {
@@ -285,7 +230,7 @@ impl CoSimModel for SpeedControllerFmu {
         equations: "C(s) = K/s (1 + s/z1)/(1 + s/p1) (1 + s/z2)/(1 + s/p2)   (eq. 7.29-7.30)\n\
                     sampled at t_k = t_0 + k Ts by method (Tustin without prewarping by default):\n\
                     x[k+1] = x[k] + Psi x[k] + Gamma e[k],  u[k] = C x[k] + D e[k],  e = omega_ref - omega_meas\n\
-                    V_a[k] = clamp(u[k] + u_ff[k], -V_max, V_max), held until t_(k+1)\n\
+                    V_a[k] = clamp(u[k] + u_ff[k], -V_max, V_max), held until t_(k+1); V_max: supply.V_max (0 = no limit)\n\
                     anti-windup: the integrator state is set so that u[k] = V_a[k] - u_ff[k], and at the limit\n\
                     an update that would move the output further out is skipped\n\
                     a step must end on or before the next sample instant",
@@ -295,9 +240,16 @@ impl CoSimModel for SpeedControllerFmu {
         &VARIABLES
     }
 
+    /// Builds the controller from the parameters, at rest.
+    fn on_parameter_change(&mut self) {
+        self.controller = Controller::from_pairs(self.K, &[(self.z1, self.p1), (self.z2, self.p2)])
+            .and_then(|c| {
+                DiscreteController::new(&c, self.method, self.Ts, self.robot.supply.V_max)
+            });
+    }
+
     fn set_start_time(&mut self, start: f64) {
-        self.t0 = start;
-        self.time = start;
+        self.clock.start(start);
     }
 
     fn initialize(&mut self) -> Result<(), String> {
@@ -306,27 +258,9 @@ impl CoSimModel for SpeedControllerFmu {
 
     #[inline]
     fn do_step(&mut self, t: f64, h: f64, _warnings: &mut Vec<String>) -> Result<(), String> {
-        let take = self.on_sample(t, self.next);
-        // The first sample instant the step must not pass.
-        let last = self.next + u64::from(take);
-        let t_last = self.t0 + last as f64 * self.Ts;
-        if t + h > t_last && !self.on_sample(t + h, last) {
-            return Err(format!(
-                "the step from t_c = {t} s over h = {h} s passes the sample at t = {t_last} s \
-                 (Ts = {} s), which needs the inputs at its own instant; end each step on or \
-                 before the next sample (h = Ts or an integer fraction of it)",
-                self.Ts
-            ));
-        }
-        if take {
-            let c = self.controller.as_mut().expect("fmi2ExitInitializationMode checked it");
-            let error = self.omega_ref - self.omega_meas;
-            let V_a = c.sample(error, self.u_ff);
-            self.held = Sample { V_a, error, saturated: c.is_saturated(V_a) };
-            self.next += 1;
-        }
-        self.time = t + h;
-        Ok(())
+        let (e, u_ff) = (self.error(), self.u_ff);
+        let c = self.controller.as_mut().expect("fmi2ExitInitializationMode checked it");
+        self.clock.step(c, t, h, e, u_ff)
     }
 }
 
@@ -342,5 +276,36 @@ mod tests {
         let names: Vec<&str> = METHOD.items.iter().map(|(n, _)| *n).collect();
         let methods: Vec<&str> = Discretisation::ALL.iter().map(|d| d.name()).collect();
         assert_eq!(names, methods);
+    }
+
+    #[test]
+    fn the_robots_supply_limits_the_voltage() {
+        use fmi2::model::{get_boolean, get_real, set_real, variable};
+        // The prototype through the parameters: its 48 V supply.
+        let proto = Robot::prototype();
+        let mut m = SpeedControllerFmu::default();
+        let mut count = 0;
+        for q in agv_models::robot::QUANTITIES {
+            if variable::<SpeedControllerFmu>(q.name).is_ok() {
+                set_real(&mut m, q.name, (q.get)(&proto)).unwrap();
+                count += 1;
+            }
+        }
+        assert_eq!(count, 1);
+        m.initialize().unwrap();
+        // At rest V_a[0] = b0 e + u_ff: a feedforward alone beyond the
+        // supply sits at +-supply.V_max, one within it passes as it is.
+        let V_a = |m: &mut SpeedControllerFmu, u_ff: f64| {
+            set_real(m, "u_ff", u_ff).unwrap();
+            (get_real(m, "V_a").unwrap(), get_boolean(m, "saturated").unwrap())
+        };
+        assert_eq!(V_a(&mut m, 60.0), (proto.supply.V_max, true));
+        assert_eq!(V_a(&mut m, -60.0), (-proto.supply.V_max, true));
+        assert_eq!(V_a(&mut m, 30.0), (30.0, false));
+        // A 24 V supply.
+        set_real(&mut m, "supply.V_max", 24.0).unwrap();
+        m.initialize().unwrap();
+        assert_eq!(V_a(&mut m, 30.0), (24.0, true));
+        assert_eq!(V_a(&mut m, 20.0), (20.0, false));
     }
 }

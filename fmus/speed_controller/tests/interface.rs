@@ -35,7 +35,7 @@ fn the_description_declares_units_feedthrough_and_the_methods() {
 #[test]
 fn the_zoh_method_runs_the_zoh_equivalent() {
     let fmu = fmu();
-    let mut inst = initializing(&fmu, "zoh", &[("V_max", 0.0)]);
+    let mut inst = initializing(&fmu, "zoh", &[("supply.V_max", 0.0)]);
     inst.set_integer(&[vr(&fmu, "method")], &[2]).unwrap();
     let mut method = [0];
     inst.get_integer(&[vr(&fmu, "method")], &mut method).unwrap();

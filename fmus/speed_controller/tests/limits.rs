@@ -31,7 +31,7 @@ fn samples(fmu: &Fmu, inst: &mut Instance, k0: usize, n: usize) -> Vec<f64> {
 #[test]
 fn the_limit_applies_after_the_feedforward_and_is_flagged() {
     let fmu = fmu();
-    let mut inst = running(&fmu, "limit", &[("V_max", 12.0)]);
+    let mut inst = running(&fmu, "limit", &[("supply.V_max", 12.0)]);
     // The feedforward alone exceeds the limit.
     set_inputs(&fmu, &mut inst, 0.0, 0.0, 20.0);
     assert_eq!(get(&fmu, &mut inst, "V_a"), 12.0);
@@ -54,7 +54,7 @@ fn the_limit_applies_after_the_feedforward_and_is_flagged() {
 fn after_a_long_saturation_the_output_leaves_the_limit_at_once() {
     let fmu = fmu();
     let V_max = 12.0;
-    let mut inst = running(&fmu, "windup", &[("V_max", V_max)]);
+    let mut inst = running(&fmu, "windup", &[("supply.V_max", V_max)]);
     // 20 s at the limit: unprotected, the integrator would reach ~1500 V.
     set_inputs(&fmu, &mut inst, 100.0, 0.0, 0.0);
     let pushed = samples(&fmu, &mut inst, 0, 400);
@@ -69,7 +69,7 @@ fn after_a_long_saturation_the_output_leaves_the_limit_at_once() {
 #[test]
 fn without_a_limit_the_integrator_winds_as_the_linear_controller() {
     let fmu = fmu();
-    let mut inst = running(&fmu, "free", &[("V_max", 0.0)]);
+    let mut inst = running(&fmu, "free", &[("supply.V_max", 0.0)]);
     set_inputs(&fmu, &mut inst, 100.0, 0.0, 0.0);
     let v = samples(&fmu, &mut inst, 0, 400);
     // At 1 s, far above the lags' corners and far below 1/p, the slope is

@@ -33,7 +33,7 @@ fn impossible_parameters_are_refused_when_initialization_ends() {
 fn out_of_range_values_are_refused_when_set() {
     let fmu = fmu();
     for (name, value, needle) in [
-        ("V_max", -1.0, "'V_max' = -1 is outside [0, inf] V"),
+        ("supply.V_max", -1.0, "'supply.V_max' = -1 is outside [0, inf] V"),
         ("Ts", -0.05, "'Ts' = -0.05 is outside [0, inf] s"),
         ("p2", f64::NAN, "'p2' = NaN is not a finite number"),
         ("omega_meas", f64::INFINITY, "'omega_meas' = inf is not a finite number"),

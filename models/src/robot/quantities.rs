@@ -240,7 +240,7 @@ pub static QUANTITIES: &[Quantity] = &[
     quantity!(motor.K_m, "N.m/A", "torque constant K_m (table 7.1)"),
     quantity!(motor.K_w, "V.s/rad", "back-EMF constant K_w (table 7.1)"),
     quantity!(motor.i_max, "A", "drive's current limit i_max (0: none)"),
-    quantity!(supply.V_max, "V", "largest armature voltage the drive can apply, V_max"),
+    quantity!(supply.V_max, "V", "largest armature voltage V_max the drive can apply (0: none)"),
 ];
 
 /// The quantity named `name`, if the description has one.

@@ -10,23 +10,22 @@
 //! p2 = 0.0001
 //! Ts = 0.05          # s, optional
 //! method = "tustin"  # optional: "zoh", "forward-euler", "backward-euler"
-//! V_max = 48.0       # V, optional; 0 = no limit
+//! "supply.V_max" = 48.0   # V, optional; 0 = no limit
 //! ```
 //!
 //! A key left out takes the unit's default (eq. 7.30, `Ts = 0.05 s`, Tustin,
-//! `V_max = 48 V`), so a file means the same controller here as in the unit.
+//! the design robot's `supply.V_max = 48 V`), so a file means the same controller here as in the unit.
 //! A pair `z = p = 0` is absent. The unit has room for [`LAG_PAIRS`] pairs,
 //! so [`Controller::to_toml`] writes every pair, zeros for the unused ones,
 //! and refuses a controller with more.
 #![allow(non_snake_case)]
 
 use super::{Controller, Discretisation};
+use crate::robot::Supply;
 use serde::{Deserialize, Serialize};
 
 /// The `SpeedController`'s sample period `Ts` \[s\] (thesis ch. 7.3).
 pub const DEFAULT_TS: f64 = 0.05;
-/// The `SpeedController`'s supply limit `V_max` \[V\] (1 m/s needs 24.35 V).
-pub const DEFAULT_V_MAX: f64 = 48.0;
 /// Lag pairs `(z_i, p_i)` the `SpeedController` unit has parameters for.
 pub const LAG_PAIRS: usize = 2;
 
@@ -51,9 +50,10 @@ impl Implementation {
         self.method.unwrap_or_default()
     }
 
-    /// `V_max` \[V\], or the unit's default 48 V.
+    /// `V_max` \[V\], or the unit's default, the design robot's
+    /// `supply.V_max` (48 V).
     pub fn limit(&self) -> f64 {
-        self.V_max.unwrap_or(DEFAULT_V_MAX)
+        self.V_max.unwrap_or(Supply::DESIGN.V_max)
     }
 }
 
@@ -70,7 +70,7 @@ struct Form {
     Ts: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     method: Option<Discretisation>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "supply.V_max", skip_serializing_if = "Option::is_none")]
     V_max: Option<f64>,
 }
 
@@ -93,7 +93,7 @@ impl Controller {
             crate::positive("Ts", Ts)?;
         }
         if let Some(V_max) = f.V_max {
-            crate::non_negative("V_max", V_max)?;
+            crate::non_negative("supply.V_max", V_max)?;
         }
         Ok((controller, Implementation { Ts: f.Ts, method: f.method, V_max: f.V_max }))
     }
@@ -166,7 +166,7 @@ mod tests {
             ("p1 = -0.001", "p1"),
             ("z2 = 0.0", "z2"), // p2 keeps its default 1e-4: only a zero pair is absent
             ("Ts = 0.0", "Ts"),
-            ("V_max = -1.0", "V_max"),
+            ("\"supply.V_max\" = -1.0", "supply.V_max"),
             ("method = \"euler\"", "method"),
         ] {
             let err = Controller::from_toml(text).unwrap_err();

@@ -81,6 +81,11 @@ impl DiscreteController {
         self.limit(self.unlimited(e) + u_ff)
     }
 
+    /// The sample period `Ts` \[s\].
+    pub fn period(&self) -> f64 {
+        self.model.Ts
+    }
+
     /// Whether `V_a` \[V\] sits at the limit.
     pub fn is_saturated(&self, V_a: f64) -> bool {
         self.V_max > 0.0 && V_a.abs() >= self.V_max

@@ -171,10 +171,10 @@ impl Solution {
 }
 
 impl InverseModel {
-    /// The constants of `robot`, with the safety check of ch. 4.1 (a):
-    /// `mu_s = 0.6` (polyurethane on an industrial floor), a margin of 10 %
-    /// below the friction circle, no motor torque limit, and the bearing
-    /// friction off.
+    /// The constants of `robot`, with the safety check of ch. 4.1 (a): the
+    /// driving wheel's `wheel_contact.mu_s` (0.6, polyurethane on an
+    /// industrial floor), a margin of 10 % below the friction circle, no
+    /// motor torque limit, and the bearing friction off.
     pub fn new(robot: &Robot) -> Self {
         let (w, b, u, t) =
             (&robot.driving_wheel, &robot.base, &robot.upper_volume, &robot.transmission);
@@ -204,7 +204,7 @@ impl InverseModel {
             c_v: robot.vertical_friction.c,
             transmission: [t.friction(Wheel::Left), t.friction(Wheel::Right)],
             bearing: None,
-            mu_s: 0.6,
+            mu_s: robot.wheel_contact.mu_s,
             margin: 0.1,
             tau_m_max: 0.0,
         }

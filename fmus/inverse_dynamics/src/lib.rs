@@ -12,15 +12,24 @@
 //! [`Cart::tow`]) adds its load at the hitch, and `m_L = I_Lzz = 0` (the
 //! default) means no cart, so no tow.
 //!
-//! The parameters write straight into the fields of one
-//! [`InverseModel`] built from `Robot::design()`, so for the same values the
-//! FMU gives the library's numbers. Changing `n`, `J_mot` or `J_rid` also
-//! updates the wheel's spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)`
-//! (eq. 4.18); `f_visc`, `f_coul` and `omega_t` set the transmission friction
-//! of eq. 6.6 (for `tau_mL`, `tau_mR`) of both lines alike. The model keeps
-//! the castor sub-models' assumption of the library: the base's mass centre
-//! over the logic centre (`d = 0`).
+//! # Parameters
 //!
+//! The robot's quantities are parameters named as in the robot file, the
+//! ones [`InverseModel::new`] reads: `g`; the driving wheel's `R`, `m_w`,
+//! `I_wxx`, `b1`; the base's `m_b`, `I_bzz`, `d`, `h_b`; the whole
+//! `upper_volume`; `castor.L1`; the whole `hitch`; the whole `transmission`
+//! (ratio, stiction zone, rotor inertias behind the spin inertia `J_spin =
+//! J_w + n^2 (J_mot + J_rid)` of eq. 4.18, and each line's friction of eq.
+//! 6.6 for `tau_mL`, `tau_mR`); `vertical_friction.c`; the `bearing`
+//! friction of eq. 4.4-4.5, used when `bearing_friction` is on; and the
+//! safety check's friction coefficient, the driving wheel's
+//! `wheel_contact.mu_s` (0.6). So one robot description binds this unit and
+//! the others alike. The unit's own parameters are the rest of the safety
+//! check (`margin`, `tau_m_max`), the slope, the cart and
+//! `bearing_friction`. After a set the unit rebuilds its [`InverseModel`]
+//! from them ([`CoSimModel::on_parameter_change`]), so for the same values
+//! the FMU gives the library's numbers.
+
 //! Each output getter solves the model again: a closed-form elimination of
 //! about 120 ns (release build), about 1.1 us with `bearing_friction` on (a
 //! fixed-point iteration inside the solve). Reading all 17 outputs costs
@@ -33,27 +42,40 @@
 #![allow(non_snake_case)]
 
 use std::f64::consts::FRAC_PI_2;
+use std::sync::LazyLock;
 
 use agv_models::cart::Cart;
 use agv_models::environment::Slope;
-use agv_models::gearbox::TransmissionInertia;
 use agv_models::inverse::{InverseModel, Solution};
 use agv_models::kinematics::Motion;
-use agv_models::robot::{BearingFriction, Robot};
+use agv_models::robot::Robot;
 use fmi2::{CoSimModel, ModelInfo, Variable};
+use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The largest friction-circle use reported: a lifted wheel's (infinite)
 /// use reads as this.
 pub const USE_MAX: f64 = 1e6;
 
-/// The unit's state: the inverse model, its spin-inertia constants, the
-/// slope, the cart and the five inputs.
+/// The unit's own part of the safety check and the bearing-friction switch.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Settings {
+    /// Margin kept below the friction circle, in [0, 1).
+    margin: f64,
+    /// Motor torque limit [N.m]; 0 = none.
+    tau_m_max: f64,
+    /// Bearing friction of eq. 4.4-4.5 on.
+    bearing_friction: bool,
+}
+
+/// The unit's state: the robot, the settings, the inverse model built from
+/// them, the slope, the cart and the five inputs.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct InverseDynamicsFmu {
+    robot: Robot,
+    settings: Settings,
+    /// Built from `robot` and `settings` when a parameter is set.
     model: InverseModel,
-    /// Rotor inertias behind `model.J_spin` (eq. 4.18).
-    inertia: TransmissionInertia,
     slope: Slope,
     cart: Cart,
     /// `v`, `v_dot`, `omega`, `omega_dot`.
@@ -66,9 +88,16 @@ impl Default for InverseDynamicsFmu {
     /// The design robot on flat ground, no cart, at rest.
     fn default() -> Self {
         let robot = Robot::design();
+        let model = InverseModel::new(&robot);
+        let settings = Settings {
+            margin: model.margin,
+            tau_m_max: model.tau_m_max,
+            bearing_friction: model.bearing.is_some(),
+        };
         Self {
-            model: InverseModel::new(&robot),
-            inertia: robot.transmission.inertia,
+            robot,
+            settings,
+            model,
             slope: Slope::default(),
             cart: Cart::default(),
             motion: Motion::default(),
@@ -77,16 +106,19 @@ impl Default for InverseDynamicsFmu {
     }
 }
 
+impl HoldsRobot for InverseDynamicsFmu {
+    fn robot(&self) -> &Robot {
+        &self.robot
+    }
+    fn robot_mut(&mut self) -> &mut Robot {
+        &mut self.robot
+    }
+}
+
 impl InverseDynamicsFmu {
     /// Table A.3 solved for the inputs and parameters.
     pub fn solution(&self) -> Solution {
         self.model.solve_towing(&self.motion, &self.slope, self.psi, Some(&self.cart)).0
-    }
-
-    /// `J_spin = J_w + n^2 (J_mot + J_rid)` after a change of `n`, `J_mot`
-    /// or `J_rid`.
-    fn update_J_spin(&mut self) {
-        self.model.J_spin = self.inertia.J_tot(self.model.n);
     }
 }
 
@@ -95,7 +127,8 @@ const INPUTS: &[&str] = &["v", "v_dot", "omega", "omega_dot", "psi"];
 
 type V = Variable<InverseDynamicsFmu>;
 
-static VARIABLES: [V; 54] = [
+static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
+    let mut table = vec![
     V::input(
         "v",
         "m/s",
@@ -248,19 +281,11 @@ static VARIABLES: [V; 54] = [
     .depends_on(INPUTS),
     // ---- the safety check ----
     V::parameter(
-        "mu_s",
-        "",
-        "static friction coefficient wheel-floor (eq. 4.3; polyurethane on an industrial floor)",
-        |m| m.model.mu_s,
-        |m, v| m.model.mu_s = v,
-    )
-    .min(0.0),
-    V::parameter(
         "margin",
         "",
         "margin kept below the friction circle: safe needs use <= 1 - margin, in [0, 1)",
-        |m| m.model.margin,
-        |m, v| m.model.margin = v,
+        |m| m.settings.margin,
+        |m, v| m.settings.margin = v,
     )
     .min(0.0)
     .max(1.0),
@@ -268,8 +293,8 @@ static VARIABLES: [V; 54] = [
         "tau_m_max",
         "N.m",
         "motor torque limit for safe; 0 = no limit",
-        |m| m.model.tau_m_max,
-        |m, v| m.model.tau_m_max = v,
+        |m| m.settings.tau_m_max,
+        |m, v| m.settings.tau_m_max = v,
     )
     .min(0.0),
     // ---- the slope ----
@@ -320,193 +345,33 @@ static VARIABLES: [V; 54] = [
         |m| m.cart.y_mL,
         |m, v| m.cart.y_mL = v,
     ),
-    V::parameter(
-        "x_L",
-        "m",
-        "hitch ahead of the base's mass centre",
-        |m| m.model.x_L,
-        |m, v| m.model.x_L = v,
-    ),
-    V::parameter(
-        "y_L",
-        "m",
-        "hitch left of the base's mass centre",
-        |m| m.model.y_L,
-        |m, v| m.model.y_L = v,
-    ),
-    V::parameter(
-        "z_L",
-        "m",
-        "hitch height above the ground (the arm of the tow about the contact line)",
-        |m| m.model.z_L,
-        |m, v| m.model.z_L = v,
-    ),
-    // ---- the robot ----
-    V::parameter(
-        "M_m",
-        "kg",
-        "upper volume's mass (table 3.10)",
-        |m| m.model.M_m,
-        |m, v| m.model.M_m = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "x_m",
-        "m",
-        "upper volume's mass centre ahead of the base's (table 3.10)",
-        |m| m.model.x_m,
-        |m, v| m.model.x_m = v,
-    ),
-    V::parameter(
-        "y_m",
-        "m",
-        "upper volume's mass centre left of the base's (table 3.10)",
-        |m| m.model.y_m,
-        |m, v| m.model.y_m = v,
-    ),
-    V::parameter(
-        "z_m",
-        "m",
-        "upper volume's mass centre above the base's (table 3.10)",
-        |m| m.model.z_m,
-        |m, v| m.model.z_m = v,
-    ),
-    V::parameter(
-        "I_mzz",
-        "kg.m2",
-        "upper volume's vertical inertia (table 3.10)",
-        |m| m.model.I_mzz,
-        |m, v| m.model.I_mzz = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "m_b",
-        "kg",
-        "robot base's mass (table A.5)",
-        |m| m.model.m_b,
-        |m, v| m.model.m_b = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "I_bzz",
-        "kg.m2",
-        "robot base's vertical inertia (table A.5)",
-        |m| m.model.I_bzz,
-        |m, v| m.model.I_bzz = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "R",
-        "m",
-        "driving-wheel radius (table 3.5)",
-        |m| m.model.R,
-        |m, v| m.model.R = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "b1",
-        "m",
-        "half the distance between the wheel centres (table A.6)",
-        |m| m.model.b1,
-        |m, v| m.model.b1 = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "m_w",
-        "kg",
-        "driving wheel's mass (table 3.5)",
-        |m| m.model.m_w,
-        |m, v| m.model.m_w = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "L1",
-        "m",
-        "castor distance from the logic centre, front or rear (table A.6)",
-        |m| m.model.L1,
-        |m, v| m.model.L1 = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "n",
-        "",
-        "gear ratio omega_m / omega_w (eq. 4.17)",
-        |m| m.model.n,
-        |m, v| {
-            m.model.n = v;
-            m.update_J_spin();
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "J_mot",
-        "kg.m2",
-        "motor rotor inertia at the motor shaft (ch. 4.3; J_spin = J_w + n^2 (J_mot + J_rid))",
-        |m| m.inertia.J_mot,
-        |m, v| {
-            m.inertia.J_mot = v;
-            m.update_J_spin();
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "J_rid",
-        "kg.m2",
-        "gearbox inertia at its input shaft (ch. 4.3)",
-        |m| m.inertia.J_rid,
-        |m, v| {
-            m.inertia.J_rid = v;
-            m.update_J_spin();
-        },
-    )
-    .min(0.0),
-    V::parameter(
-        "f_visc",
-        "N.m.s/rad",
-        "transmission viscous friction at the motor side, both lines (eq. 6.5-6.6)",
-        |m| m.model.transmission[0].f_visc,
-        |m, v| m.model.transmission.iter_mut().for_each(|f| f.f_visc = v),
-    )
-    .min(0.0),
-    V::parameter(
-        "f_coul",
-        "N.m",
-        "transmission Coulomb friction at the motor side, both lines (eq. 6.5-6.6)",
-        |m| m.model.transmission[0].f_coul,
-        |m, v| m.model.transmission.iter_mut().for_each(|f| f.f_coul = v),
-    )
-    .min(0.0),
-    V::parameter(
-        "omega_t",
-        "rad/s",
-        "half-width of the transmission's stiction zone at the motor side (eq. 6.6)",
-        |m| m.model.transmission[0].omega_t,
-        |m, v| m.model.transmission.iter_mut().for_each(|f| f.omega_t = v),
-    )
-    .min(0.0),
-    V::parameter(
-        "c_v",
-        "",
-        "vertical friction slope c [m.s/rad] at the wheels' contacts, torque -c omega Fz (test 5b)",
-        |m| m.model.c_v,
-        |m, v| m.model.c_v = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "g",
-        "m/s2",
-        "gravitational acceleration",
-        |m| m.model.g,
-        |m, v| m.model.g = v,
-    )
-    .min(0.0),
     V::boolean_parameter(
         "bearing_friction",
         "wheel-bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
-        |m| m.model.bearing.is_some(),
-        |m, on| m.model.bearing = on.then(BearingFriction::default),
+        |m| m.settings.bearing_friction,
+        |m, on| m.settings.bearing_friction = on,
     ),
-];
+    ];
+    table.extend(robot_parameters::parameters(&[
+        "g",
+        "driving_wheel.R",
+        "driving_wheel.m_w",
+        "driving_wheel.I_wxx",
+        "driving_wheel.b1",
+        "castor.L1",
+        "base.m_b",
+        "base.I_bzz",
+        "base.d",
+        "base.h_b",
+        "upper_volume",
+        "hitch",
+        "transmission",
+        "bearing",
+        "vertical_friction",
+        "wheel_contact.mu_s",
+    ]));
+    table
+});
 
 impl CoSimModel for InverseDynamicsFmu {
     const INFO: ModelInfo = ModelInfo {
@@ -517,22 +382,42 @@ impl CoSimModel for InverseDynamicsFmu {
                     upper volume: M_m a_m = M_m g - f_tm, I_mzz omega_dot = -tau_tmz; accelerations eq. 4.13-4.14\n\
                     base x, y: sums of the wheels' traction and lateral forces; lateral force shared equally (f_c1y = f_c2y)\n\
                     base pitch: castor force f_t3z (front castor at +L1 if it comes out >= 0, else rear at -L1)\n\
-                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -c_v omega Fz)\n\
+                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -c omega Fz)\n\
                     wheel spin (eq. 4.22): tau_i = J_spin theta_ddot_i + R f_cix + tau_ai,  J_spin = J_w + n^2 (J_mot + J_rid) (eq. 4.18)\n\
                     tau_mi = tau_i / n + tau_f(n theta_dot_i)   (eq. 6.6 friction at the motor side)\n\
                     bearing friction tau_ai (eq. 4.4-4.5), if on: fixed point inside the solve\n\
                     gravity in the robot frame: g sin(slope_angle) [cos(slope_direction - psi), sin(slope_direction - psi)], -g cos(slope_angle)\n\
                     cart (eq. 4.25-4.26): f_tL = -m_L (a_cart - g), tau_tLz = -(I_Lzz omega_dot + x_mL f_Ly - y_mL f_Lx)\n\
                     use_i = sqrt(Fx_i^2 + Fy_i^2) / (mu_s Fz_i)   (eq. 4.3; 1e6 if Fz_i <= 0)\n\
-                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)",
+                    safe = use_L, use_R <= 1 - margin and |tau_mL|, |tau_mR| <= tau_m_max (if > 0)\n\
+                    robot quantities as the robot file names them: c = vertical_friction.c, mu_s = wheel_contact.mu_s, n, J_* = transmission.*, ...",
     };
 
     fn variables() -> &'static [V] {
         &VARIABLES
     }
 
+    /// Rebuilds the inverse model from the robot and the settings.
+    fn on_parameter_change(&mut self) {
+        let Settings { margin, tau_m_max, bearing_friction } = self.settings;
+        self.model = InverseModel {
+            margin,
+            tau_m_max,
+            bearing: bearing_friction.then_some(self.robot.bearing),
+            ..InverseModel::new(&self.robot)
+        };
+    }
+
     fn initialize(&mut self) -> Result<(), String> {
-        self.model.validate()?;
+        self.robot.validate()?;
+        // The robot allows a zero wheel_contact.mu_s; the check divides by it.
+        self.model.validate().map_err(|e| {
+            if e.starts_with("mu_s") {
+                format!("wheel_contact.{e}")
+            } else {
+                e
+            }
+        })?;
         self.cart.validate()?;
         self.slope.validate()
     }
@@ -547,6 +432,7 @@ fmi2::export_fmu!(InverseDynamicsFmu);
 #[cfg(test)]
 mod tests {
     use super::*;
+    use agv_models::gearbox::TransmissionInertia;
 
     fn get(m: &InverseDynamicsFmu, name: &str) -> f64 {
         fmi2::model::get_real(m, name).unwrap()
@@ -669,8 +555,8 @@ mod tests {
         // A 200 kg cart on a hitch at ground height: accelerating at
         // 0.4 m/s2 takes 80 N more traction and moves no load.
         let go = [("v", 0.5), ("v_dot", 0.4)];
-        let mut alone = with(&[("z_L", 0.0)]);
-        let mut towing = with(&[("z_L", 0.0), ("m_L", 200.0), ("x_mL", -0.8)]);
+        let mut alone = with(&[("hitch.z_L", 0.0)]);
+        let mut towing = with(&[("hitch.z_L", 0.0), ("m_L", 200.0), ("x_mL", -0.8)]);
         for (name, value) in go {
             set(&mut alone, name, value);
             set(&mut towing, name, value);
@@ -693,7 +579,7 @@ mod tests {
 
     #[test]
     fn gear_ratio_and_rotor_inertias_update_the_spin_inertia() {
-        let m = with(&[("n", 30.0), ("J_mot", 2e-4)]);
+        let m = with(&[("transmission.n", 30.0), ("transmission.inertia.J_mot", 2e-4)]);
         let expected =
             TransmissionInertia { J_mot: 2e-4, ..TransmissionInertia::default() }.J_tot(30.0);
         assert_eq!(m.model.J_spin, expected);
@@ -715,21 +601,59 @@ mod tests {
     #[test]
     fn bad_parameters_are_refused_by_name() {
         for (name, value) in [
-            ("M_m", -1.0),
+            ("upper_volume.M_m", -1.0),
             ("m_L", -1.0),
-            ("R", 0.0),
-            ("b1", 0.0),
-            ("L1", 0.0),
-            ("mu_s", 0.0),
+            ("driving_wheel.R", 0.0),
+            ("driving_wheel.b1", 0.0),
+            ("castor.L1", 0.0),
+            ("wheel_contact.mu_s", 0.0),
             ("margin", 1.0),
-            ("n", 0.0),
+            ("transmission.n", 0.0),
             ("g", 0.0),
-            ("omega_t", 0.0),
+            ("transmission.omega_t", 0.0),
         ] {
             let mut m = InverseDynamicsFmu::default();
             set(&mut m, name, value);
             let err = m.initialize().unwrap_err();
             assert!(err.contains(name), "{name}: {err}");
         }
+    }
+
+    #[test]
+    fn the_prototype_through_the_parameters_gives_the_library_solution() {
+        let proto = Robot::prototype();
+        let mut m = InverseDynamicsFmu::default();
+        let mut count = 0;
+        for q in agv_models::robot::QUANTITIES {
+            if fmi2::model::variable::<InverseDynamicsFmu>(q.name).is_ok() {
+                set(&mut m, q.name, (q.get)(&proto));
+                count += 1;
+            }
+        }
+        // g; the wheel's 4; L1; the base's 4; the upper volume's 5; the
+        // hitch's 3; the transmission's 9; the bearing's 6; c; mu_s.
+        assert_eq!(count, 1 + 4 + 1 + 4 + 5 + 3 + 9 + 6 + 1 + 1);
+        m.initialize().unwrap();
+        let proto_model = InverseModel::new(&proto);
+        assert_eq!(m.model, proto_model);
+        // At rest: the prototype's static loads, not the design's.
+        let rest = proto_model.solve(&Motion::default(), FLAT, &Default::default()).forces;
+        assert_eq!((get(&m, "Fz_L"), get(&m, "Fz_R")), (rest.f_c1[2], rest.f_c2[2]));
+        assert_eq!(get(&m, "Fz_castor"), rest.f_t3z);
+        let design = library().solve(&Motion::default(), FLAT, &Default::default()).forces;
+        assert!((rest.f_c1[2] - design.f_c1[2]).abs() > 1.0, "{} {}", rest.f_c1[2], design.f_c1[2]);
+        // Moving: eq. 6.9's per-line friction in the motor torques.
+        let motion = Motion { v: 0.8, v_dot: 0.25, omega: 0.35, omega_dot: -0.2 };
+        for (name, value) in [
+            ("v", motion.v),
+            ("v_dot", motion.v_dot),
+            ("omega", motion.omega),
+            ("omega_dot", motion.omega_dot),
+        ] {
+            set(&mut m, name, value);
+        }
+        let s = proto_model.solve(&motion, FLAT, &Default::default());
+        assert_eq!((get(&m, "tau_mL"), get(&m, "tau_mR")), (s.tau_mL, s.tau_mR));
+        assert_eq!((get(&m, "use_L"), get(&m, "use_R")), (s.use_L, s.use_R));
     }
 }

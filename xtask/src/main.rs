@@ -7,7 +7,11 @@
 //!   environment made from `tests/requirements.txt`;
 //! - `cargo xtask bench`: the benchmarks;
 //! - `cargo xtask ssp`: each SSP source `ssp/<system>/` packed with the
-//!   built FMUs into `target/ssp/<system>.ssp` (by `agvsim export-ssp`).
+//!   built FMUs into `target/ssp/<system>.ssp` (by `agvsim export-ssp`);
+//! - `cargo xtask ssp-sources`: regenerates the SSP sources `ssp/<system>/`
+//!   of `systems/<system>.toml` from the built FMUs and `robots/`:
+//!   `SystemStructure.ssd` with the system's robot, `prototype.ssd` with
+//!   `robots/prototype.toml` ([`SSP_SOURCES`]).
 mod demo;
 
 use std::path::{Path, PathBuf};
@@ -45,7 +49,8 @@ fn main() -> ExitCode {
                 .env("AGVSIM_FMU_DIR", fmus))
         }),
         Some("ssp") => build_fmus().and_then(|fmus| pack_ssps(&fmus)),
-        _ => Err("usage: cargo xtask <fmus|demo|test|bench|ssp>".into()),
+        Some("ssp-sources") => build_fmus().and_then(|_| ssp_sources()),
+        _ => Err("usage: cargo xtask <fmus|demo|test|bench|ssp|ssp-sources>".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -144,6 +149,39 @@ fn pack_ssps(fmus: &Path) -> Result<(), String> {
             .arg("--out")
             .arg(&out))?;
         println!("packed {}", out.display());
+    }
+    Ok(())
+}
+
+/// The systems whose SSP sources `ssp/<system>/` are generated.
+const SSP_SOURCES: &[&str] = &["closed_loop", "validation_ch5"];
+
+/// Writes each `ssp/<system>/` afresh from `systems/<system>.toml`:
+/// `SystemStructure.ssd` with the system's robot and `prototype.ssd` with
+/// `robots/prototype.toml`, each with its robot's `.ssv`
+/// (`agvsim export-ssp --source-dir`).
+fn ssp_sources() -> Result<(), String> {
+    run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "agvsim"]))?;
+    let agvsim = target_dir().join("release").join("agvsim");
+    for name in SSP_SOURCES {
+        let dir = root().join("ssp").join(name);
+        let resources = dir.join("resources");
+        if resources.exists() {
+            std::fs::remove_dir_all(&resources)
+                .map_err(|e| format!("{}: {e}", resources.display()))?;
+        }
+        let system = root().join("systems").join(format!("{name}.toml"));
+        for (ssd, robot) in
+            [("SystemStructure.ssd", None), ("prototype.ssd", Some("robots/prototype.toml"))]
+        {
+            let mut cmd = Command::new(&agvsim);
+            cmd.arg("export-ssp").arg(&system).arg("--source-dir").arg(&dir).args(["--ssd", ssd]);
+            if let Some(robot) = robot {
+                cmd.arg("--robot").arg(root().join(robot));
+            }
+            run(&mut cmd)?;
+        }
+        println!("wrote {}", dir.display());
     }
     Ok(())
 }

@@ -2,7 +2,7 @@
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
 use agvsim::{design, envelope, inverse, run};
-use agvsim_engine::load::Overrides;
+use agvsim_engine::load::{self, Overrides};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -35,11 +35,21 @@ struct Changes {
     /// component.variable=value: a parameter or an input's start value.
     #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
     set: Vec<String>,
+    /// The robot file replacing the system's `robot` (relative to here).
+    #[arg(long, value_name = "FILE")]
+    robot: Option<PathBuf>,
 }
 
 impl From<Changes> for Overrides {
     fn from(c: Changes) -> Self {
-        Self { stop: c.stop, step: c.step, algorithm: c.algorithm, threads: c.threads, set: c.set }
+        Self {
+            stop: c.stop,
+            step: c.step,
+            algorithm: c.algorithm,
+            threads: c.threads,
+            set: c.set,
+            robot: c.robot,
+        }
     }
 }
 
@@ -72,20 +82,37 @@ enum Command {
     /// Safe acceleration and speed limits per load case and heading on the
     /// slope: DIR/envelope.csv, a table, and the safe region per load case.
     Envelope(envelope::EnvelopeOptions),
-    /// Writes a system (TOML or SSP) as an SSP 1.0 archive, or packs an SSP
-    /// source directory with its FMUs.
+    /// Writes a system (TOML or SSP) as an SSP 1.0 archive or as an SSP
+    /// source directory, or packs an SSP source directory with its FMUs.
     ExportSsp {
         system: PathBuf,
         /// The .ssp archive to write.
-        #[arg(long)]
-        out: PathBuf,
+        #[arg(long, required_unless_present = "source_dir")]
+        out: Option<PathBuf>,
+        /// Write the SSD and .ssv files into DIR instead (no FMUs).
+        #[arg(long, value_name = "DIR", conflicts_with = "out")]
+        source_dir: Option<PathBuf>,
+        /// The SSD's file name in --source-dir.
+        #[arg(long, default_value = "SystemStructure.ssd", requires = "source_dir")]
+        ssd: String,
         /// Where a source directory's FMUs are (e.g. target/fmus).
         #[arg(long)]
         fmus: Option<PathBuf>,
+        /// The robot file replacing the system's `robot` (relative to here).
+        #[arg(long, value_name = "FILE")]
+        robot: Option<PathBuf>,
     },
     /// Speed-controller design (ch. 7.3-7.4): requirements, continuous and
     /// sampled loop analysis or synthesis; DIR/report.md, plots, controller.toml.
     Design(design::DesignOptions),
+}
+
+/// The system at `path` with `overrides`, its error as text.
+fn load(
+    path: &std::path::Path,
+    overrides: &Overrides,
+) -> Result<agvsim_engine::system::System, String> {
+    load::load(path, overrides).map_err(|e| e.to_string())
 }
 
 fn main() -> ExitCode {
@@ -99,8 +126,16 @@ fn main() -> ExitCode {
         }
         Command::Inverse(options) => inverse::run(&options),
         Command::Envelope(options) => envelope::run(&options),
-        Command::ExportSsp { system, out, fmus } => {
-            agvsim_engine::ssp::write::command(&system, &out, fmus.as_deref())
+        Command::ExportSsp { system, out, source_dir, ssd, fmus, robot } => {
+            let overrides = Overrides { robot, ..Default::default() };
+            match (out, source_dir) {
+                (Some(out), _) => {
+                    agvsim_engine::ssp::write::command(&system, &out, fmus.as_deref(), &overrides)
+                }
+                (None, Some(dir)) => load(&system, &overrides)
+                    .and_then(|s| agvsim_engine::ssp::write::write_sources(&s, &dir, &ssd)),
+                (None, None) => unreachable!("clap requires --out or --source-dir"),
+            }
         }
         Command::Design(options) => design::run(&options),
     };

@@ -8,7 +8,8 @@ use agvsim_engine::validate;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-/// `agvsim check`: validates and lists the inputs that keep their start value.
+/// `agvsim check`: validates, names the robot file, and lists the inputs
+/// that keep their start value and the robot's quantities no unit has.
 pub fn check(path: &Path, overrides: &Overrides) -> Result<(), String> {
     let system = load::load(path, overrides).map_err(|e| e.to_string())?;
     let plan = validate::plan(&system).map_err(|e| e.to_string())?;
@@ -20,6 +21,13 @@ pub fn check(path: &Path, overrides: &Overrides) -> Result<(), String> {
         plan.steps,
         plan.experiment.step
     );
+    if let Some(set) = &system.shared {
+        println!("robot: {}", set.file.display());
+    }
+    if !plan.unused_shared.is_empty() {
+        println!("robot quantities no component has:");
+        println!("  {}", plan.unused_shared.join(", "));
+    }
     if !plan.unconnected_inputs.is_empty() {
         println!("unconnected inputs (they keep their start values):");
         for name in &plan.unconnected_inputs {

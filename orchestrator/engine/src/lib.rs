@@ -6,7 +6,8 @@
 //!
 //! - describing: a description is read into one [`system::System`], from
 //!   TOML ([`system_toml`]) or SSP ([`ssp`], which also writes archives),
-//!   with a caller's changes on top ([`load`]);
+//!   with a caller's changes on top ([`load`]), and the shared parameter
+//!   set it names ([`shared`]);
 //! - planning: [`validate`] checks the system against the FMUs' model
 //!   descriptions and resolves every name into a [`plan::Plan`]; [`graph`]
 //!   orders the components and finds algebraic loops;
@@ -29,6 +30,7 @@ pub mod inspect;
 pub mod load;
 pub mod observer;
 pub mod plan;
+pub mod shared;
 pub mod ssp;
 pub mod system;
 pub mod system_toml;

@@ -1,11 +1,13 @@
 //! Reading a system description, TOML or SSP, into the one system model,
 //! with the changes a caller asks for applied on top.
+use crate::shared;
 use crate::system::{Endpoint, Location, Setting, SettingKind, System, SystemError};
 use crate::{ssp, system_toml};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// What a caller changes in a system after reading it (the command line
-/// of `agvsim`: `--stop`, `--step`, `--algorithm`, `--threads`, `--set`).
+/// of `agvsim`: `--stop`, `--step`, `--algorithm`, `--threads`, `--set`,
+/// `--robot`).
 #[derive(Debug, Default, Clone)]
 pub struct Overrides {
     pub stop: Option<f64>,
@@ -14,6 +16,8 @@ pub struct Overrides {
     pub threads: Option<usize>,
     /// `component.variable=value`: a parameter or an input start value.
     pub set: Vec<String>,
+    /// A shared parameter file ([`crate::shared`]) replacing the system's.
+    pub robot: Option<PathBuf>,
 }
 
 /// Reads a system description and applies the overrides.
@@ -30,6 +34,9 @@ pub fn load(path: &Path, overrides: &Overrides) -> Result<System, SystemError> {
     if let Some(a) = &overrides.algorithm {
         e.algorithm =
             a.parse().map_err(|m: String| SystemError::new(format!("--algorithm: {m}")))?;
+    }
+    if let Some(robot) = &overrides.robot {
+        system.shared = Some(shared::read(robot)?);
     }
     if let Some(t) = overrides.threads {
         e.threads = t.max(1);

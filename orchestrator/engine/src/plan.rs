@@ -20,6 +20,9 @@ pub struct PlannedComponent {
     pub fmu: Fmu,
     pub every: u64,
     pub settings: Vec<(VarRef, Value)>,
+    /// The variables among `settings` whose value is the shared parameter
+    /// set's (no setting of the component replaced it).
+    pub shared: Vec<VarRef>,
 }
 
 /// A connection between resolved variables: `to = factor * from + offset`.
@@ -43,6 +46,8 @@ pub struct Plan {
     pub record_every: u64,
     /// Inputs no connection drives: they keep their start value.
     pub unconnected_inputs: Vec<String>,
+    /// Names of the shared parameter set that no component has.
+    pub unused_shared: Vec<String>,
     /// For naming variables in messages: per component, each variable's
     /// reference, type and name.
     pub(crate) names: Vec<Vec<(u32, VariableType, String)>>,

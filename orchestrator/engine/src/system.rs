@@ -3,6 +3,7 @@
 //! this one model, so the masters never know where a system came from.
 //! Each element keeps the place it was written ([`Location`]), so that
 //! validation and run-time errors can name the file and line.
+use crate::shared::SharedSet;
 use std::fmt;
 use std::path::PathBuf;
 
@@ -253,6 +254,11 @@ pub struct System {
     pub experiment: Experiment,
     pub recording: Recording,
     pub plots: Vec<Plot>,
+    /// The shared parameter set bound by name to every component with a
+    /// parameter of that name ([`crate::shared`]), if the system names one.
+    pub shared: Option<SharedSet>,
+    /// Names of the shared set the components may hold different values for.
+    pub allow_differing: Vec<String>,
 }
 
 impl System {

@@ -1,6 +1,9 @@
 //! The TOML form of a system (DESIGN section 6), read into [`System`].
 //!
 //! ```toml
+//! robot = "../robots/design.toml"   # optional: the shared parameter set
+//! allow_differing = ["transmission.n"]
+//!
 //! [experiment]
 //! start = 0.0
 //! stop = 25.0
@@ -34,9 +37,24 @@
 //! equal_scale = true            # one metre as long on both axes
 //! ```
 //!
+//! `robot` names the system's shared parameter set ([`crate::shared`]),
+//! relative to this file: a TOML file of named values (dotted paths of
+//! nested tables) that become the start values of every component
+//! parameter of the same name, below the component's own `parameters` and
+//! below `--set`. Only this key is called `robot`; to the engine it is a
+//! shared parameter set. `allow_differing` lists the names of that set the
+//! components may deliberately hold different values for (validation
+//! refuses any other disagreement, see [`crate::validate`]).
+//!
+//! In `parameters` and `inputs`, nested tables flatten to dotted names:
+//! `parameters = { transmission.omega_t = 0.3 }` (a dotted key) sets the
+//! variable `transmission.omega_t`, as `{ "transmission.omega_t" = 0.3 }`
+//! does.
+//!
 //! `connections` may stand at the top, before any table, or, as in the
 //! example above, after a component's table (where TOML puts it inside
 //! that table); both are the system's connections. Unknown keys are errors.
+use crate::shared::{self, line_of, Leaf, Tree};
 use crate::system::*;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -46,6 +64,9 @@ use toml::Spanned;
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSystem {
+    robot: Option<String>,
+    #[serde(default)]
+    allow_differing: Vec<String>,
     #[serde(default)]
     experiment: RawExperiment,
     #[serde(default)]
@@ -76,9 +97,9 @@ struct RawComponent {
     fmu: String,
     every: Option<Spanned<i64>>,
     #[serde(default)]
-    parameters: BTreeMap<String, Spanned<toml::Value>>,
+    parameters: Tree,
     #[serde(default)]
-    inputs: BTreeMap<String, Spanned<toml::Value>>,
+    inputs: Tree,
     #[serde(default)]
     connections: Vec<Spanned<RawConnection>>,
 }
@@ -170,10 +191,10 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
         for (table, kind) in
             [(c.parameters, SettingKind::Parameter), (c.inputs, SettingKind::Input)]
         {
-            for (variable, value) in table {
-                let location = at(value.span());
+            for (variable, leaf, span) in table.flatten() {
+                let location = at(span);
                 settings.push(Setting {
-                    value: value_of(value.get_ref(), &location, &variable)?,
+                    value: value_of(leaf, &location, &variable)?,
                     variable,
                     kind,
                     at: location,
@@ -242,12 +263,17 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
         })
         .collect::<Result<_, SystemError>>()?;
 
-    Ok(System { source: path.to_owned(), components, connections, experiment, recording, plots })
-}
-
-/// The 1-based line of byte `offset` in `text`.
-fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1
+    let shared = raw.robot.map(|r| shared::read(&dir.join(r))).transpose()?;
+    Ok(System {
+        source: path.to_owned(),
+        components,
+        connections,
+        experiment,
+        recording,
+        plots,
+        shared,
+        allow_differing: raw.allow_differing,
+    })
 }
 
 fn positive(n: &Spanned<i64>, at: &Location, key: &str) -> Result<u64, SystemError> {
@@ -287,16 +313,16 @@ fn connection(raw: &RawConnection, at: Location) -> Result<Connection, SystemErr
     })
 }
 
-fn value_of(v: &toml::Value, at: &Location, variable: &str) -> Result<Value, SystemError> {
-    Ok(match v {
-        toml::Value::Float(f) => Value::Real(*f),
-        toml::Value::Integer(i) => Value::Integer(*i),
-        toml::Value::Boolean(b) => Value::Boolean(*b),
-        toml::Value::String(s) => Value::String(s.clone()),
-        other => {
+fn value_of(leaf: Leaf, at: &Location, variable: &str) -> Result<Value, SystemError> {
+    Ok(match leaf {
+        Leaf::Float(f) => Value::Real(f),
+        Leaf::Integer(i) => Value::Integer(i),
+        Leaf::Boolean(b) => Value::Boolean(b),
+        Leaf::String(s) => Value::String(s),
+        Leaf::Other(what) => {
             return Err(SystemError::at(
                 at,
-                format!("'{variable}' = {other}: a value must be a number, a Boolean or a string"),
+                format!("'{variable}' is {what}: a value must be a number, a Boolean or a string"),
             ))
         }
     })

@@ -6,6 +6,22 @@
 //! the experiment, the components (their FMUs loaded), their start values,
 //! the connections, then what is recorded. Each error names where it was
 //! written (file and line) and the variable.
+//!
+//! The shared parameter set ([`crate::shared`]) binds by name: a value of
+//! it becomes the start value of every component parameter (causality
+//! parameter, not constant) of that name. A component's start values, in
+//! increasing precedence: its FMU's default (modelDescription), the shared
+//! set, its own `parameters`, then `--set`. Names no component has are
+//! allowed (listed in [`Plan::unused_shared`]).
+//!
+//! Then the components must agree: for each name of the shared set, the
+//! effective start values of all components with a parameter of that name
+//! are compared, and any two that differ are an error unless the name is in
+//! `allow_differing`. The comparison is exact (the values, converted to the
+//! variable's type, must be equal), since agreeing values come from the
+//! same decimal text; the error names the disagreeing `component.variable`,
+//! its value and where it was set, and the components holding the other
+//! value.
 use crate::plan::{Link, Plan, PlannedComponent, VarRef};
 use crate::system::*;
 use fmi2::import::Fmu;
@@ -20,13 +36,16 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
     let steps = check_experiment(system)?;
     let mut components = load_components(system, steps)?;
     let lookup = Lookup { system, components: &components };
-    let settings = resolve_settings(system, &lookup)?;
+    let (settings, shared) = resolve_settings(system, &lookup)?;
+    check_shared(system, &components, &settings, &shared)?;
+    let unused_shared = unused_shared(system, &components);
     let links = resolve_connections(system, &lookup)?;
     let recorded = resolve_recorded(system, &lookup)?;
     let unconnected_inputs = unconnected_inputs(&components, &links);
     let names = variable_names(&components);
-    for (c, s) in components.iter_mut().zip(settings) {
-        c.settings = s;
+    for ((c, s), b) in components.iter_mut().zip(settings).zip(shared) {
+        c.settings = s.into_iter().map(|(v, value, _)| (v, value)).collect();
+        c.shared = b;
     }
     Ok(Plan {
         components,
@@ -36,6 +55,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
         recorded,
         record_every: system.recording.every,
         unconnected_inputs,
+        unused_shared,
         names,
     })
 }
@@ -61,20 +81,38 @@ fn load_components(system: &System, steps: u64) -> Result<Vec<PlannedComponent>,
             fmu,
             every: c.every,
             settings: Vec::new(),
+            shared: Vec::new(),
         });
     }
     Ok(components)
 }
 
-/// Per component, its start values: each a parameter or an input as its
-/// setting asks, converted to the variable's type and within its range; a
-/// later setting of a variable replaces an earlier one.
+/// A resolved start value with where it was written.
+type Resolved = (VarRef, Value, Location);
+
+/// Per component, its start values, with the variables whose value is the
+/// shared set's: first the shared set's values of its parameters, then
+/// its settings, each a parameter or an input as it asks, converted to the
+/// variable's type and within its range; a later setting of a variable
+/// replaces an earlier one.
+#[allow(clippy::type_complexity)]
 fn resolve_settings(
     system: &System,
     lookup: &Lookup,
-) -> Result<Vec<Vec<(VarRef, Value)>>, SystemError> {
+) -> Result<(Vec<Vec<Resolved>>, Vec<Vec<VarRef>>), SystemError> {
     let mut settings = vec![Vec::new(); system.components.len()];
+    let mut shared = vec![Vec::new(); system.components.len()];
     for (i, c) in system.components.iter().enumerate() {
+        for s in system.shared.iter().flat_map(|set| &set.values) {
+            let md = lookup.components[i].fmu.model_description();
+            let Some(sv) = md.variable(&s.name).filter(|sv| is_parameter(sv)) else { continue };
+            let Some(kind) = sv.kind() else { continue };
+            let value = coerce(&s.value, sv)
+                .map_err(|m| SystemError::at(&s.at, format!("'{}.{}': {m}", c.name, s.name)))?;
+            let v = VarRef { component: i, vr: sv.value_reference, kind };
+            settings[i].push((v, value, s.at.clone()));
+            shared[i].push(v);
+        }
         for s in &c.settings {
             let (v, sv) = lookup.variable(
                 &Endpoint { component: c.name.clone(), variable: s.variable.clone() },
@@ -104,12 +142,82 @@ fn resolve_settings(
             }
             let value = coerce(&s.value, sv)
                 .map_err(|m| SystemError::at(&s.at, format!("'{}.{}': {m}", c.name, s.variable)))?;
-            let setting: &mut Vec<(VarRef, Value)> = &mut settings[i];
-            setting.retain(|(w, _)| *w != v);
-            setting.push((v, value));
+            settings[i].retain(|(w, _, _)| *w != v);
+            settings[i].push((v, value, s.at.clone()));
+            shared[i].retain(|w| *w != v);
         }
     }
-    Ok(settings)
+    Ok((settings, shared))
+}
+
+/// A parameter a start value may be given to.
+pub(crate) fn is_parameter(sv: &ScalarVariable) -> bool {
+    sv.causality == Causality::Parameter && sv.variability != Variability::Constant
+}
+
+/// Refuses components that hold different values for a name of the shared
+/// set, unless `allow_differing` lists it.
+fn check_shared(
+    system: &System,
+    components: &[PlannedComponent],
+    settings: &[Vec<Resolved>],
+    shared: &[Vec<VarRef>],
+) -> Result<(), SystemError> {
+    let Some(set) = &system.shared else { return Ok(()) };
+    for s in set.values.iter().filter(|s| !system.allow_differing.contains(&s.name)) {
+        // (component.variable, value, where set, whether it is the set's)
+        let mut held = Vec::new();
+        for (i, c) in components.iter().enumerate() {
+            let md = c.fmu.model_description();
+            let Some(sv) = md.variable(&s.name).filter(|sv| is_parameter(sv)) else { continue };
+            if let Some((v, value, at)) = settings[i]
+                .iter()
+                .find(|(v, _, _)| v.vr == sv.value_reference && Some(v.kind) == sv.kind())
+            {
+                held.push((format!("{}.{}", c.name, s.name), value, at, shared[i].contains(v)));
+            }
+        }
+        // The reference: the set's value if a component holds it.
+        let Some(reference) = held.iter().find(|h| h.3).or(held.first()) else { continue };
+        let Some(odd) = held.iter().find(|h| h.1 != reference.1) else { continue };
+        let others: Vec<_> = held.iter().filter(|h| h.1 == reference.1).collect();
+        let list = |with_place: bool| {
+            others
+                .iter()
+                .map(|(name, value, at, _)| match with_place {
+                    true => format!("{name} = {value} ({at})"),
+                    false => format!("{name} = {value}"),
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let held_by = if others.iter().all(|h| h.3) {
+            format!("the robot's value held by {} ({})", list(false), set.file.display())
+        } else {
+            format!("the value held by {}", list(true))
+        };
+        return Err(SystemError::new(format!(
+            "{} = {} ({}) differs from {held_by}; set it in the robot file, or list \"{}\" in allow_differing",
+            odd.0, odd.1, odd.2, s.name
+        )));
+    }
+    Ok(())
+}
+
+/// The names of the shared set that no component has as a parameter.
+fn unused_shared(system: &System, components: &[PlannedComponent]) -> Vec<String> {
+    let has = |name: &str| {
+        components
+            .iter()
+            .any(|c| c.fmu.model_description().variable(name).is_some_and(is_parameter))
+    };
+    system
+        .shared
+        .iter()
+        .flat_map(|set| &set.values)
+        .filter(|s| !has(&s.name))
+        .map(|s| s.name.clone())
+        .collect()
 }
 
 /// The connections as links: each from an output to an input driven only
@@ -294,10 +402,17 @@ impl Lookup<'_> {
         };
         let md = self.components[i].fmu.model_description();
         let sv = md.variable(&e.variable).ok_or_else(|| {
+            let suffix = format!(".{}", e.variable);
+            let mut near =
+                md.model_variables.variables.iter().filter(|v| v.name.ends_with(&suffix));
+            let hint = match (near.next(), near.next()) {
+                (Some(v), None) => format!("; did you mean '{}'?", v.name),
+                _ => String::new(),
+            };
             SystemError::at(
                 at,
                 format!(
-                    "unknown variable '{}' in '{e}': {} has no such variable",
+                    "unknown variable '{}' in '{e}': {} has no such variable{hint}",
                     e.variable, md.model_name
                 ),
             )

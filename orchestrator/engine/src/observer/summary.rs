@@ -1,7 +1,8 @@
 //! Writes `summary.json` when a run reaches its stop time: steps, wall
 //! time, real-time factor (simulated time over wall time: above 1 is
 //! faster than real time), the stepping order and each component's share
-//! of the time spent in FMU calls.
+//! of the time spent in FMU calls, and the shared parameter file used
+//! (`shared_parameters`, the TOML form's `robot`; null without one).
 use super::Observer;
 use crate::execution::RunReport;
 use crate::system::{Experiment, System};
@@ -12,6 +13,7 @@ pub struct Summary {
     /// The system's description file.
     source: PathBuf,
     experiment: Experiment,
+    shared: Option<PathBuf>,
     unconnected_inputs: Vec<String>,
 }
 
@@ -23,6 +25,7 @@ impl Summary {
             path: path.to_owned(),
             source: system.source.clone(),
             experiment: system.experiment.clone(),
+            shared: system.shared.as_ref().map(|s| s.file.clone()),
             unconnected_inputs: unconnected_inputs.to_vec(),
         }
     }
@@ -48,6 +51,7 @@ impl Observer for Summary {
             .collect();
         let summary = serde_json::json!({
             "system": self.source,
+            "shared_parameters": self.shared,
             "algorithm": e.algorithm.to_string(),
             "start": e.start,
             "stop": e.stop,

@@ -11,6 +11,7 @@
 //! LinearTransformation, or a Boolean or Integer mapping of the value;
 //! parameters no entry names keep their names.
 use super::xml::{self, Element};
+use crate::shared::{SharedSet, SharedValue};
 use crate::system::{Location, SystemError, Value};
 use std::path::{Path, PathBuf};
 
@@ -85,21 +86,38 @@ pub fn bound_values(
         Some(m) => Some(mapping(m, file, files)?),
     };
     let prefix = binding.attribute("prefix").unwrap_or("");
+    set_values(&set, &set_file, prefix)?
+        .into_iter()
+        .map(|bound| match &mapping {
+            Some((entries, mapping_file)) => map(bound, entries, mapping_file),
+            None => Ok(bound),
+        })
+        .collect()
+}
 
+/// The values of the parameter set `set` (in `set_file`), each name after
+/// `prefix`.
+fn set_values(set: &Element, set_file: &Path, prefix: &str) -> Result<Vec<Bound>, SystemError> {
     let mut values = Vec::new();
     for p in set.list("Parameters", "Parameter") {
-        let at = Location { file: set_file.clone(), line: p.line };
+        let at = Location { file: set_file.to_owned(), line: p.line };
         let name =
             p.attribute("name").ok_or_else(|| SystemError::at(&at, "<Parameter> has no name"))?;
         let name = format!("{prefix}{name}");
         let (value, unit) = value_of(p, &at, &name)?;
-        let bound = Bound { name, value, unit, at };
-        values.push(match &mapping {
-            Some((entries, mapping_file)) => map(bound, entries, mapping_file)?,
-            None => bound,
-        });
+        values.push(Bound { name, value, unit, at });
     }
     Ok(values)
+}
+
+/// The shared parameter set in the `.ssv` at `source` (named at `from`).
+pub fn shared_set(source: &str, from: &Location, files: &Files) -> Result<SharedSet, SystemError> {
+    let (set, file) = files.parse(source, from)?;
+    let values = set_values(&set, &file, "")?
+        .into_iter()
+        .map(|b| SharedValue { name: b.name, value: b.value, at: b.at })
+        .collect();
+    Ok(SharedSet { file, values })
 }
 
 /// The value of a `Parameter` (its one typed child) and its unit.

@@ -18,7 +18,11 @@
 //!
 //! Bindings are applied in increasing priority: inner systems, outer
 //! systems, then the components' own (which the standard puts after all
-//! of the system's).
+//! of the system's), each element's in the order written. Bindings of the
+//! `.ssv` that agvsim's annotation names as the shared parameter set are
+//! not applied as bindings: that set becomes the system's shared set,
+//! which validation binds by name below every other value
+//! ([`super::write`]).
 use super::parameters::{self, Bound, Files};
 use super::settings;
 use super::units::{self, Unit};
@@ -80,6 +84,9 @@ struct Flat<'a> {
     hops: HashMap<(String, String), Hop>,
     /// Bound values in increasing priority: (rank, element path, value).
     bound: Vec<(i64, String, Bound)>,
+    /// The `.ssv` of agvsim's shared parameter set: its bindings are not
+    /// applied here, validation binds the set by name.
+    shared: Option<String>,
 }
 
 /// Parses `text`, the SSD `file`, of the SSP given as `source`.
@@ -92,6 +99,7 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
             format!("<{}> is not an SSD (SystemStructureDescription)", root.name),
         ));
     }
+    let s = settings::read(&root, file)?;
     let mut flat = Flat {
         file,
         files,
@@ -104,6 +112,7 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
         connectors: HashMap::new(),
         hops: HashMap::new(),
         bound: Vec::new(),
+        shared: s.shared.as_ref().map(|(source, _)| source.clone()),
     };
     let system = root
         .first("System")
@@ -111,8 +120,10 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
     flat.system(system, "", 0)?;
     let connections = flat.trace()?;
     flat.apply_bindings()?;
-
-    let s = settings::read(&root, file)?;
+    let shared = match &s.shared {
+        Some((source, at)) => Some(parameters::shared_set(source, at, files)?),
+        None => None,
+    };
     let d = Experiment::default();
     let mut experiment = Experiment {
         step: s.step.unwrap_or(d.step),
@@ -152,6 +163,8 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
         experiment,
         recording: s.recording,
         plots: s.plots,
+        shared,
+        allow_differing: s.allow_differing,
     })
 }
 
@@ -273,6 +286,9 @@ impl Flat<'_> {
 
     fn bindings_of(&mut self, e: &Element, path: &str, rank: i64) -> Result<(), SystemError> {
         for b in e.list("ParameterBindings", "ParameterBinding") {
+            if b.attribute("source").is_some() && b.attribute("source") == self.shared.as_deref() {
+                continue;
+            }
             for bound in parameters::bound_values(b, self.file, self.files)? {
                 self.bound.push((rank, path.to_owned(), bound));
             }

@@ -13,6 +13,8 @@
 //!       <agvsim:X name="traj.x"/>
 //!       <agvsim:Y name="traj.y"/>
 //!     </agvsim:Plot>
+//!     <agvsim:Shared source="resources/design.ssv"/>
+//!     <agvsim:AllowDiffering name="transmission.n"/>
 //!   </agvsim:Settings>
 //! </ssc:Annotation>
 //! ```
@@ -20,6 +22,10 @@
 //! The macro step is here too: SSP 1.0's DefaultExperiment has only a
 //! start and a stop time. `variables="all"` (the default) records every
 //! output, as the TOML form without `recording.variables` does.
+//! `Shared` names the `.ssv` that holds the system's shared parameter set
+//! ([`crate::shared`]; see [`super::write`] for how it is bound), and each
+//! `AllowDiffering` a name of it the components may hold different values
+//! for.
 use super::xml::Element;
 use crate::system::*;
 use std::path::Path;
@@ -40,6 +46,9 @@ pub struct Settings {
     pub every: Vec<(String, u64, Location)>,
     pub recording: Recording,
     pub plots: Vec<Plot>,
+    /// The `.ssv` of the shared parameter set, and where it is named.
+    pub shared: Option<(String, Location)>,
+    pub allow_differing: Vec<String>,
 }
 
 /// The settings in the `Annotations` of the SSD root, if any.
@@ -62,6 +71,15 @@ pub fn read(root: &Element, file: &Path) -> Result<Settings, SystemError> {
     settings.threads = number(s, "threads", &at(s))?;
     settings.tolerance = number(s, "tolerance", &at(s))?;
     settings.max_iterations = number(s, "maxIterations", &at(s))?;
+    if let Some(shared) = s.first("Shared") {
+        let source = shared
+            .attribute("source")
+            .ok_or_else(|| SystemError::at(&at(shared), "Shared has no source"))?;
+        settings.shared = Some((source.to_owned(), at(shared)));
+    }
+    for a in s.children_named("AllowDiffering") {
+        settings.allow_differing.push(name(a, &at(a))?.to_owned());
+    }
     for c in s.children_named("Component") {
         let every: u64 = number(c, "every", &at(c))?.unwrap_or(1);
         if every == 0 {
@@ -142,8 +160,9 @@ fn number<T: std::str::FromStr>(
         .transpose()
 }
 
-/// The annotation of `system`'s settings, for writing.
-pub fn annotation(system: &System) -> Element {
+/// The annotation of `system`'s settings, for writing; `shared` is the
+/// `.ssv` of its shared parameter set.
+pub fn annotation(system: &System, shared: Option<&str>) -> Element {
     let e = &system.experiment;
     let mut s = Element::new("agvsim:Settings")
         .with("xmlns:agvsim", NAMESPACE)
@@ -176,6 +195,12 @@ pub fn annotation(system: &System) -> Element {
             plot = plot.child(Element::new("agvsim:Y").with("name", y));
         }
         s = s.child(plot);
+    }
+    if let Some(source) = shared {
+        s = s.child(Element::new("agvsim:Shared").with("source", source));
+    }
+    for name in &system.allow_differing {
+        s = s.child(Element::new("agvsim:AllowDiffering").with("name", name));
     }
     Element::new("ssc:Annotation").with("type", TYPE).child(s)
 }

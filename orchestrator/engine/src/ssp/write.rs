@@ -4,7 +4,23 @@
 //! The archive holds `SystemStructure.ssd`, each FMU once under
 //! `resources/` (named by its file), and the parameter and input start
 //! values as `resources/parameters.ssv`, bound at the system with names
-//! `component.variable`. Every component gets a connector for each output
+//! `component.variable`.
+//!
+//! A shared parameter set ([`crate::shared`]) is written as ONE `.ssv`,
+//! `resources/<file stem>.ssv` (e.g. `design.ssv` for `design.toml`), with
+//! its names unprefixed, and bound at every component that has at least
+//! one of its names as a parameter; the annotation names it
+//! ([`super::settings`]) with `allow_differing`. A component's own values
+//! of names of the set follow it in a second, inline binding of that
+//! component, so they override the set in any tool that applies an
+//! element's bindings in order; its other values stay in
+//! `parameters.ssv`. The set is bound whole, names the component lacks
+//! included: SSP 1.0 has no way to bind part of a set (a ParameterMapping
+//! renames values, it cannot drop them), and one set per component would
+//! give up the one file. agvsim's reader does not apply these bindings but
+//! binds the set by name as the TOML form does, so the names a component
+//! lacks are skipped; FMPy ignores parameter bindings altogether. A tool
+//! that refuses names an element lacks would refuse the archive. Every component gets a connector for each output
 //! and parameter of its FMU, and for each input that is connected or given
 //! a start value (an input neither of these keeps its start in every tool;
 //! a connector for it would let tools that drive every input connector,
@@ -20,6 +36,7 @@
 use super::archive::{self, Entry};
 use super::xml::{self, Element};
 use super::{settings, units};
+use crate::load::Overrides;
 use crate::system::{System, Value};
 use crate::validate;
 use fmi2::schema::{Causality, ModelDescription, ScalarVariable, Variability, VariableType};
@@ -33,18 +50,54 @@ const SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 /// `agvsim export-ssp SYSTEM --out FILE [--fmus DIR]`: a directory with a
 /// `SystemStructure.ssd` is packed as it is (FMUs its components name under
 /// `resources/` and the directory lacks are taken from `fmus`); any other
-/// description (TOML, an `.ssp`) is read and exported.
-pub fn command(system: &Path, out: &Path, fmus: Option<&Path>) -> Result<(), String> {
+/// description (TOML, an `.ssp`) is read with `overrides` and exported.
+pub fn command(
+    system: &Path,
+    out: &Path,
+    fmus: Option<&Path>,
+    overrides: &Overrides,
+) -> Result<(), String> {
     if system.join("SystemStructure.ssd").is_file() {
         return pack_sources(system, fmus, out);
     }
-    let system = crate::load::load(system, &Default::default()).map_err(|e| e.to_string())?;
+    let system = crate::load::load(system, overrides).map_err(|e| e.to_string())?;
     export(&system, out)
 }
 
 /// Writes `system` as the SSP archive `out`; the system is validated first.
 pub fn export(system: &System, out: &Path) -> Result<(), String> {
+    archive::pack(&entries(system, "SystemStructure.ssd")?, out)
+}
+
+/// `agvsim export-ssp SYSTEM --source-dir DIR [--ssd NAME]`: writes the
+/// SSD (as `ssd`) and the `.ssv` files of `system` into `dir`, without the
+/// FMUs, as an SSP source directory that [`pack_sources`] packs.
+pub fn write_sources(system: &System, dir: &Path, ssd: &str) -> Result<(), String> {
+    for entry in entries(system, ssd)? {
+        if let Entry::Text(name, text) = entry {
+            let path = dir.join(name);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent)
+                    .map_err(|e| format!("{}: {e}", parent.display()))?;
+            }
+            std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// The files of the archive of `system`, its SSD named `ssd`.
+fn entries(system: &System, ssd_name: &str) -> Result<Vec<Entry>, String> {
     let plan = validate::plan(system).map_err(|e| e.to_string())?;
+    let shared_source = system.shared.as_ref().map(|set| {
+        let stem = set.file.file_stem().map_or("shared".into(), |s| s.to_string_lossy());
+        match stem.as_ref() {
+            "parameters" => "resources/shared.ssv".to_owned(),
+            stem => format!("resources/{stem}.ssv"),
+        }
+    });
+    let shared_names: Vec<&str> =
+        system.shared.iter().flat_map(|s| &s.values).map(|v| v.name.as_str()).collect();
     let mut resources: BTreeMap<PathBuf, String> = BTreeMap::new();
     let mut unit_list: Vec<units::Unit> = Vec::new();
     let mut parameters = Element::new("ssv:Parameters");
@@ -68,18 +121,39 @@ pub fn export(system: &System, out: &Path) -> Result<(), String> {
                 connectors = connectors.child(connector);
             }
         }
+        let mut own = Element::new("ssv:Parameters");
         for (r, value) in &plan.components[i].settings {
+            if plan.components[i].shared.contains(r) {
+                continue;
+            }
             let name = plan.name_of(*r);
-            parameters = parameters.child(parameter(&name, value));
+            let variable = &name[c.name.len() + 1..];
+            if shared_names.contains(&variable) {
+                own = own.child(parameter(variable, value));
+            } else {
+                parameters = parameters.child(parameter(&name, value));
+            }
         }
         let resource = resource_name(&mut resources, &c.fmu);
-        elements = elements.child(
-            Element::new("ssd:Component")
-                .with("name", &c.name)
-                .with("type", "application/x-fmu-sharedlibrary")
-                .with("source", &resource)
-                .child(connectors),
-        );
+        let mut component = Element::new("ssd:Component")
+            .with("name", &c.name)
+            .with("type", "application/x-fmu-sharedlibrary")
+            .with("source", &resource)
+            .child(connectors);
+        let binds = shared_names.iter().any(|n| md.variable(n).is_some_and(validate::is_parameter));
+        if let (Some(source), true) = (&shared_source, binds) {
+            let mut bindings = Element::new("ssd:ParameterBindings")
+                .child(Element::new("ssd:ParameterBinding").with("source", source));
+            if !own.children.is_empty() {
+                let set = parameter_set(&c.name, own);
+                bindings = bindings.child(
+                    Element::new("ssd:ParameterBinding")
+                        .child(Element::new("ssd:ParameterValues").child(set)),
+                );
+            }
+            component = component.child(bindings);
+        }
+        elements = elements.child(component);
     }
 
     let mut connections = Element::new("ssd:Connections");
@@ -112,13 +186,16 @@ pub fn export(system: &System, out: &Path) -> Result<(), String> {
 
     let mut entries = Vec::new();
     let mut root_system = Element::new("ssd:System").with("name", "root");
+    if let (Some(set), Some(source)) = (&system.shared, &shared_source) {
+        let values = set
+            .values
+            .iter()
+            .fold(Element::new("ssv:Parameters"), |p, v| p.child(parameter(&v.name, &v.value)));
+        let stem = &source["resources/".len()..source.len() - ".ssv".len()];
+        entries.push(Entry::Text(source.clone(), parameter_set(stem, values).to_document()));
+    }
     if !parameters.children.is_empty() {
-        let set = Element::new("ssv:ParameterSet")
-            .with("xmlns:ssv", SSV)
-            .with("xmlns:ssc", SSC)
-            .with("version", "1.0")
-            .with("name", "parameters")
-            .child(parameters);
+        let set = parameter_set("parameters", parameters);
         entries.push(Entry::Text("resources/parameters.ssv".into(), set.to_document()));
         root_system = root_system.child(Element::new("ssd:ParameterBindings").child(
             Element::new("ssd:ParameterBinding").with("source", "resources/parameters.ssv"),
@@ -148,12 +225,25 @@ pub fn export(system: &System, out: &Path) -> Result<(), String> {
                 .with("startTime", system.experiment.start)
                 .with("stopTime", system.experiment.stop),
         )
-        .child(Element::new("ssd:Annotations").child(settings::annotation(system)));
-    entries.insert(0, Entry::Text("SystemStructure.ssd".into(), ssd.to_document()));
+        .child(
+            Element::new("ssd:Annotations")
+                .child(settings::annotation(system, shared_source.as_deref())),
+        );
+    entries.insert(0, Entry::Text(ssd_name.into(), ssd.to_document()));
     for (fmu, name) in resources {
         entries.push(Entry::File(name, fmu));
     }
-    archive::pack(&entries, out)
+    Ok(entries)
+}
+
+/// An `ssv:ParameterSet` named `name` of the `ssv:Parameters` `values`.
+fn parameter_set(name: &str, values: Element) -> Element {
+    Element::new("ssv:ParameterSet")
+        .with("xmlns:ssv", SSV)
+        .with("xmlns:ssc", SSC)
+        .with("version", "1.0")
+        .with("name", name)
+        .child(values)
 }
 
 /// The connector of `v`, with its type and (when its FMU defines it) unit.

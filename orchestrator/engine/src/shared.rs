@@ -49,24 +49,25 @@ pub fn read(path: &Path) -> Result<SharedSet, SystemError> {
     let mut values = Vec::new();
     for (name, value, span) in tree.flatten() {
         let at = at(span.start);
-        let value =
-            match value {
-                Leaf::Float(x) => Value::Real(x),
-                Leaf::Integer(i) => Value::Integer(i),
-                Leaf::Boolean(b) => Value::Boolean(b),
-                Leaf::String(s) => return Err(SystemError::at(
+        let value = match value {
+            Leaf::Float(x) => Value::Real(x),
+            Leaf::Integer(i) => Value::Integer(i),
+            Leaf::Boolean(b) => Value::Boolean(b),
+            Leaf::String(s) => {
+                return Err(SystemError::at(
                     &at,
                     format!(
                         "'{name}' is the string {s:?}: a shared parameter is a number or a Boolean"
                     ),
-                )),
-                Leaf::Other(what) => {
-                    return Err(SystemError::at(
-                        &at,
-                        format!("'{name}' is {what}: a shared parameter is a number or a Boolean"),
-                    ))
-                }
-            };
+                ))
+            }
+            Leaf::Other(what) => {
+                return Err(SystemError::at(
+                    &at,
+                    format!("'{name}' is {what}: a shared parameter is a number or a Boolean"),
+                ))
+            }
+        };
         values.push(SharedValue { name, value, at });
     }
     values.sort_by_key(|v| v.at.line);

@@ -2,8 +2,11 @@
 //! first-order system
 //!
 //! ```text
-//! x' = -k x + g u,   y = x,   x(0) = x0
+//! x' = -k x + g u,   y = x + bias,   x(0) = x0
 //! ```
+//!
+//! (`output.bias`, default 0, is a parameter with a structured name that
+//! Gain has too, for the orchestrator's shared-parameter tests.)
 //!
 //! integrated exactly over each communication step with `u` held, so a
 //! co-simulation of it can be checked against the analytic solution. The
@@ -25,30 +28,33 @@ pub struct FirstOrder {
     g: f64,
     /// Initial state `x0`.
     x0: f64,
+    /// Output bias `output.bias`.
+    bias: f64,
     /// Whether `initialize` has run (until then `y` reads `x0`).
     initialized: bool,
 }
 
 impl Default for FirstOrder {
     fn default() -> Self {
-        Self { x: 1.0, u: 0.0, k: 1.0, g: 0.0, x0: 1.0, initialized: false }
+        Self { x: 1.0, u: 0.0, k: 1.0, g: 0.0, x0: 1.0, bias: 0.0, initialized: false }
     }
 }
 
 type V = Variable<FirstOrder>;
 
-static VARIABLES: [V; 5] = [
+static VARIABLES: [V; 6] = [
     V::input("u", "", "input (held over a step)", |m| m.u, |m, v| m.u = v),
-    V::output("y", "", "output y = x (x0 before initialization)", |m| {
+    V::output("y", "", "output y = x + bias (x0 + bias before initialization)", |m| {
         if m.initialized {
-            m.x
+            m.x + m.bias
         } else {
-            m.x0
+            m.x0 + m.bias
         }
     }),
     V::parameter("k", "", "decay rate [1/s] in x' = -k x + g u", |m| m.k, |m, v| m.k = v).min(0.0),
     V::parameter("g", "", "input gain [1/s] in x' = -k x + g u", |m| m.g, |m, v| m.g = v),
     V::parameter("x0", "", "initial state x(0)", |m| m.x0, |m, v| m.x0 = v),
+    V::parameter("output.bias", "", "bias added to y", |m| m.bias, |m, v| m.bias = v),
 ];
 
 impl CoSimModel for FirstOrder {
@@ -56,7 +62,7 @@ impl CoSimModel for FirstOrder {
         model_identifier: "FirstOrder",
         description: "Test unit for the orchestrator: the linear first-order system x' = -k x + g u, y = x, exact for held u",
         default_experiment: (0.0, 1.0, 0.01),
-        equations: "x' = -k x + g u,  y = x,  x(0) = x0\n\
+        equations: "x' = -k x + g u,  y = x + bias,  x(0) = x0\n\
                     over a step h with u held (exact):\n\
                     x_ss = g u / k\n\
                     x(t+h) = x_ss + (x(t) - x_ss) exp(-k h)     if k > 0\n\

@@ -1,7 +1,9 @@
 //! The `Gain` FMU, a test unit for the orchestrator: the static gain
 //! `y = K u`, with direct feedthrough (its output depends on its input at
 //! the same instant, which the orchestrator must order for and detect in
-//! algebraic loops). It has no state; a step does nothing.
+//! algebraic loops). It has no state; a step does nothing. `output.bias`
+//! (default 0) is added to `y`: a parameter with a structured name that
+//! FirstOrder has too, for the orchestrator's shared-parameter tests.
 #![allow(non_snake_case)]
 
 use fmi2::{CoSimModel, ModelInfo, Variable};
@@ -14,20 +16,24 @@ pub struct Gain {
     u: f64,
     /// Gain `K`.
     K: f64,
+    /// Output bias `output.bias`.
+    bias: f64,
 }
 
 impl Default for Gain {
     fn default() -> Self {
-        Self { u: 0.0, K: 1.0 }
+        Self { u: 0.0, K: 1.0, bias: 0.0 }
     }
 }
 
 type V = Variable<Gain>;
 
-static VARIABLES: [V; 3] = [
+static VARIABLES: [V; 4] = [
     V::input("u", "", "input", |m| m.u, |m, v| m.u = v),
-    V::output("y", "", "output y = K u (direct feedthrough)", |m| m.K * m.u).depends_on(&["u"]),
+    V::output("y", "", "output y = K u + bias (direct feedthrough)", |m| m.K * m.u + m.bias)
+        .depends_on(&["u"]),
     V::parameter("K", "", "gain", |m| m.K, |m, v| m.K = v),
+    V::parameter("output.bias", "", "bias added to y", |m| m.bias, |m, v| m.bias = v),
 ];
 
 impl CoSimModel for Gain {
@@ -35,7 +41,7 @@ impl CoSimModel for Gain {
         model_identifier: "Gain",
         description: "Test unit for the orchestrator: the static gain y = K u (direct feedthrough)",
         default_experiment: (0.0, 1.0, 0.01),
-        equations: "y = K u   (direct feedthrough, no state)",
+        equations: "y = K u + bias   (direct feedthrough, no state)",
     };
 
     fn variables() -> &'static [V] {
@@ -60,7 +66,7 @@ mod tests {
 
     #[test]
     fn output_is_gain_times_input() {
-        let mut m = Gain { u: 1.5, K: -4.0 };
+        let mut m = Gain { u: 1.5, K: -4.0, bias: 0.0 };
         let fmi2::Access::Real(get_y, None) = VARIABLES[1].access else {
             panic!("y is a Real output");
         };

@@ -52,6 +52,8 @@ pub fn project_system(file: &str, edits: &[(&str, &str)]) -> (tempfile::TempDir,
     }
     let dir = fmu_dir().canonicalize().expect("the packaged FMUs: run `cargo xtask fmus`");
     let text = text.replace("\"../target/fmus/", &format!("\"{}/", dir.display()));
+    let robots = source.parent().unwrap().join("../robots");
+    let text = text.replace("\"../robots/", &format!("\"{}/", robots.display()));
     let tmp = tempfile::tempdir().unwrap();
     let path = tmp.path().join(file);
     std::fs::write(&path, text).unwrap();

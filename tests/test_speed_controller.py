@@ -108,7 +108,7 @@ def test_samples_take_the_inputs_set_at_their_instant(speed_controller):
 def test_zoh_method_matches_the_modal_form(speed_controller):
     s = Slave(speed_controller, "zoh")
     s.write("method", 2)  # 1 = tustin, 2 = zoh, 3 = forward-euler, 4 = backward-euler
-    s.start(V_max=0.0, omega_ref=10.0)
+    s.start(**{"supply.V_max": 0.0}, omega_ref=10.0)
     assert s.read("method") == 2
     expected = zoh_modal(np.full(200, 10.0))
     got = []
@@ -122,7 +122,7 @@ def test_zoh_method_matches_the_modal_form(speed_controller):
 
 def test_the_limit_holds_and_releases_at_once(speed_controller):
     v_max = 12.0
-    s = Slave(speed_controller, "limit").start(V_max=v_max, omega_ref=100.0)
+    s = Slave(speed_controller, "limit").start(**{"supply.V_max": v_max}, omega_ref=100.0)
     for _ in range(400):  # 20 s pushed against the limit
         assert abs(s.get("V_a")[0]) <= v_max
         s.step(TS)

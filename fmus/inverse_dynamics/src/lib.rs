@@ -50,7 +50,6 @@ use agv_models::inverse::{InverseModel, Solution};
 use agv_models::kinematics::Motion;
 use agv_models::robot::Robot;
 use fmi2::{CoSimModel, ModelInfo, Variable};
-use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The largest friction-circle use reported: a lifted wheel's (infinite)
@@ -106,14 +105,7 @@ impl Default for InverseDynamicsFmu {
     }
 }
 
-impl HoldsRobot for InverseDynamicsFmu {
-    fn robot(&self) -> &Robot {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut Robot {
-        &mut self.robot
-    }
-}
+robot_parameters::holds_robot!(InverseDynamicsFmu, robot);
 
 impl InverseDynamicsFmu {
     /// Table A.3 solved for the inputs and parameters.

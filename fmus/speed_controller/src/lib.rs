@@ -43,7 +43,6 @@ use agv_models::speed_controller::{
 };
 use fmi2::schema::Variability;
 use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
-use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: parameters, inputs, the running controller and its clock.
@@ -88,21 +87,14 @@ impl Default for SpeedControllerFmu {
             omega_meas: 0.0,
             u_ff: 0.0,
             controller: Err(String::new()),
-            clock: SampleClock::default(),
+            clock: SampleClock::new(fmi2::TIME_TOLERANCE),
         };
         m.on_parameter_change();
         m
     }
 }
 
-impl HoldsRobot for SpeedControllerFmu {
-    fn robot(&self) -> &Robot {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut Robot {
-        &mut self.robot
-    }
-}
+robot_parameters::holds_robot!(SpeedControllerFmu, robot);
 
 impl SpeedControllerFmu {
     /// The speed error `omega_ref − omega_meas` [rad/s].

@@ -69,7 +69,6 @@ use agv_models::kinematics::{DriveGeometry, Wheels};
 use agv_models::robot::Robot;
 use agv_models::trajectory::{nine_phase_profile, Profile, ReferenceStep, TurnTest};
 use fmi2::{CoSimModel, ModelInfo, Variable};
-use robot_parameters::HoldsRobot;
 use serde::{Deserialize, Serialize};
 
 /// The unit's state: the profile's parameters and the profile built from
@@ -108,14 +107,7 @@ impl Default for TrajectoryFmu {
     }
 }
 
-impl HoldsRobot for TrajectoryFmu {
-    fn robot(&self) -> &Robot {
-        &self.robot
-    }
-    fn robot_mut(&mut self) -> &mut Robot {
-        &mut self.robot
-    }
-}
+robot_parameters::holds_robot!(TrajectoryFmu, robot);
 
 impl TrajectoryFmu {
     /// The reference motion at the FMU's time.

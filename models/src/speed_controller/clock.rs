@@ -3,9 +3,10 @@
 //!
 //! The samples are at `t_k = t_0 + k Ts`, `t_0` the start time (the drive's
 //! clock starts with the experiment), `k` an integer counter: `Ts` is never
-//! accumulated. A time `t` is on sample `k` when `|(t − t_0)/Ts − k| <= 1e-9
-//! max(k, 1)`, the relative tolerance of an FMU instance's own time check, so
-//! a master that adds `h` repeatedly still meets the samples.
+//! accumulated. A time `t` is on sample `k` when `|(t − t_0)/Ts − k| <= tol
+//! max(k, 1)`, with `tol` the relative tolerance the clock is made with (the
+//! unit gives it the FMI layer's tolerance of its own time check), so a
+//! master that adds `h` repeatedly still meets the samples.
 //!
 //! - Sample `k` is taken by the step that starts at `t_c = t_k`, from the
 //!   inputs at `t_c`; `V_a[k]` holds from `t_k` until `t_{k+1}`.
@@ -30,10 +31,11 @@ pub struct Sample {
     pub saturated: bool,
 }
 
-/// The sample clock and the sample last taken (module doc). `Default`: the
-/// clock at `t_0 = 0` before the first sample.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+/// The sample clock and the sample last taken (module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SampleClock {
+    /// Relative tolerance of "on a sample instant" \[1\].
+    tolerance: f64,
     /// Start time `t_0` \[s\] and the current time \[s\].
     t0: f64,
     time: f64,
@@ -44,6 +46,12 @@ pub struct SampleClock {
 }
 
 impl SampleClock {
+    /// The clock at `t_0 = 0` before the first sample, with relative
+    /// tolerance `tolerance` of "on a sample instant" (module doc).
+    pub fn new(tolerance: f64) -> Self {
+        Self { tolerance, t0: 0.0, time: 0.0, next: 0, held: Sample::default() }
+    }
+
     /// Starts the clock at `t0` \[s\]: sample 0 is at `t0`.
     pub fn start(&mut self, t0: f64) {
         self.t0 = t0;
@@ -53,7 +61,7 @@ impl SampleClock {
     /// Whether `t` \[s\] is on sample `k` at period `Ts` \[s\] (module doc).
     #[inline]
     fn on_sample(&self, Ts: f64, t: f64, k: u64) -> bool {
-        ((t - self.t0) / Ts - k as f64).abs() <= 1e-9 * k.max(1) as f64
+        ((t - self.t0) / Ts - k as f64).abs() <= self.tolerance * k.max(1) as f64
     }
 
     /// What the outputs of `controller` show at the clock's time for error

@@ -28,8 +28,9 @@ use fmi2::import::Fmu;
 use fmi2::schema::{Causality, ScalarVariable, Variability, VariableType};
 
 /// The relative tolerance to which the macro step must divide the
-/// experiment's span, so the last step ends at the stop time for the FMUs.
-pub const STEP_DIVIDES_SPAN: f64 = 1e-9;
+/// experiment's span, so the last step ends at the stop time for the FMUs:
+/// theirs, [`fmi2::TIME_TOLERANCE`].
+pub const STEP_DIVIDES_SPAN: f64 = fmi2::TIME_TOLERANCE;
 
 /// Loads the FMUs of `system` and checks everything the run will rely on.
 pub fn plan(system: &System) -> Result<Plan, SystemError> {

@@ -21,7 +21,10 @@ fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let text = std::fs::read_to_string(root.join("systems/closed_loop.toml")).unwrap();
     let fmus = fmu_dir().canonicalize().expect("the FMUs: run `cargo xtask bench`");
-    let text = text.replace("\"../target/fmus/", &format!("\"{}/", fmus.display()));
+    let robots = root.join("robots").canonicalize().unwrap();
+    let text = text
+        .replace("\"../target/fmus/", &format!("\"{}/", fmus.display()))
+        .replace("\"../robots/", &format!("\"{}/", robots.display()));
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("closed_loop.toml");
     std::fs::write(&path, text).unwrap();

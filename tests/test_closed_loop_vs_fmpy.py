@@ -14,10 +14,12 @@ from conftest import FMU_DIR, agvsim_bin
 from test_orchestrator_vs_fmpy import fmpy_master, read_results
 
 SYSTEM = pathlib.Path(__file__).parent.parent / "systems" / "closed_loop.toml"
+ROBOTS = (pathlib.Path(__file__).parent.parent / "robots").resolve()
 
 def scenario_file(tmp_path) -> pathlib.Path:
     """closed_loop.toml with the scenario's parameters, 3 s, FMUs from FMU_DIR."""
     text = SYSTEM.read_text().replace('"../target/fmus/', f'"{FMU_DIR}/')
+    text = text.replace('"../robots/', f'"{ROBOTS}/')
     text = text.replace("stop = 24.5", "stop = 3.0")
     text = text.replace('[components.traj]\nfmu = "', '[components.traj]\nparameters = '
                         '{ turn_angle = 0.0, v_max = 0.5, a_max = 1.0 }\nfmu = "')

@@ -25,6 +25,7 @@ from fmpy.ssp.simulation import simulate_ssp
 from conftest import FMU_DIR, agvsim_bin
 
 SYSTEM = pathlib.Path(__file__).parent.parent / "systems" / "validation_ch5.toml"
+ROBOTS = (pathlib.Path(__file__).parent.parent / "robots").resolve()
 STEP = 1.0 / 64
 STOP = 2.0
 COLUMNS = ["traj.v", "traj.psi", "inv.tau_L", "inv.tau_R", "body.x", "body.y", "body.psi", "body.v"]
@@ -33,6 +34,7 @@ COLUMNS = ["traj.v", "traj.psi", "inv.tau_L", "inv.tau_R", "body.x", "body.y", "
 def test_fmpy_runs_the_exported_ssp_as_agvsim_does_in_jacobi_mode():
     text = SYSTEM.read_text()
     text = text.replace('"../target/fmus/', f'"{FMU_DIR.resolve()}/')
+    text = text.replace('"../robots/', f'"{ROBOTS}/')
     text = text.replace('algorithm = "gauss-seidel"', 'algorithm = "jacobi"')
     text = text.replace("stop = 24.5", f"stop = {STOP}").replace("step = 1e-3", f"step = {STEP}")
     text = text.replace("every = 10", "every = 1")

@@ -22,8 +22,12 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
     let source = root.join(SYSTEM);
     let text =
         std::fs::read_to_string(&source).map_err(|e| format!("{}: {e}", source.display()))?;
-    // The file names its FMUs relative to systems/; point them at `fmus`.
-    let text = text.replace("\"../target/fmus/", &format!("\"{}/", fmus.display()));
+    // The file names its FMUs and its robot relative to systems/; point
+    // them at `fmus` and the workspace's robots/.
+    let robots = root.join("robots");
+    let text = text
+        .replace("\"../target/fmus/", &format!("\"{}/", fmus.display()))
+        .replace("\"../robots/", &format!("\"{}/", robots.display()));
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let system = out.join("closed_loop.toml");
     std::fs::write(&system, text).map_err(|e| format!("{}: {e}", system.display()))?;

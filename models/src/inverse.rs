@@ -69,7 +69,7 @@ use crate::kinematics::Motion;
 use crate::robot::{BearingFriction, Hitch, Robot, Wheel};
 use serde::{Deserialize, Serialize};
 
-pub use crate::environment::{Slope, Tow};
+use crate::environment::{Slope, Tow};
 
 /// The robot as the inverse model sees it: every constant of table A.3,
 /// A.5 and A.6 (thesis symbols), gathered once so a solve only does

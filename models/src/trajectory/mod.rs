@@ -21,7 +21,6 @@ mod scenarios;
 #[cfg(test)]
 mod testing;
 
-pub use crate::kinematics::Motion;
 pub use family::{nine_phase_profile, ReferenceStep};
 pub use profile::{Phase, Profile};
 pub use scenarios::{Lap, StraightTest, TurnTest};

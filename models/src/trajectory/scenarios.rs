@@ -394,10 +394,9 @@ impl Lap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::Pose;
+    use crate::kinematics::{Motion, Pose};
     use crate::testing::assert_close;
     use crate::trajectory::testing::{assert_pose, integral};
-    use crate::trajectory::Motion;
 
     #[test]
     fn straight_tests_cover_the_trapezoid_area() {

@@ -10,7 +10,7 @@ use crate::plot::{self, Chart, Series};
 use agv_models::envelope::{
     boundary, limits, Boundary, Limit, Limits, Orientation, Problem, Status, CAP,
 };
-use agv_models::inverse::Slope;
+use agv_models::environment::Slope;
 use agvsim_engine::observer::write_number;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

@@ -6,9 +6,9 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 use crate::options::{check, load_profile, slope, CartGeometry, ModelOptions};
 use crate::plot::{self, Chart, Series};
-use agv_models::inverse::{Solution, Tow};
-use agv_models::kinematics::Pose;
-use agv_models::trajectory::Motion;
+use agv_models::environment::Tow;
+use agv_models::inverse::Solution;
+use agv_models::kinematics::{Motion, Pose};
 use agvsim_engine::observer::{CsvWriter, Observer};
 use std::path::{Path, PathBuf};
 

@@ -4,7 +4,8 @@
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
 use agv_models::cart::Cart;
-use agv_models::inverse::{InverseModel, Slope};
+use agv_models::environment::Slope;
+use agv_models::inverse::InverseModel;
 use agv_models::robot::Robot;
 use agv_models::trajectory::Profile;
 use std::path::Path;

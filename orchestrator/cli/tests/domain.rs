@@ -4,9 +4,11 @@
 mod common;
 
 use agv_models::cart::Cart;
-use agv_models::inverse::{InverseModel, Slope, Tow};
+use agv_models::environment::{Slope, Tow};
+use agv_models::inverse::InverseModel;
 use agv_models::robot::Robot;
-use agv_models::trajectory::{Motion, Profile};
+use agv_models::kinematics::Motion;
+use agv_models::trajectory::Profile;
 use common::{agvsim, column, read_csv};
 use std::collections::HashMap;
 use std::path::Path;

@@ -388,8 +388,8 @@ mod tests {
     fn the_prototype_through_the_parameters_stands_as_the_inverse_model_says() {
         use agv_models::environment::{Slope, Tow};
         use agv_models::inverse::InverseModel;
-        use agv_models::robot::QUANTITIES;
         use agv_models::kinematics::Motion;
+        use agv_models::robot::QUANTITIES;
 
         let proto = Robot::prototype();
         let mut m = AgvBodyFmu::default();

@@ -438,6 +438,16 @@ mod tests {
         fmi2::model::set_real(m, name, value).unwrap()
     }
 
+    /// The motion inputs v, v_dot, omega, omega_dot.
+    fn set_motion(m: &mut InverseDynamicsFmu, motion: &Motion) {
+        let Motion { v, v_dot, omega, omega_dot } = *motion;
+        for (name, value) in
+            [("v", v), ("v_dot", v_dot), ("omega", omega), ("omega_dot", omega_dot)]
+        {
+            set(m, name, value);
+        }
+    }
+
     fn with(params: &[(&str, f64)]) -> InverseDynamicsFmu {
         let mut m = InverseDynamicsFmu::default();
         for (name, value) in params {
@@ -480,15 +490,8 @@ mod tests {
     fn outputs_equal_the_library_for_the_same_motion() {
         let mut m = with(&[]);
         let motion = Motion { v: 0.8, v_dot: 0.25, omega: 0.35, omega_dot: -0.2 };
-        for (name, value) in [
-            ("v", motion.v),
-            ("v_dot", motion.v_dot),
-            ("omega", motion.omega),
-            ("omega_dot", motion.omega_dot),
-            ("psi", 1.3),
-        ] {
-            set(&mut m, name, value);
-        }
+        set_motion(&mut m, &motion);
+        set(&mut m, "psi", 1.3);
         let s = library().solve(&motion, FLAT, &Default::default());
         let f = s.forces;
         for (name, value) in [
@@ -636,14 +639,7 @@ mod tests {
         assert!((rest.f_c1[2] - design.f_c1[2]).abs() > 1.0, "{} {}", rest.f_c1[2], design.f_c1[2]);
         // Moving: eq. 6.9's per-line friction in the motor torques.
         let motion = Motion { v: 0.8, v_dot: 0.25, omega: 0.35, omega_dot: -0.2 };
-        for (name, value) in [
-            ("v", motion.v),
-            ("v_dot", motion.v_dot),
-            ("omega", motion.omega),
-            ("omega_dot", motion.omega_dot),
-        ] {
-            set(&mut m, name, value);
-        }
+        set_motion(&mut m, &motion);
         let s = proto_model.solve(&motion, FLAT, &Default::default());
         assert_eq!((get(&m, "tau_mL"), get(&m, "tau_mR")), (s.tau_mL, s.tau_mR));
         assert_eq!((get(&m, "use_L"), get(&m, "use_R")), (s.use_L, s.use_R));

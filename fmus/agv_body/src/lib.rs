@@ -114,153 +114,168 @@ const ROBOT_PARTS: &[&str] = &[
 type V = Variable<AgvBodyFmu>;
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let mut table = vec![
-    V::input(
-        "tau_L",
-        "N.m",
-        "torque on the left wheel (wheel side), positive forward",
-        |m| m.inputs.tau_L,
-        |m, v| m.inputs.tau_L = v,
-    ),
-    V::input(
-        "tau_R",
-        "N.m",
-        "torque on the right wheel (wheel side), positive forward",
-        |m| m.inputs.tau_R,
-        |m, v| m.inputs.tau_R = v,
-    ),
-    V::input(
-        "mu_scale",
-        "",
-        "scale of the driving wheels' friction (1: table 3.11's)",
-        |m| m.inputs.mu_scale,
-        |m, v| m.inputs.mu_scale = v,
-    )
-    .min(0.0),
-    V::output("omega_L", "rad/s", "left wheel spin rate relative to the chassis", |m| {
-        m.body.omega_L()
-    }),
-    V::output("omega_R", "rad/s", "right wheel spin rate relative to the chassis", |m| {
-        m.body.omega_R()
-    }),
-    V::output("x", "m", "logic centre's position x on the plane", |m| m.body.x()),
-    V::output("y", "m", "logic centre's position y on the plane", |m| m.body.y()),
-    V::output("psi", "rad", "heading on the plane, continuous (not wrapped)", |m| m.body.psi()),
-    V::output("v", "m/s", "forward speed of the logic centre along the heading", |m| m.body.v()),
-    V::output("omega", "rad/s", "yaw rate about the plane normal", |m| m.body.omega()),
-    V::output("Fz_L", "N", "normal force on the left wheel", |m| m.body.Fz_L()),
-    V::output("Fz_R", "N", "normal force on the right wheel", |m| m.body.Fz_R()),
-    V::output("Fz_front", "N", "normal force on the front castor (pair total with four castors)", |m| {
-        m.body.Fz_front()
-    }),
-    V::output("Fz_rear", "N", "normal force on the rear castor (pair total with four castors)", |m| {
-        m.body.Fz_rear()
-    }),
-    V::output("slip_L", "m/s", "slip speed of the left wheel's contact point", |m| m.body.slip_L()),
-    V::output("slip_R", "m/s", "slip speed of the right wheel's contact point", |m| {
-        m.body.slip_R()
-    }),
-    V::output("use_L", "", "friction-circle use |F_t|/(mu_scale mu_s F_n) of the left wheel", |m| {
-        m.body.use_L()
-    }),
-    V::output("use_R", "", "friction-circle use |F_t|/(mu_scale mu_s F_n) of the right wheel", |m| {
-        m.body.use_R()
-    }),
-    V::output("pitch", "rad", "chassis pitch, positive nose down", |m| m.body.pitch()),
-    V::output("roll", "rad", "chassis roll, positive left side up", |m| m.body.roll()),
-    V::boolean_output("wheel_lifted", "a driving wheel has no normal force", |m| {
-        m.body.wheel_lifted()
-    }),
-    V::boolean_output("tipped_over", "the chassis is tilted beyond 30 degrees", |m| {
-        m.body.tipped_over()
-    }),
-    V::output("Fz_FL", "N", "normal force on the front-left castor (merged: half the front)", |m| {
-        m.body.Fz_castors()[0]
-    }),
-    V::output("Fz_FR", "N", "normal force on the front-right castor (merged: half the front)", |m| {
-        m.body.Fz_castors()[1]
-    }),
-    V::output("Fz_RL", "N", "normal force on the rear-left castor (merged: half the rear)", |m| {
-        m.body.Fz_castors()[2]
-    }),
-    V::output("Fz_RR", "N", "normal force on the rear-right castor (merged: half the rear)", |m| {
-        m.body.Fz_castors()[3]
-    }),
-    // ---- the ground ----
-    V::parameter(
-        "slope_angle",
-        "rad",
-        "inclination of the ground",
-        |m| m.params.slope.angle,
-        |m, v| m.params.slope.angle = v,
-    )
-    .min(-FRAC_PI_2)
-    .max(FRAC_PI_2),
-    V::parameter(
-        "slope_direction",
-        "rad",
-        "world direction the slope falls toward (0 = world x)",
-        |m| m.params.slope.fall_direction,
-        |m, v| m.params.slope.fall_direction = v,
-    ),
-    V::boolean_parameter(
-        "castor_friction",
-        "castor friction (lateral, self-aligning) on; ch. 5 has it off",
-        |m| m.params.castor_friction,
-        |m, on| m.params.castor_friction = on,
-    ),
-    V::boolean_parameter(
-        "four_castors",
-        "the real robot's four castors at (+-L1, +-castor_y); off: the thesis's merged pair on the axis",
-        |m| m.params.castor_layout == CastorLayout::Four,
-        |m, on| {
+    let own = vec![
+        fmi2::field!(
+            V::input,
+            "tau_L",
+            "N.m",
+            "torque on the left wheel (wheel side), positive forward",
+            inputs.tau_L
+        ),
+        fmi2::field!(
+            V::input,
+            "tau_R",
+            "N.m",
+            "torque on the right wheel (wheel side), positive forward",
+            inputs.tau_R
+        ),
+        fmi2::field!(
+            V::input,
+            "mu_scale",
+            "",
+            "scale of the driving wheels' friction (1: table 3.11's)",
+            inputs.mu_scale
+        )
+        .min(0.0),
+        V::output("omega_L", "rad/s", "left wheel spin rate relative to the chassis", |m| {
+            m.body.omega_L()
+        }),
+        V::output("omega_R", "rad/s", "right wheel spin rate relative to the chassis", |m| {
+            m.body.omega_R()
+        }),
+        V::output("x", "m", "logic centre's position x on the plane", |m| m.body.x()),
+        V::output("y", "m", "logic centre's position y on the plane", |m| m.body.y()),
+        V::output("psi", "rad", "heading on the plane, continuous (not wrapped)", |m| m.body.psi()),
+        V::output("v", "m/s", "forward speed of the logic centre along the heading", |m| {
+            m.body.v()
+        }),
+        V::output("omega", "rad/s", "yaw rate about the plane normal", |m| m.body.omega()),
+        V::output("Fz_L", "N", "normal force on the left wheel", |m| m.body.Fz_L()),
+        V::output("Fz_R", "N", "normal force on the right wheel", |m| m.body.Fz_R()),
+        V::output(
+            "Fz_front",
+            "N",
+            "normal force on the front castor (pair total with four castors)",
+            |m| m.body.Fz_front(),
+        ),
+        V::output(
+            "Fz_rear",
+            "N",
+            "normal force on the rear castor (pair total with four castors)",
+            |m| m.body.Fz_rear(),
+        ),
+        V::output("slip_L", "m/s", "slip speed of the left wheel's contact point", |m| {
+            m.body.slip_L()
+        }),
+        V::output("slip_R", "m/s", "slip speed of the right wheel's contact point", |m| {
+            m.body.slip_R()
+        }),
+        V::output(
+            "use_L",
+            "",
+            "friction-circle use |F_t|/(mu_scale mu_s F_n) of the left wheel",
+            |m| m.body.use_L(),
+        ),
+        V::output(
+            "use_R",
+            "",
+            "friction-circle use |F_t|/(mu_scale mu_s F_n) of the right wheel",
+            |m| m.body.use_R(),
+        ),
+        V::output("pitch", "rad", "chassis pitch, positive nose down", |m| m.body.pitch()),
+        V::output("roll", "rad", "chassis roll, positive left side up", |m| m.body.roll()),
+        V::boolean_output("wheel_lifted", "a driving wheel has no normal force", |m| {
+            m.body.wheel_lifted()
+        }),
+        V::boolean_output("tipped_over", "the chassis is tilted beyond 30 degrees", |m| {
+            m.body.tipped_over()
+        }),
+        V::output(
+            "Fz_FL",
+            "N",
+            "normal force on the front-left castor (merged: half the front)",
+            |m| m.body.Fz_castors()[0],
+        ),
+        V::output(
+            "Fz_FR",
+            "N",
+            "normal force on the front-right castor (merged: half the front)",
+            |m| m.body.Fz_castors()[1],
+        ),
+        V::output(
+            "Fz_RL",
+            "N",
+            "normal force on the rear-left castor (merged: half the rear)",
+            |m| m.body.Fz_castors()[2],
+        ),
+        V::output(
+            "Fz_RR",
+            "N",
+            "normal force on the rear-right castor (merged: half the rear)",
+            |m| m.body.Fz_castors()[3],
+        ),
+        // ---- the ground ----
+        fmi2::field!(
+            V::parameter,
+            "slope_angle",
+            "rad",
+            "inclination of the ground",
+            params.slope.angle
+        )
+        .min(-FRAC_PI_2)
+        .max(FRAC_PI_2),
+        fmi2::field!(
+            V::parameter,
+            "slope_direction",
+            "rad",
+            "world direction the slope falls toward (0 = world x)",
+            params.slope.fall_direction
+        ),
+        V::boolean_parameter(
+            "castor_friction",
+            "castor friction (lateral, self-aligning) on; ch. 5 has it off",
+            |m| m.params.castor_friction,
+            |m, on| m.params.castor_friction = on,
+        ),
+        V::boolean_parameter(
+            "four_castors",
+            "the real robot's four castors at (+-L1, +-castor_y); off: the merged pair on the axis",
+            |m| m.params.castor_layout == CastorLayout::Four,
+            |m, on| {
                 m.params.castor_layout = if on { CastorLayout::Four } else { CastorLayout::Merged }
             },
-    ),
-    V::parameter(
-        "castor_y",
-        "m",
-        "lateral half-spacing of each castor pair with four_castors (from the base's size)",
-        |m| m.params.castor_y,
-        |m, v| m.params.castor_y = v,
-    )
-    .min(0.0),
-    // ---- the initial pose ----
-    V::parameter(
-        "x0",
-        "m",
-        "initial position x of the logic centre",
-        |m| m.start.x,
-        |m, v| m.start.x = v,
-    ),
-    V::parameter(
-        "y0",
-        "m",
-        "initial position y of the logic centre",
-        |m| m.start.y,
-        |m, v| m.start.y = v,
-    ),
-    V::parameter("psi0", "rad", "initial heading", |m| m.start.psi, |m, v| m.start.psi = v),
-    // ---- the solver ----
-    V::parameter(
-        "rtol",
-        "",
-        "relative tolerance of the DOPRI5 integrator",
-        |m| m.params.rtol,
-        |m, v| m.params.rtol = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "atol",
-        "",
-        "absolute tolerance of the DOPRI5 integrator (SI units of each state)",
-        |m| m.params.atol,
-        |m, v| m.params.atol = v,
-    )
-    .min(0.0),
+        ),
+        fmi2::field!(
+            V::parameter,
+            "castor_y",
+            "m",
+            "lateral half-spacing of each castor pair with four_castors (from the base's size)",
+            params.castor_y
+        )
+        .min(0.0),
+        // ---- the initial pose ----
+        fmi2::field!(V::parameter, "x0", "m", "initial position x of the logic centre", start.x),
+        fmi2::field!(V::parameter, "y0", "m", "initial position y of the logic centre", start.y),
+        fmi2::field!(V::parameter, "psi0", "rad", "initial heading", start.psi),
+        // ---- the solver ----
+        fmi2::field!(
+            V::parameter,
+            "rtol",
+            "",
+            "relative tolerance of the DOPRI5 integrator",
+            params.rtol
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "atol",
+            "",
+            "absolute tolerance of the DOPRI5 integrator (SI units of each state)",
+            params.atol
+        )
+        .min(0.0),
     ];
-    table.extend(robot_parameters::parameters(ROBOT_PARTS));
-    table
+    robot_parameters::table(own, ROBOT_PARTS)
 });
 
 impl CoSimModel for AgvBodyFmu {

@@ -34,15 +34,9 @@ robot_parameters::holds_robot!(BldcMotorFmu, robot);
 type V = Variable<BldcMotorFmu>;
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let mut table = vec![
-        V::input("V_a", "V", "armature voltage", |m| m.V_a, |m, v| m.V_a = v),
-        V::input(
-            "omega_m",
-            "rad/s",
-            "motor shaft speed (held over a step)",
-            |m| m.omega_m,
-            |m, v| m.omega_m = v,
-        ),
+    let own = vec![
+        fmi2::field!(V::input, "V_a", "V", "armature voltage", V_a),
+        fmi2::field!(V::input, "omega_m", "rad/s", "motor shaft speed (held over a step)", omega_m),
         V::output("i_a", "A", "armature current (eq. 7.17)", |m| m.motor.i_a()),
         V::output("tau_m", "N.m", "motor torque tau_m = K_m i_a (eq. 7.17)", |m| m.motor.tau_m()),
         V::output("emf", "V", "back EMF E = K_w omega_m (eq. 7.17)", |m| m.motor.emf(m.omega_m))
@@ -51,8 +45,7 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             m.motor.is_limited()
         }),
     ];
-    table.extend(robot_parameters::parameters(&["motor"]));
-    table
+    robot_parameters::table(own, &["motor"])
 });
 
 impl CoSimModel for BldcMotorFmu {

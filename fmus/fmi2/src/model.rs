@@ -7,6 +7,12 @@
 //! it. A value reference is a variable's position in the table, and a start
 //! value is what the accessor reads from `M::default()`, so neither can
 //! drift from the code.
+//!
+//! A table is declared row by row with the [`Variable`] constructors
+//! (`V::input`, `V::output(..).depends_on(..)`, `V::parameter(..).min(..)`);
+//! a row bound to a field of the model is one [`field!`] line, and what the
+//! model derives from its parameters is rebuilt once, in
+//! [`CoSimModel::on_parameter_change`], never in a setter.
 use crate::schema::{
     self, Causality, CoSimulation, DefaultExperiment, EnumerationItem, EnumerationType, Initial,
     IntegerAttributes, LogCategories, LogCategory, ModelDescription, ModelStructure,
@@ -49,6 +55,30 @@ pub trait CoSimModel: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// pushed to `warnings` are logged and make `fmi2DoStep` return
     /// `fmi2Warning`; an error stops the instance (`fmi2Error`).
     fn do_step(&mut self, t: f64, h: f64, warnings: &mut Vec<String>) -> Result<(), String>;
+}
+
+/// A Real parameter or input row bound to a field of the model, so that a
+/// table declares what the row is, not how it is read and written:
+///
+/// ```
+/// # #[derive(Default)] struct Test { v_max: f64 }
+/// # #[derive(Default)] struct Unit { test: Test }
+/// type V = fmi2::Variable<Unit>;
+/// let row = fmi2::field!(V::parameter, "v_max", "m/s", "cruise speed", test.v_max).min(0.0);
+///
+/// let mut unit = Unit::default();
+/// assert!(row.write_real(&mut unit, 0.8));
+/// assert_eq!((unit.test.v_max, row.read_real(&unit)), (0.8, Some(0.8)));
+/// ```
+///
+/// `row` is `V::parameter("v_max", "m/s", "cruise speed", |m| m.test.v_max,
+/// |m, v| m.test.v_max = v)`. The constructor is any of [`Variable`]'s that
+/// take a getter and a setter after name, unit and description.
+#[macro_export]
+macro_rules! field {
+    ($constructor:path, $name:expr, $unit:expr, $description:expr, $($field:ident).+) => {
+        $constructor($name, $unit, $description, |m| m.$($field).+, |m, v| m.$($field).+ = v)
+    };
 }
 
 /// Identity and documentation of a unit.

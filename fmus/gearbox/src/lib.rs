@@ -67,9 +67,9 @@ static WHEEL: Enumeration = Enumeration {
 type V = Variable<GearboxFmu>;
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let mut table = vec![
-        V::input("tau_m", "N.m", "motor torque", |m| m.tau_m, |m, v| m.tau_m = v),
-        V::input("omega_w", "rad/s", "wheel speed", |m| m.omega_w, |m, v| m.omega_w = v),
+    let own = vec![
+        fmi2::field!(V::input, "tau_m", "N.m", "motor torque", tau_m),
+        fmi2::field!(V::input, "omega_w", "rad/s", "wheel speed", omega_w),
         V::output("tau_w", "N.m", "torque delivered to the wheel, n (tau_m - tau_f)", |m| {
             m.gearbox.tau_w(m.tau_m, m.omega_w)
         })
@@ -98,18 +98,19 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             },
             |m, v| m.wheel = if v == 2 { Wheel::Right } else { Wheel::Left },
         ),
-        V::parameter(
+        fmi2::field!(
+            V::parameter,
             "J_eff",
             "kg.m2",
             "wheel-side inertia the friction acts on (for the stability check)",
-            |m| m.gearbox.params.J_eff,
-            |m, v| m.gearbox.params.J_eff = v,
+            gearbox.params.J_eff
         )
         .min(0.0),
     ];
-    table.extend(robot_parameters::parameters(&["transmission.n", "transmission.omega_t"]));
-    table.extend(robot_parameters::parameters(&["transmission.left", "transmission.right"]));
-    table
+    robot_parameters::table(
+        own,
+        &["transmission.n", "transmission.omega_t", "transmission.left", "transmission.right"],
+    )
 });
 
 impl CoSimModel for GearboxFmu {

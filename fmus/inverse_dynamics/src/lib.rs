@@ -120,249 +120,184 @@ const INPUTS: &[&str] = &["v", "v_dot", "omega", "omega_dot", "psi"];
 type V = Variable<InverseDynamicsFmu>;
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let mut table = vec![
-    V::input(
-        "v",
-        "m/s",
-        "longitudinal speed of the logic centre",
-        |m| m.motion.v,
-        |m, v| m.motion.v = v,
-    ),
-    V::input(
-        "v_dot",
-        "m/s2",
-        "longitudinal acceleration",
-        |m| m.motion.v_dot,
-        |m, v| m.motion.v_dot = v,
-    ),
-    V::input(
-        "omega",
-        "rad/s",
-        "yaw rate, counter-clockwise",
-        |m| m.motion.omega,
-        |m, v| m.motion.omega = v,
-    ),
-    V::input(
-        "omega_dot",
-        "rad/s2",
-        "yaw acceleration",
-        |m| m.motion.omega_dot,
-        |m, v| m.motion.omega_dot = v,
-    ),
-    V::input(
-        "psi",
-        "rad",
-        "heading in the world (for a slope fixed in the world)",
-        |m| m.psi,
-        |m, v| m.psi = v,
-    ),
-    V::output(
-        "tau_L",
-        "N.m",
-        "torque to deliver at the left wheel, -tau_t1y (as AgvBody takes it)",
-        |m| m.solution().tau_L,
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "tau_R",
-        "N.m",
-        "torque to deliver at the right wheel, -tau_t2y (as AgvBody takes it)",
-        |m| m.solution().tau_R,
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "tau_mL",
-        "N.m",
-        "left motor torque tau_L/n + transmission friction (eq. 6.6)",
-        |m| m.solution().tau_mL,
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "tau_mR",
-        "N.m",
-        "right motor torque tau_R/n + transmission friction (eq. 6.6)",
-        |m| m.solution().tau_mR,
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fx_L",
-        "N",
-        "ground on the left wheel, forward (traction) f_c1x",
-        |m| m.solution().forces.f_c1[0],
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fy_L",
-        "N",
-        "ground on the left wheel, leftward (lateral) f_c1y",
-        |m| m.solution().forces.f_c1[1],
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fz_L",
-        "N",
-        "ground on the left wheel, upward (normal) f_c1z",
-        |m| m.solution().forces.f_c1[2],
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fx_R",
-        "N",
-        "ground on the right wheel, forward (traction) f_c2x",
-        |m| m.solution().forces.f_c2[0],
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fy_R",
-        "N",
-        "ground on the right wheel, leftward (lateral) f_c2y",
-        |m| m.solution().forces.f_c2[1],
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fz_R",
-        "N",
-        "ground on the right wheel, upward (normal) f_c2z",
-        |m| m.solution().forces.f_c2[2],
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "Fz_castor",
-        "N",
-        "normal force of the castor in contact, f_t3z",
-        |m| m.solution().forces.f_t3z,
-    )
-    .depends_on(INPUTS),
-    V::boolean_output(
-        "castor_front",
-        "the castor in contact is the front one (else the rear)",
-        |m| m.solution().castor_front,
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "use_L",
-        "",
-        "left friction-circle use sqrt(Fx^2 + Fy^2)/(mu_s Fz) (eq. 4.3); 1e6 when the wheel lifts (Fz <= 0), clamped to 1e6",
-        |m| m.solution().use_L.min(USE_MAX),
-    )
-    .depends_on(INPUTS),
-    V::output(
-        "use_R",
-        "",
-        "right friction-circle use sqrt(Fx^2 + Fy^2)/(mu_s Fz) (eq. 4.3); 1e6 when the wheel lifts (Fz <= 0), clamped to 1e6",
-        |m| m.solution().use_R.min(USE_MAX),
-    )
-    .depends_on(INPUTS),
-    V::boolean_output(
-        "safe",
-        "both wheels on the ground with use <= 1 - margin, and both motors within tau_m_max",
-        |m| m.solution().safe,
-    )
-    .depends_on(INPUTS),
-    V::boolean_output(
-        "lift_L",
-        "the left wheel lifts off (Fz_L <= 0)",
-        |m| m.solution().lift().0,
-    )
-    .depends_on(INPUTS),
-    V::boolean_output(
-        "lift_R",
-        "the right wheel lifts off (Fz_R <= 0)",
-        |m| m.solution().lift().1,
-    )
-    .depends_on(INPUTS),
-    // ---- the safety check ----
-    V::parameter(
-        "margin",
-        "",
-        "margin kept below the friction circle: safe needs use <= 1 - margin, in [0, 1)",
-        |m| m.settings.margin,
-        |m, v| m.settings.margin = v,
-    )
-    .min(0.0)
-    .max(1.0),
-    V::parameter(
-        "tau_m_max",
-        "N.m",
-        "motor torque limit for safe; 0 = no limit",
-        |m| m.settings.tau_m_max,
-        |m, v| m.settings.tau_m_max = v,
-    )
-    .min(0.0),
-    // ---- the slope ----
-    V::parameter(
-        "slope_angle",
-        "rad",
-        "inclination of the ground",
-        |m| m.slope.angle,
-        |m, v| m.slope.angle = v,
-    )
-    .min(-FRAC_PI_2)
-    .max(FRAC_PI_2),
-    V::parameter(
-        "slope_direction",
-        "rad",
-        "world direction the slope falls toward (0 = world x)",
-        |m| m.slope.fall_direction,
-        |m, v| m.slope.fall_direction = v,
-    ),
-    // ---- the cart ----
-    V::parameter(
-        "m_L",
-        "kg",
-        "towed cart's mass with its payload; 0 (and I_Lzz = 0) = no cart (eq. 4.25)",
-        |m| m.cart.m_L,
-        |m, v| m.cart.m_L = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "I_Lzz",
-        "kg.m2",
-        "cart's vertical inertia about its mass centre (eq. 4.25)",
-        |m| m.cart.I_Lzz,
-        |m, v| m.cart.I_Lzz = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "x_mL",
-        "m",
-        "cart's mass centre ahead of the hitch",
-        |m| m.cart.x_mL,
-        |m, v| m.cart.x_mL = v,
-    ),
-    V::parameter(
-        "y_mL",
-        "m",
-        "cart's mass centre left of the hitch",
-        |m| m.cart.y_mL,
-        |m, v| m.cart.y_mL = v,
-    ),
-    V::boolean_parameter(
-        "bearing_friction",
-        "wheel-bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
-        |m| m.settings.bearing_friction,
-        |m, on| m.settings.bearing_friction = on,
-    ),
+    let own = vec![
+        fmi2::field!(V::input, "v", "m/s", "longitudinal speed of the logic centre", motion.v),
+        fmi2::field!(V::input, "v_dot", "m/s2", "longitudinal acceleration", motion.v_dot),
+        fmi2::field!(V::input, "omega", "rad/s", "yaw rate, counter-clockwise", motion.omega),
+        fmi2::field!(V::input, "omega_dot", "rad/s2", "yaw acceleration", motion.omega_dot),
+        fmi2::field!(
+            V::input,
+            "psi",
+            "rad",
+            "heading in the world (for a slope fixed in the world)",
+            psi
+        ),
+        V::output(
+            "tau_L",
+            "N.m",
+            "torque to deliver at the left wheel, -tau_t1y (as AgvBody takes it)",
+            |m| m.solution().tau_L,
+        )
+        .depends_on(INPUTS),
+        V::output(
+            "tau_R",
+            "N.m",
+            "torque to deliver at the right wheel, -tau_t2y (as AgvBody takes it)",
+            |m| m.solution().tau_R,
+        )
+        .depends_on(INPUTS),
+        V::output(
+            "tau_mL",
+            "N.m",
+            "left motor torque tau_L/n + transmission friction (eq. 6.6)",
+            |m| m.solution().tau_mL,
+        )
+        .depends_on(INPUTS),
+        V::output(
+            "tau_mR",
+            "N.m",
+            "right motor torque tau_R/n + transmission friction (eq. 6.6)",
+            |m| m.solution().tau_mR,
+        )
+        .depends_on(INPUTS),
+        V::output("Fx_L", "N", "ground on the left wheel, forward (traction) f_c1x", |m| {
+            m.solution().forces.f_c1[0]
+        })
+        .depends_on(INPUTS),
+        V::output("Fy_L", "N", "ground on the left wheel, leftward (lateral) f_c1y", |m| {
+            m.solution().forces.f_c1[1]
+        })
+        .depends_on(INPUTS),
+        V::output("Fz_L", "N", "ground on the left wheel, upward (normal) f_c1z", |m| {
+            m.solution().forces.f_c1[2]
+        })
+        .depends_on(INPUTS),
+        V::output("Fx_R", "N", "ground on the right wheel, forward (traction) f_c2x", |m| {
+            m.solution().forces.f_c2[0]
+        })
+        .depends_on(INPUTS),
+        V::output("Fy_R", "N", "ground on the right wheel, leftward (lateral) f_c2y", |m| {
+            m.solution().forces.f_c2[1]
+        })
+        .depends_on(INPUTS),
+        V::output("Fz_R", "N", "ground on the right wheel, upward (normal) f_c2z", |m| {
+            m.solution().forces.f_c2[2]
+        })
+        .depends_on(INPUTS),
+        V::output("Fz_castor", "N", "normal force of the castor in contact, f_t3z", |m| {
+            m.solution().forces.f_t3z
+        })
+        .depends_on(INPUTS),
+        V::boolean_output(
+            "castor_front",
+            "the castor in contact is the front one (else the rear)",
+            |m| m.solution().castor_front,
+        )
+        .depends_on(INPUTS),
+        V::output(
+            "use_L",
+            "",
+            "left friction-circle use sqrt(Fx^2 + Fy^2)/(mu_s Fz) (eq. 4.3), at most 1e6",
+            |m| m.solution().use_L.min(USE_MAX),
+        )
+        .depends_on(INPUTS),
+        V::output(
+            "use_R",
+            "",
+            "right friction-circle use sqrt(Fx^2 + Fy^2)/(mu_s Fz) (eq. 4.3), at most 1e6",
+            |m| m.solution().use_R.min(USE_MAX),
+        )
+        .depends_on(INPUTS),
+        V::boolean_output(
+            "safe",
+            "both wheels on the ground with use <= 1 - margin, and both motors within tau_m_max",
+            |m| m.solution().safe,
+        )
+        .depends_on(INPUTS),
+        V::boolean_output("lift_L", "the left wheel lifts off (Fz_L <= 0)", |m| {
+            m.solution().lift().0
+        })
+        .depends_on(INPUTS),
+        V::boolean_output("lift_R", "the right wheel lifts off (Fz_R <= 0)", |m| {
+            m.solution().lift().1
+        })
+        .depends_on(INPUTS),
+        // ---- the safety check ----
+        fmi2::field!(
+            V::parameter,
+            "margin",
+            "",
+            "margin below the friction circle: safe needs use <= 1 - margin, in [0, 1)",
+            settings.margin
+        )
+        .min(0.0)
+        .max(1.0),
+        fmi2::field!(
+            V::parameter,
+            "tau_m_max",
+            "N.m",
+            "motor torque limit for safe; 0 = no limit",
+            settings.tau_m_max
+        )
+        .min(0.0),
+        // ---- the slope ----
+        fmi2::field!(V::parameter, "slope_angle", "rad", "inclination of the ground", slope.angle)
+            .min(-FRAC_PI_2)
+            .max(FRAC_PI_2),
+        fmi2::field!(
+            V::parameter,
+            "slope_direction",
+            "rad",
+            "world direction the slope falls toward (0 = world x)",
+            slope.fall_direction
+        ),
+        // ---- the cart ----
+        fmi2::field!(
+            V::parameter,
+            "m_L",
+            "kg",
+            "towed cart's mass with its payload; 0 (and I_Lzz = 0) = no cart (eq. 4.25)",
+            cart.m_L
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "I_Lzz",
+            "kg.m2",
+            "cart's vertical inertia about its mass centre (eq. 4.25)",
+            cart.I_Lzz
+        )
+        .min(0.0),
+        fmi2::field!(V::parameter, "x_mL", "m", "cart's mass centre ahead of the hitch", cart.x_mL),
+        fmi2::field!(V::parameter, "y_mL", "m", "cart's mass centre left of the hitch", cart.y_mL),
+        V::boolean_parameter(
+            "bearing_friction",
+            "bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
+            |m| m.settings.bearing_friction,
+            |m, on| m.settings.bearing_friction = on,
+        ),
     ];
-    table.extend(robot_parameters::parameters(&[
-        "g",
-        "driving_wheel.R",
-        "driving_wheel.m_w",
-        "driving_wheel.I_wxx",
-        "driving_wheel.b1",
-        "castor.L1",
-        "base.m_b",
-        "base.I_bzz",
-        "base.d",
-        "base.h_b",
-        "upper_volume",
-        "hitch",
-        "transmission",
-        "bearing",
-        "vertical_friction",
-        "wheel_contact.mu_s",
-    ]));
-    table
+    robot_parameters::table(
+        own,
+        &[
+            "g",
+            "driving_wheel.R",
+            "driving_wheel.m_w",
+            "driving_wheel.I_wxx",
+            "driving_wheel.b1",
+            "castor.L1",
+            "base.m_b",
+            "base.I_bzz",
+            "base.d",
+            "base.h_b",
+            "upper_volume",
+            "hitch",
+            "transmission",
+            "bearing",
+            "vertical_friction",
+            "wheel_contact.mu_s",
+        ],
+    )
 });
 
 impl CoSimModel for InverseDynamicsFmu {

@@ -79,6 +79,14 @@ pub fn parameters<M: HoldsRobot>(parts: &[&str]) -> Vec<Variable<M>> {
         .collect()
 }
 
+/// A unit's whole variable table: its own rows, then the robot quantities
+/// under `parts` ([`parameters`]).
+pub fn table<M: HoldsRobot>(own: Vec<Variable<M>>, parts: &[&str]) -> Vec<Variable<M>> {
+    let mut table = own;
+    table.extend(parameters(parts));
+    table
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -134,28 +134,10 @@ type V = Variable<SpeedControllerFmu>;
 const INPUTS: &[&str] = &["omega_ref", "omega_meas", "u_ff"];
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let mut table = vec![
-        V::input(
-            "omega_ref",
-            "rad/s",
-            "reference motor speed",
-            |m| m.omega_ref,
-            |m, v| m.omega_ref = v,
-        ),
-        V::input(
-            "omega_meas",
-            "rad/s",
-            "measured motor speed",
-            |m| m.omega_meas,
-            |m, v| m.omega_meas = v,
-        ),
-        V::input(
-            "u_ff",
-            "V",
-            "feedforward voltage, added before the limit",
-            |m| m.u_ff,
-            |m, v| m.u_ff = v,
-        ),
+    let own = vec![
+        fmi2::field!(V::input, "omega_ref", "rad/s", "reference motor speed", omega_ref),
+        fmi2::field!(V::input, "omega_meas", "rad/s", "measured motor speed", omega_meas),
+        fmi2::field!(V::input, "u_ff", "V", "feedforward voltage, added before the limit", u_ff),
         // Piecewise constant between samples: discrete, not continuous.
         V {
             variability: Variability::Discrete,
@@ -179,39 +161,32 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
         },
         V::boolean_output("saturated", "V_a sits at the limit +-V_max", |m| m.now().saturated)
             .depends_on(INPUTS),
-        V::parameter(
-            "K",
-            "V/rad",
-            "velocity constant K_cw (eq. 7.22, 7.30)",
-            |m| m.K,
-            |m, v| m.K = v,
-        )
-        .min(0.0),
-        V::parameter(
+        fmi2::field!(V::parameter, "K", "V/rad", "velocity constant K_cw (eq. 7.22, 7.30)", K)
+            .min(0.0),
+        fmi2::field!(
+            V::parameter,
             "z1",
             "rad/s",
             "zero of lag 1 (eq. 7.30); z1 = p1 = 0: absent",
-            |m| m.z1,
-            |m, v| m.z1 = v,
+            z1
         )
         .min(0.0),
-        V::parameter("p1", "rad/s", "pole of lag 1 (eq. 7.30)", |m| m.p1, |m, v| m.p1 = v).min(0.0),
-        V::parameter(
+        fmi2::field!(V::parameter, "p1", "rad/s", "pole of lag 1 (eq. 7.30)", p1).min(0.0),
+        fmi2::field!(
+            V::parameter,
             "z2",
             "rad/s",
             "zero of lag 2 (eq. 7.30); z2 = p2 = 0: absent",
-            |m| m.z2,
-            |m, v| m.z2 = v,
+            z2
         )
         .min(0.0),
-        V::parameter("p2", "rad/s", "pole of lag 2 (eq. 7.30)", |m| m.p2, |m, v| m.p2 = v).min(0.0),
-        V::parameter("Ts", "s", "sample period (ch. 7.3)", |m| m.Ts, |m, v| m.Ts = v).min(0.0),
+        fmi2::field!(V::parameter, "p2", "rad/s", "pole of lag 2 (eq. 7.30)", p2).min(0.0),
+        fmi2::field!(V::parameter, "Ts", "s", "sample period (ch. 7.3)", Ts).min(0.0),
         V::enumeration_parameter("method", "discretisation", &METHOD, method_value, |m, v| {
             m.method = Discretisation::ALL[v as usize - 1]
         }),
     ];
-    table.extend(robot_parameters::parameters(&["supply.V_max"]));
-    table
+    robot_parameters::table(own, &["supply.V_max"])
 });
 
 impl CoSimModel for SpeedControllerFmu {

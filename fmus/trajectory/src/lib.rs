@@ -137,144 +137,111 @@ impl TrajectoryFmu {
 
 type V = Variable<TrajectoryFmu>;
 
+const TURN_ANGLE: &str =
+    "total turn, negative turns right; 0 = straight (tests 2, 3), else |turn_angle| >= omega_max^2/alpha_max";
+const STEP_SIZE: &str =
+    "motor-speed reference step added to omega_mL_ref and omega_mR_ref from step_time on; 0 = none";
+
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let mut table = vec![
-    V::output("v", "m/s", "longitudinal speed of the logic centre", |m| {
-        m.motion().v
-    }),
-    V::output("v_dot", "m/s2", "longitudinal acceleration", |m| {
-        m.motion().v_dot
-    }),
-    V::output("omega", "rad/s", "yaw rate, counter-clockwise", |m| {
-        m.motion().omega
-    }),
-    V::output("omega_dot", "rad/s2", "yaw acceleration", |m| {
-        m.motion().omega_dot
-    }),
-    V::output("x", "m", "nominal position x = q_1 (eq. 5.2)", |m| {
-        m.profile.pose(m.t).x
-    }),
-    V::output("y", "m", "nominal position y = q_2 (eq. 5.2)", |m| {
-        m.profile.pose(m.t).y
-    }),
-    V::output(
-        "psi",
-        "rad",
-        "nominal heading psi = q_3, not wrapped (eq. 5.2)",
-        |m| m.profile.pose(m.t).psi,
-    ),
-    V::output(
-        "omega_L_ref",
-        "rad/s",
-        "left wheel speed (v - b1 omega)/R (eq. 5.1)",
-        |m| m.wheels().left,
-    ),
-    V::output(
-        "omega_R_ref",
-        "rad/s",
-        "right wheel speed (v + b1 omega)/R (eq. 5.1)",
-        |m| m.wheels().right,
-    ),
-    V::output(
-        "omega_mL_ref",
-        "rad/s",
-        "left motor speed n omega_L_ref (eq. 4.17), plus the reference step",
-        |m| m.motor_references().left,
-    ),
-    V::output(
-        "omega_mR_ref",
-        "rad/s",
-        "right motor speed n omega_R_ref (eq. 4.17), plus the reference step",
-        |m| m.motor_references().right,
-    ),
-    V::output(
-        "omega_L_dot_ref",
-        "rad/s2",
-        "left wheel acceleration (v_dot - b1 omega_dot)/R",
-        |m| m.wheel_accelerations().left,
-    ),
-    V::output(
-        "omega_R_dot_ref",
-        "rad/s2",
-        "right wheel acceleration (v_dot + b1 omega_dot)/R",
-        |m| m.wheel_accelerations().right,
-    ),
-    V::parameter(
-        "v_max",
-        "m/s",
-        "cruise and turn speed; 0 = spin in place (test 7)",
-        |m| m.test.v_max,
-        |m, v| m.test.v_max = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "a_max",
-        "m/s2",
-        "longitudinal acceleration and deceleration |v_dot| (> 0)",
-        |m| m.test.a_max,
-        |m, v| m.test.a_max = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "omega_max",
-        "rad/s",
-        "yaw rate of the constant turn (> 0)",
-        |m| m.test.omega_max,
-        |m, v| m.test.omega_max = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "alpha_max",
-        "rad/s2",
-        "yaw acceleration and deceleration |omega_dot| (> 0)",
-        |m| m.test.alpha_max,
-        |m, v| m.test.alpha_max = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "turn_angle",
-        "rad",
-        "total turn, negative turns right; 0 = straight (tests 2, 3), else |turn_angle| >= omega_max^2/alpha_max",
-        |m| m.test.turn_angle,
-        |m, v| m.test.turn_angle = v,
-    ),
-    V::parameter(
-        "t_rest",
-        "s",
-        "rest at the start and at the end (phases 1 and 9)",
-        |m| m.test.t_rest,
-        |m, v| m.test.t_rest = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "t_cruise",
-        "s",
-        "cruise before and after the turn (phases 3 and 7)",
-        |m| m.test.t_cruise,
-        |m, v| m.test.t_cruise = v,
-    )
-    .min(0.0),
-    V::parameter(
-        "step_time",
-        "s",
-        "time of the motor-speed reference step (ch. 7.4 test signal)",
-        |m| m.step.time,
-        |m, v| m.step.time = v,
-    ),
-    V::parameter(
-        "step_size",
-        "rad/s",
-        "motor-speed reference step added to omega_mL_ref and omega_mR_ref from step_time on; 0 = none",
-        |m| m.step.size,
-        |m, v| m.step.size = v,
-    ),
-];
-    table.extend(robot_parameters::parameters(&[
-        "driving_wheel.R",
-        "driving_wheel.b1",
-        "transmission.n",
-    ]));
-    table
+    let own = vec![
+        V::output("v", "m/s", "longitudinal speed of the logic centre", |m| m.motion().v),
+        V::output("v_dot", "m/s2", "longitudinal acceleration", |m| m.motion().v_dot),
+        V::output("omega", "rad/s", "yaw rate, counter-clockwise", |m| m.motion().omega),
+        V::output("omega_dot", "rad/s2", "yaw acceleration", |m| m.motion().omega_dot),
+        V::output("x", "m", "nominal position x = q_1 (eq. 5.2)", |m| m.profile.pose(m.t).x),
+        V::output("y", "m", "nominal position y = q_2 (eq. 5.2)", |m| m.profile.pose(m.t).y),
+        V::output("psi", "rad", "nominal heading psi = q_3, not wrapped (eq. 5.2)", |m| {
+            m.profile.pose(m.t).psi
+        }),
+        V::output("omega_L_ref", "rad/s", "left wheel speed (v - b1 omega)/R (eq. 5.1)", |m| {
+            m.wheels().left
+        }),
+        V::output("omega_R_ref", "rad/s", "right wheel speed (v + b1 omega)/R (eq. 5.1)", |m| {
+            m.wheels().right
+        }),
+        V::output(
+            "omega_mL_ref",
+            "rad/s",
+            "left motor speed n omega_L_ref (eq. 4.17), plus the reference step",
+            |m| m.motor_references().left,
+        ),
+        V::output(
+            "omega_mR_ref",
+            "rad/s",
+            "right motor speed n omega_R_ref (eq. 4.17), plus the reference step",
+            |m| m.motor_references().right,
+        ),
+        V::output(
+            "omega_L_dot_ref",
+            "rad/s2",
+            "left wheel acceleration (v_dot - b1 omega_dot)/R",
+            |m| m.wheel_accelerations().left,
+        ),
+        V::output(
+            "omega_R_dot_ref",
+            "rad/s2",
+            "right wheel acceleration (v_dot + b1 omega_dot)/R",
+            |m| m.wheel_accelerations().right,
+        ),
+        fmi2::field!(
+            V::parameter,
+            "v_max",
+            "m/s",
+            "cruise and turn speed; 0 = spin in place (test 7)",
+            test.v_max
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "a_max",
+            "m/s2",
+            "longitudinal acceleration and deceleration |v_dot| (> 0)",
+            test.a_max
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "omega_max",
+            "rad/s",
+            "yaw rate of the constant turn (> 0)",
+            test.omega_max
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "alpha_max",
+            "rad/s2",
+            "yaw acceleration and deceleration |omega_dot| (> 0)",
+            test.alpha_max
+        )
+        .min(0.0),
+        fmi2::field!(V::parameter, "turn_angle", "rad", TURN_ANGLE, test.turn_angle),
+        fmi2::field!(
+            V::parameter,
+            "t_rest",
+            "s",
+            "rest at the start and at the end (phases 1 and 9)",
+            test.t_rest
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "t_cruise",
+            "s",
+            "cruise before and after the turn (phases 3 and 7)",
+            test.t_cruise
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "step_time",
+            "s",
+            "time of the motor-speed reference step (ch. 7.4 test signal)",
+            step.time
+        ),
+        fmi2::field!(V::parameter, "step_size", "rad/s", STEP_SIZE, step.size),
+    ];
+    robot_parameters::table(own, &["driving_wheel.R", "driving_wheel.b1", "transmission.n"])
 });
 
 /// Test 4's duration \[s\]: the default stop time.

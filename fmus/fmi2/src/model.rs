@@ -10,7 +10,7 @@
 //!
 //! A table is declared row by row with the [`Variable`] constructors
 //! (`V::input`, `V::output(..).depends_on(..)`, `V::parameter(..).min(..)`);
-//! a row bound to a field of the model is one [`field!`] line, and what the
+//! a row bound to a field of the model is one [`field!`](crate::field) line, and what the
 //! model derives from its parameters is rebuilt once, in
 //! [`CoSimModel::on_parameter_change`], never in a setter.
 use crate::schema::{

@@ -117,11 +117,22 @@ def test_a_spin_in_place_keeps_the_position(trajectory):
 def test_inverse_dynamics_at_rest_gives_test_1_and_a_hard_start_the_rear_castor(
     inverse_dynamics,
 ):
+    # Without the castors' mass and geometry (as table A.3): the thesis's
+    # mathematical model of test 1, 296.26 / 312.84 / 30.71 N (DESIGN section 8),
+    # to the 0.02 N that the contacts' penetrations move by pitching it 0.2 mrad.
+    point_castors = {"castor.m_c": 0.0, "castor.b_c": 0.0, "castor.lift": 0.0}
+    table_a3 = Slave(inverse_dynamics, "table_a3").start(**point_castors)
+    fz_l, fz_r, fz_c = table_a3.get("Fz_L", "Fz_R", "Fz_castor")
+    assert fz_l == pytest.approx(296.26, abs=0.04)
+    assert fz_r == pytest.approx(312.84, abs=0.04)
+    assert fz_c == pytest.approx(30.71, abs=0.04)
+    table_a3.close()
+
+    # With them (the design robot, as AgvBody carries it): within 0.5 N of
+    # the Adams model's test 1, 296.72 / 313.29 / 33.5 N.
     inv = Slave(inverse_dynamics, "inv").start()
-    fz_l, fz_r, fz_c = inv.get("Fz_L", "Fz_R", "Fz_castor")
-    assert fz_l == pytest.approx(296.26, abs=0.02)
-    assert fz_r == pytest.approx(312.84, abs=0.02)
-    assert fz_c == pytest.approx(30.71, abs=0.02)
+    adams = [296.72, 313.29, 33.5]
+    assert inv.get("Fz_L", "Fz_R", "Fz_castor") == pytest.approx(adams, abs=0.5)
     assert inv.read("castor_front") == 1.0
     assert inv.read("safe") == 1.0
     assert inv.get("tau_L", "tau_R") == pytest.approx([0.0, 0.0], abs=1e-12)

@@ -105,7 +105,7 @@ impl Orientation {
         }
     }
 
-    /// Heading relative to the fall direction [deg]: across has the fall
+    /// Heading relative to the fall direction \[deg\]: across has the fall
     /// to the robot's right.
     pub fn heading_deg(self) -> f64 {
         match self {

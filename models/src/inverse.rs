@@ -43,8 +43,16 @@
 //!   rear on the longitudinal axis at `+-L1` and solves both sub-models; the
 //!   one whose castor force is positive is the one in contact (ch. 4.4).
 //!   The pitch balance, with the wheels' share of the normal forces moved
-//!   over, reads `P = x_castor f_t3z`: the two castors at `+-L1` get equal
-//!   and opposite forces, so one solve gives both.
+//!   over, reads `P = x_castor f_t3z`, so one balance gives both.
+//! - The castors are the forward model's ([`Castors`]), not table A.3's
+//!   massless points under the swivels: their 0.2 kg each ride with the base
+//!   at their wheel centres, the one in contact touches a trail `b_c`
+//!   behind its swivel (trailing the motion), and the robot rests pitched
+//!   onto it by the lift and the contacts' static penetrations, which moves
+//!   every mass `θ z` forward. So both models carry the same masses (test
+//!   1: 65.62 kg, the Adams model's 65.6) and stand alike: at rest the
+//!   forward model's loads are these to 0.1 N. [`Robot::with_point_castors`]
+//!   gives table A.3's castors back (and the forward model gets them too).
 //! - The drives' reaction on the base is the full torque `tau_tiy` (motor
 //!   stator and gearbox housing are fixed to the base), where table A.3
 //!   writes the approximation `-R f_cix` of eq. 4.23, which leaves out the
@@ -64,6 +72,7 @@
 #![allow(non_snake_case)]
 
 use crate::cart::Cart;
+use crate::contact::Contact;
 use crate::gearbox::TransmissionFriction;
 use crate::kinematics::Motion;
 use crate::robot::{BearingFriction, Hitch, Robot, Wheel};
@@ -95,8 +104,9 @@ pub struct InverseModel {
     pub x_m: f64,
     pub y_m: f64,
     pub z_m: f64,
-    /// Castor distance from the logic centre along the longitudinal axis \[m\].
-    pub L1: f64,
+    /// The castors (table 3.6 with the forward model's geometry, see
+    /// [`Castors`]).
+    pub castors: Castors,
     /// Hitch: ahead of and left of the base's mass centre, and its height
     /// above the ground (see the module doc) \[m\].
     pub x_L: f64,
@@ -120,6 +130,78 @@ pub struct InverseModel {
     pub mu_s: f64,
     pub margin: f64,
     pub tau_m_max: f64,
+}
+
+/// The merged castors as both models see them (table 3.6, A.6; the forward
+/// model's `body::castor` geometry), from the robot's `castor` quantities.
+///
+/// Each castor's mass rides with the base at its wheel centre, trailing for
+/// forward travel (swivel angle 0): the front one at `d + L1 − b_c`, the
+/// rear one at `d − L1 − b_c` from the logic centre, at the wheel-centre
+/// height `z_c = −R + r_c + ℓ` above the axle. The one on the ground
+/// touches it under its wheel centre, which trails its swivel's velocity
+/// (at rest, as the forward model starts: behind for forward travel). The
+/// robot is pitched onto it by `θ = (ℓ − δ_w + δ_c) / x_c`, `x_c` the
+/// contact's distance ahead of the axle: the lift `ℓ`, less the driving
+/// wheels' mean static penetration `δ_w`, plus the castor's `δ_c` (eq. 3.1
+/// at rest, [`Contact::static_penetration`], at the loads of the solve).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Castors {
+    /// Mass `m_c` \[kg\] of each merged castor (0: left out, as table A.3).
+    pub m_c: f64,
+    /// Swivel axis distance `L1` \[m\] from the base's mass centre.
+    pub L1: f64,
+    /// Trail `b_c` \[m\] of the wheel centre behind the swivel axis.
+    pub b_c: f64,
+    /// Wheel-centre height `z_c` \[m\] above the axle (negative: below).
+    pub z_c: f64,
+    /// Lift `ℓ` \[m\] above the driving wheels' contact plane.
+    pub lift: f64,
+    /// The driving wheels' and the castor's contact laws (table 3.11), for
+    /// their static penetrations.
+    pub wheel_contact: Contact,
+    pub castor_contact: Contact,
+}
+
+impl Castors {
+    /// The castors of `robot`.
+    pub fn new(robot: &Robot) -> Self {
+        let c = &robot.castor;
+        Self {
+            m_c: c.m_c,
+            L1: c.L1,
+            b_c: c.b_c,
+            z_c: -robot.driving_wheel.R + c.r_c + c.lift,
+            lift: c.lift,
+            wheel_contact: robot.wheel_contact,
+            castor_contact: robot.castor_contact,
+        }
+    }
+
+    /// How much deeper \[m\] the castor sinks than the driving wheels,
+    /// `δ_c − δ_w`, under the castor load `f_t3z` and the wheel loads `f_cz`
+    /// \[N\].
+    fn sink(&self, f_cz: [f64; 2], f_t3z: f64) -> f64 {
+        let w = &self.wheel_contact;
+        let delta_w = 0.5 * (w.static_penetration(f_cz[0]) + w.static_penetration(f_cz[1]));
+        self.castor_contact.static_penetration(f_t3z) - delta_w
+    }
+
+    /// The swivel axes' distances `d + L1`, `d − L1` \[m\] ahead of the
+    /// logic centre: front, rear.
+    fn swivels(&self, d: f64) -> [f64; 2] {
+        [d + self.L1, d - self.L1]
+    }
+
+    /// The wheel centre `[x, y]` \[m\] of the castor whose swivel is `x_s`
+    /// ahead of the logic centre, trailing the swivel's velocity `[v, omega
+    /// x_s]` in motion `(v, omega)`; at rest, behind it.
+    fn trailing(&self, x_s: f64, v: f64, omega: f64) -> [f64; 2] {
+        let (u_x, u_y) = (v, omega * x_s);
+        let speed = u_x.hypot(u_y);
+        let h = if speed > 0.0 { [u_x / speed, u_y / speed] } else { [1.0, 0.0] };
+        [x_s - self.b_c * h[0], -self.b_c * h[1]]
+    }
 }
 
 /// The 23 unknowns of eq. 4.24 (forces \[N\], torques [N m], robot frame).
@@ -194,7 +276,7 @@ impl InverseModel {
             x_m: u.x_m,
             y_m: u.y_m,
             z_m: u.z_m,
-            L1: robot.castor.L1,
+            castors: Castors::new(robot),
             x_L: robot.hitch.x_L,
             y_L: robot.hitch.y_L,
             z_L: robot.hitch.z_L,
@@ -210,8 +292,9 @@ impl InverseModel {
         }
     }
 
-    /// Checks the constants: masses, inertias, `c_v` and the torque limit
-    /// `>= 0`; `R`, `b1`, `L1`, `n`, `g`, `mu_s` `> 0`; the margin in
+    /// Checks the constants: masses, inertias, `c_v`, the torque limit and
+    /// the castors' trail and lift `>= 0`; `R`, `b1`, `L1`, `n`, `g`, `mu_s`
+    /// `> 0`; the margin in
     /// [0, 1); the friction lines valid. The error names the constant.
     pub fn validate(&self) -> Result<(), String> {
         for (name, value) in [
@@ -225,13 +308,16 @@ impl InverseModel {
             ("J_spin", self.J_spin),
             ("c_v", self.c_v),
             ("tau_m_max", self.tau_m_max),
+            ("m_c", self.castors.m_c),
+            ("b_c", self.castors.b_c),
+            ("lift", self.castors.lift),
         ] {
             crate::non_negative(name, value)?;
         }
         for (name, value) in [
             ("R", self.R),
             ("b1", self.b1),
-            ("L1", self.L1),
+            ("L1", self.castors.L1),
             ("n", self.n),
             ("g", self.g),
             ("mu_s", self.mu_s),
@@ -247,6 +333,7 @@ impl InverseModel {
             ("x_L", self.x_L),
             ("y_L", self.y_L),
             ("z_L", self.z_L),
+            ("z_c", self.castors.z_c),
         ] {
             crate::require(value.is_finite(), name, value, "finite")?;
         }
@@ -254,6 +341,8 @@ impl InverseModel {
         for friction in &self.transmission {
             friction.validate()?;
         }
+        self.castors.wheel_contact.validate()?;
+        self.castors.castor_contact.validate()?;
         Ok(())
     }
 
@@ -294,10 +383,26 @@ impl InverseModel {
         // Upper volume.
         let f_tm = [self.M_m * (g1 - a_m[0]), self.M_m * (g2 - a_m[1]), self.M_m * g3];
         let tau_tmz = -self.I_mzz * w_dot;
+        // The castors' masses, carried by the base: their load on it and its
+        // moments [roll, pitch, yaw] about the base's mass centre.
+        let c = &self.castors;
+        let (mut f_tc, mut m_tc) = ([0.0; 3], [0.0; 3]);
+        for x_s in c.swivels(d) {
+            let x = x_s - c.b_c;
+            let a = [v_dot - x * w * w, v * w + x * w_dot];
+            let f = [c.m_c * (g1 - a[0]), c.m_c * (g2 - a[1]), c.m_c * g3];
+            let r = [x - d, 0.0, c.z_c + self.h_b];
+            for i in 0..3 {
+                f_tc[i] += f[i];
+            }
+            m_tc[0] += r[1] * f[2] - r[2] * f[1];
+            m_tc[1] += r[2] * f[0] - r[0] * f[2];
+            m_tc[2] += r[0] * f[1] - r[1] * f[0];
+        }
         // Base x, y: the sums over both wheels of the forces on the base,
         // then of the contact forces (f_ti = f_ci + m_w (g - a_i)).
-        let sum_ftx = self.m_b * (a_b[0] - g1) - tow.f_tLx - f_tm[0];
-        let sum_fty = self.m_b * (a_b[1] - g2) - tow.f_tLy - f_tm[1];
+        let sum_ftx = self.m_b * (a_b[0] - g1) - tow.f_tLx - f_tm[0] - f_tc[0];
+        let sum_fty = self.m_b * (a_b[1] - g2) - tow.f_tLy - f_tm[1] - f_tc[1];
         let wheel_x = [self.m_w * (g1 - a_w[0][0]), self.m_w * (g1 - a_w[1][0])];
         let wheel_y = [self.m_w * (g2 - a_w[0][1]), self.m_w * (g2 - a_w[1][1])];
         let sum_fcx = sum_ftx - wheel_x[0] - wheel_x[1];
@@ -306,14 +411,20 @@ impl InverseModel {
         // Wheel roll: the gyroscopic moment of the spinning wheel.
         let tau_tx = [R * f_cy + self.I_wyy * w * th_dot[0], R * f_cy + self.I_wyy * w * th_dot[1]];
         // Base z: the normal forces on the base carry everything above the wheels.
-        let sum_ftz_and_castor = -f_tm[2] - self.m_b * g3;
-        // Base roll gives the difference of the wheels' normal forces.
+        let sum_ftz_and_castor = -f_tm[2] - f_tc[2] - self.m_b * g3;
+        // Base roll, but for the castor's share: the moments about the
+        // base's mass centre that the wheels' normal forces balance.
         let z_Lb = self.z_L - (R - self.h_b);
-        let diff_ftz = -(tau_tx[0] + tau_tx[1] - self.h_b * (f_ty[0] + f_ty[1])
-            + self.y_m * f_tm[2]
+        let roll = tau_tx[0] + tau_tx[1] - self.h_b * (f_ty[0] + f_ty[1]) + self.y_m * f_tm[2]
             - z_Lb * tow.f_tLy
-            - self.z_m * f_tm[1])
-            / b1;
+            - self.z_m * f_tm[1]
+            + m_tc[0];
+        // The weights' moment arm per radian of pitch: a nose-down pitch θ
+        // moves each mass θ z ahead (z above the axle), and the robot rests
+        // pitched onto its castor by the lift.
+        let weight_height =
+            -g3 * (self.M_m * (self.z_m - self.h_b) - self.m_b * self.h_b + 2.0 * c.m_c * c.z_c);
+        let castor_wheels = c.swivels(d).map(|x_s| c.trailing(x_s, v, w));
 
         let mut tau_a = [0.0; 2];
         let mut solution = Solution::default();
@@ -325,16 +436,34 @@ impl InverseModel {
             let pitch = sum_tau_ty + d * sum_ftz_and_castor + self.h_b * sum_ftx
                 - self.x_m * f_tm[2]
                 + z_Lb * tow.f_tLx
-                + self.z_m * f_tm[0];
-            // Castor at x = -L1 (rear) or +L1 (front) from the logic centre:
-            // with the wheels' share d (S - f_t3z) moved over, pitch = x f_t3z.
-            let rear = pitch / -self.L1;
-            let front = pitch / self.L1;
+                + self.z_m * f_tm[0]
+                + m_tc[1];
+            // The castor touches under its wheel centre [x, y] from the logic
+            // centre, at x + θ z_c once pitched by θ onto it: with the wheels'
+            // share d (S - f_t3z) moved over, pitch + θ W z = x f_t3z.
+            let load = |[x, _]: [f64; 2], theta: f64| {
+                (pitch + theta * weight_height) / (x + theta * c.z_c)
+            };
+            let [front, rear] = castor_wheels.map(|wheel| load(wheel, c.lift / wheel[0]));
             let castor_front = front >= 0.0 && (front > 0.0 || rear <= 0.0);
-            let f_t3z = if castor_front { front } else { rear };
-            let sum_ftz = sum_ftz_and_castor - f_t3z;
-            let f_tz = [(sum_ftz + diff_ftz) / 2.0, (sum_ftz - diff_ftz) / 2.0];
-            let f_cz = [f_tz[0] - self.m_w * g3, f_tz[1] - self.m_w * g3];
+            let wheel = castor_wheels[if castor_front { 0 } else { 1 }];
+            // The wheels take the rest: the sum, and the difference from the
+            // roll balance with the castor's share at its lateral offset.
+            let f_cz_with = |f_t3z: f64| {
+                let sum_ftz = sum_ftz_and_castor - f_t3z;
+                let diff_ftz = -(roll + wheel[1] * f_t3z) / b1;
+                [
+                    (sum_ftz + diff_ftz) / 2.0 - self.m_w * g3,
+                    (sum_ftz - diff_ftz) / 2.0 - self.m_w * g3,
+                ]
+            };
+            // The contacts' static penetrations at these loads add to the
+            // lift's pitch; one correction suffices, the loads hardly move
+            // with it (a gain of about 0.04).
+            let rigid = if castor_front { front } else { rear };
+            let f_t3z = load(wheel, (c.lift + c.sink(f_cz_with(rigid), rigid)) / wheel[0]);
+            let f_cz = f_cz_with(f_t3z);
+            let f_tz = [f_cz[0] + self.m_w * g3, f_cz[1] + self.m_w * g3];
             // Wheel yaw: vertical friction torque at the contact, opposing omega.
             let tau_tz = [
                 -self.c_v * w * f_cz[0] - self.I_wxx * w_dot,
@@ -422,16 +551,18 @@ mod tests {
     }
 
     #[test]
-    fn test_1_normal_forces_at_rest() {
-        // Ch. 5 test 1 as DESIGN section 8 reproduces it: 296.26 / 312.84 /
-        // 30.71 N on the front castor, 639.81 N in all (the thesis prints
-        // 296.3 / 312.8 / 30.75 N).
-        let s = at_rest(&model());
+    fn test_1_normal_forces_at_rest_without_the_castors_are_the_thesiss() {
+        // Ch. 5 test 1 of the mathematical model, which leaves the castors
+        // out, as DESIGN section 8 reproduces it: 296.26 / 312.84 / 30.71 N
+        // on the front castor, 639.81 N in all (the thesis prints 296.3 /
+        // 312.8 / 30.75 N). The thesis's model is level; the contacts'
+        // penetrations pitch ours by 0.2 mrad, which moves 0.02 N.
+        let s = at_rest(&InverseModel::new(&Robot::design().with_point_castors()));
         let f = &s.forces;
         assert!(s.castor_front, "the mass centre is ahead of the logic centre");
-        assert!((f.f_c1[2] - 296.26).abs() < 0.02, "{}", f.f_c1[2]);
-        assert!((f.f_c2[2] - 312.84).abs() < 0.02, "{}", f.f_c2[2]);
-        assert!((f.f_t3z - 30.71).abs() < 0.02, "{}", f.f_t3z);
+        assert!((f.f_c1[2] - 296.26).abs() < 0.04, "{}", f.f_c1[2]);
+        assert!((f.f_c2[2] - 312.84).abs() < 0.04, "{}", f.f_c2[2]);
+        assert!((f.f_t3z - 30.71).abs() < 0.04, "{}", f.f_t3z);
         assert!((f.f_c1[2] + f.f_c2[2] + f.f_t3z - 639.81).abs() < 0.02);
         for (thesis, ours) in [(296.3, f.f_c1[2]), (312.8, f.f_c2[2]), (30.75, f.f_t3z)] {
             assert!((thesis - ours).abs() < 0.5);
@@ -439,10 +570,56 @@ mod tests {
         assert!(s.safe && s.tau_L.abs() < 1e-12 && s.tau_R.abs() < 1e-12);
     }
 
+    #[test]
+    fn test_1_normal_forces_at_rest_with_the_castors_are_adamss() {
+        // The Adams model of test 1 carries the castors: 296.72 / 313.29 /
+        // 33.5 N, 643.51 N in all (65.6 kg). With their 0.4 kg, their trail
+        // and the rest pitch onto the front castor, the inverse model moves
+        // from its 296.26 / 312.84 / 30.71 N to within half a newton of each.
+        let robot = Robot::design();
+        let s = at_rest(&model());
+        let f = &s.forces;
+        assert!(s.castor_front);
+        for (adams, ours) in [(296.72, f.f_c1[2]), (313.29, f.f_c2[2]), (33.5, f.f_t3z)] {
+            assert!((adams - ours).abs() < 0.5, "{adams} vs {ours}");
+        }
+        let weight = robot.M_with_castors() * robot.g;
+        assert!((f.f_c1[2] + f.f_c2[2] + f.f_t3z - weight).abs() < 1e-9);
+        // The castors' masses sit a trail behind their swivels, so they
+        // take load off the front castor; the trail shortens its arm from
+        // L1 to L1 - b_c and the rest pitch moves the mass centre ahead:
+        // both put load on it.
+        let c = robot.castor;
+        // The level robot of table A.3 (massless castors, rigid contacts).
+        let mut level = InverseModel::new(&robot.with_point_castors());
+        level.castors.wheel_contact.k *= 1e9;
+        level.castors.castor_contact.k *= 1e9;
+        let massless = at_rest(&level);
+        let arm = c.L1 - c.b_c;
+        let castor_moment = c.m_c * robot.g * ((c.L1 - c.b_c) + (-c.L1 - c.b_c));
+        let untilted = (massless.forces.f_t3z * c.L1 + castor_moment) / arm;
+        // Pitched by θ onto the castor, the weight M g at the mass centre's
+        // height z_G above the axle (Robot::mass_centre, with the castors'
+        // wheel centres) moves θ z_G ahead, and the castor's contact, under
+        // its wheel centre at z_c, θ z_c. θ is the lift less the wheels'
+        // static penetration plus the castor's, over the arm.
+        let (wc, cc) = (robot.wheel_contact, robot.castor_contact);
+        let delta_w = 0.5 * (wc.static_penetration(f.f_c1[2]) + wc.static_penetration(f.f_c2[2]));
+        let theta = (c.lift - delta_w + cc.static_penetration(f.f_t3z)) / arm;
+        let z_c = -robot.driving_wheel.R + c.r_c + c.lift;
+        let weight_height = robot.g * (robot.M() * robot.mass_centre()[2] + 2.0 * c.m_c * z_c);
+        let tilted = (untilted * arm + theta * weight_height) / (arm + theta * z_c);
+        // 2.72 mrad (the lift's 2.35, the contacts' 0.37) of 643.7 N at
+        // 56.6 mm over the 212.5 mm arm: 0.47 N; the arm 0.2 mm shorter:
+        // 0.03 N more.
+        assert!((tilted - untilted - 0.50).abs() < 0.01, "{}", tilted - untilted);
+        assert!((f.f_t3z - tilted).abs() < 0.005, "{} vs {tilted}", f.f_t3z);
+    }
+
     /// Sum of the external forces on the robot: ground on both wheels, the
     /// castor, the tow and gravity on every mass.
     fn external(m: &InverseModel, s: &Solution, g: [f64; 3], tow: &Tow) -> [f64; 3] {
-        let mass = m.m_b + m.M_m + 2.0 * m.m_w;
+        let mass = m.m_b + m.M_m + 2.0 * m.m_w + 2.0 * m.castors.m_c;
         let f = &s.forces;
         let castor = [0.0, 0.0, f.f_t3z];
         let tow = [tow.f_tLx, tow.f_tLy, 0.0];
@@ -470,16 +647,21 @@ mod tests {
         let g = Slope { angle: 0.05, fall_direction: 2.0 }.gravity(9.81, 0.7);
         let (v, v_dot, w, w_dot) = (0.8, 0.6, 0.4, -0.9);
         let s = m.solve(&motion(v, v_dot, w, w_dot), g, &tow);
-        // Sum of m a over the four bodies (eq. 4.13-4.14); the wheels'
-        // b1 terms cancel between left and right.
+        // Sum of m a over the four bodies (eq. 4.13-4.14) and the two
+        // castors' masses at their trailing wheel centres; the wheels' b1
+        // terms cancel between left and right.
         let xm = m.d + m.x_m;
+        let c = &m.castors;
+        let x_c = [m.d + c.L1 - c.b_c, m.d - c.L1 - c.b_c];
         let ma = [
             m.m_b * (v_dot - m.d * w * w)
                 + m.m_w * 2.0 * v_dot
-                + m.M_m * (v_dot - m.y_m * w_dot - xm * w * w),
+                + m.M_m * (v_dot - m.y_m * w_dot - xm * w * w)
+                + x_c.iter().map(|x| c.m_c * (v_dot - x * w * w)).sum::<f64>(),
             m.m_b * (v * w + m.d * w_dot)
                 + m.m_w * 2.0 * v * w
-                + m.M_m * (v * w - m.y_m * w * w + xm * w_dot),
+                + m.M_m * (v * w - m.y_m * w * w + xm * w_dot)
+                + x_c.iter().map(|x| c.m_c * (v * w + x * w_dot)).sum::<f64>(),
             0.0,
         ];
         let f = external(&m, &s, g, &tow);
@@ -528,8 +710,11 @@ mod tests {
 
     #[test]
     fn a_tow_at_ground_height_changes_traction_but_not_load() {
-        // Braking with a cart that pushes on the hitch (f_tLx > 0).
-        let m = model();
+        // Braking with a cart that pushes on the hitch (f_tLx > 0), on
+        // contacts so stiff that the load does not change the pitch.
+        let mut m = model();
+        m.castors.wheel_contact.k *= 1e9;
+        m.castors.castor_contact.k *= 1e9;
         let stop = motion(0.5, -0.3, 0.0, 0.0);
         let alone = m.solve(&stop, FLAT, &Tow::default());
         let pushed = |z_L| {
@@ -543,11 +728,17 @@ mod tests {
             assert!((a - b).abs() < 1e-9, "{a} {b}");
         }
         // At z_L = 0.4 m the moment z_L f_tLx moves load onto the (front)
-        // castor: L1 df_t3z = z_L f_tLx, taken from the driving wheels.
+        // castor: x df_t3z = z_L f_tLx, taken from the driving wheels, with
+        // x the castor's arm: its trailing wheel centre L1 - b_c ahead of
+        // the axle, and θ z_c less for the pitch θ = ℓ/(L1 - b_c) of the
+        // lift on stiff contacts.
         let high = pushed(0.4);
         assert!(high.castor_front && alone.castor_front);
         let shift = high.forces.f_t3z - alone.forces.f_t3z;
-        assert!((shift - 0.4 * 60.0 / m.L1).abs() < 1e-9, "{shift}");
+        let c = m.castors;
+        let x = m.d + c.L1 - c.b_c;
+        let arm = x + c.lift / x * c.z_c;
+        assert!((shift - 0.4 * 60.0 / arm).abs() < 1e-6, "{shift}");
         let wheels = |s: &Solution| s.forces.f_c1[2] + s.forces.f_c2[2];
         assert!((wheels(&high) - wheels(&alone) + shift).abs() < 1e-9);
     }

@@ -288,7 +288,7 @@ impl CoSimModel for AgvBodyFmu {
                     drive reaction -tau a on the chassis (eq. 4.23)\n\
                     contact normal force: impact function of eq. 3.1 (k, e, c_max, d of table 3.11)\n\
                     contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
-                    castors: merged front and rear at +-L1 with trail b_c, lifted castor_lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
+                    castors: merged front and rear at +-L1 with trail b_c, lifted castor.lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
                     integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
     };
 
@@ -377,28 +377,26 @@ mod tests {
     }
 
     #[test]
-    fn at_rest_the_normal_forces_are_the_inverse_models() {
+    fn at_rest_the_normal_forces_are_the_adams_models() {
         let mut m = AgvBodyFmu::default();
         m.initialize().unwrap();
         steps(&mut m, 1000, 1e-3);
-        let (l, r) = (get(&m, "Fz_L"), get(&m, "Fz_R"));
-        assert!((l / 296.26 - 1.0).abs() < 0.01, "Fz_L = {l}");
-        assert!((r / 312.84 - 1.0).abs() < 0.01, "Fz_R = {r}");
-        assert!(get(&m, "Fz_front") > 30.0, "{}", get(&m, "Fz_front"));
+        // Ch. 5 test 1: the Adams model, with the castors, has 296.72 /
+        // 313.29 / 33.5 N.
+        for (name, adams) in [("Fz_L", 296.72), ("Fz_R", 313.29), ("Fz_front", 33.5)] {
+            assert!((get(&m, name) - adams).abs() < 0.5, "{name} = {}", get(&m, name));
+        }
         assert!(get(&m, "v").abs() < 1e-4 && get(&m, "x").abs() < 1e-4);
         assert!(!get_bool(&m, "wheel_lifted") && !get_bool(&m, "tipped_over"));
     }
 
     /// The prototype set through the unit's parameters stands as the
-    /// inverse model with the same robot says. The wheels within 1 %. The
-    /// castor that touches (the rear one: table 6.3's mass centre is 4.3 mm
-    /// behind the base's) trails outward, at L1 + b_c; the 0.5 mm castor
-    /// lift tilts the robot back by `theta = (lift - delta_w + delta_c) /
-    /// (L1 + b_c)` (the contacts' static penetrations), which moves the
-    /// prototype's high mass centre back by `h_G theta` over the wheels'
-    /// contact line. So the castor carries `(f_t3z L1 + W h_G theta) /
-    /// (L1 + b_c)`: 1.7 % above the inverse model's `f_t3z`, which sits at L1
-    /// on a level robot.
+    /// inverse model with the same robot says: the castor that touches is
+    /// the rear one (table 6.3's mass centre is 4.3 mm behind the base's),
+    /// trailing outward, at L1 + b_c, and the 0.5 mm lift tilts the robot
+    /// back onto it, less the contacts' static penetrations. The models
+    /// share the masses and that geometry; what the inverse model lacks is
+    /// the wheels' width (about 0.1 N, the body module's statics test).
     #[test]
     fn the_prototype_through_the_parameters_stands_as_the_inverse_model_says() {
         use agv_models::environment::{Slope, Tow};
@@ -415,10 +413,10 @@ mod tests {
                 count += 1;
             }
         }
-        // g; the driving wheel's 6; the castor's 9; the base's 6; the upper
+        // g; the driving wheel's 6; the castor's 10; the base's 6; the upper
         // volume's 5; the ratio and 3 inertias; the vertical friction; two
         // contacts of 8.
-        assert_eq!(count, 1 + 6 + 9 + 6 + 5 + 4 + 1 + 2 * 8);
+        assert_eq!(count, 1 + 6 + 10 + 6 + 5 + 4 + 1 + 2 * 8);
         m.initialize().unwrap();
         steps(&mut m, 1000, 1e-3);
 
@@ -428,26 +426,23 @@ mod tests {
             &Tow::default(),
         );
         let f = rest.forces;
-        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
         let (fz_l, fz_r, fz_rear) = (get(&m, "Fz_L"), get(&m, "Fz_R"), get(&m, "Fz_rear"));
-        assert!(rel(fz_l, f.f_c1[2]) < 0.01, "{fz_l} vs {}", f.f_c1[2]);
-        assert!(rel(fz_r, f.f_c2[2]) < 0.01, "{fz_r} vs {}", f.f_c2[2]);
+        assert!((fz_l - f.f_c1[2]).abs() < 0.1, "{fz_l} vs {}", f.f_c1[2]);
+        assert!((fz_r - f.f_c2[2]).abs() < 0.1, "{fz_r} vs {}", f.f_c2[2]);
         assert!(!rest.castor_front);
         assert_eq!(get(&m, "Fz_front"), 0.0);
+        assert!((fz_rear - f.f_t3z).abs() < 0.05, "{fz_rear} vs {}", f.f_t3z);
 
+        // Nose up (pitch is positive nose down) by the lift and the contacts'
+        // static penetrations over the rear castor's arm.
         let (c, wc, cc) = (proto.castor, proto.wheel_contact, proto.castor_contact);
-        let arm = c.L1 + c.b_c;
         let delta_w = 0.5 * (wc.static_penetration(fz_l) + wc.static_penetration(fz_r));
-        let lift = BodyParameters::default().castor_lift;
-        let theta = (lift - delta_w + cc.static_penetration(fz_rear)) / arm;
-        // Nose up (pitch is positive nose down).
-        assert!(rel(-get(&m, "pitch"), theta) < 0.05, "{} vs {theta}", get(&m, "pitch"));
-        let weight = proto.M_with_castors() * proto.g;
-        let h_g = proto.driving_wheel.R + proto.mass_centre()[2];
-        let rear = (f.f_t3z * c.L1 + weight * h_g * theta) / arm;
-        assert!(rel(fz_rear, rear) < 0.01, "{fz_rear} vs {rear}");
+        let theta = (c.lift - delta_w + cc.static_penetration(fz_rear)) / (c.L1 + c.b_c);
+        let pitch = -get(&m, "pitch");
+        assert!((pitch / theta - 1.0).abs() < 0.05, "{pitch} vs {theta}");
         // The whole weight, castors included.
-        assert!(rel(fz_l + fz_r + fz_rear, weight) < 1e-5);
+        let weight = proto.M_with_castors() * proto.g;
+        assert!((fz_l + fz_r + fz_rear - weight).abs() < 0.01);
     }
 
     #[test]

@@ -17,7 +17,8 @@
 //! The robot's quantities are parameters named as in the robot file, the
 //! ones [`InverseModel::new`] reads: `g`; the driving wheel's `R`, `m_w`,
 //! `I_wxx`, `b1`; the base's `m_b`, `I_bzz`, `d`, `h_b`; the whole
-//! `upper_volume`; `castor.L1`; the whole `hitch`; the whole `transmission`
+//! `upper_volume`; the castors' `m_c`, `r_c`, `b_c`, `L1` and `lift`
+//! (their mass and where they touch, as AgvBody has them); the whole `hitch`; the whole `transmission`
 //! (ratio, stiction zone, rotor inertias behind the spin inertia `J_spin =
 //! J_w + n^2 (J_mot + J_rid)` of eq. 4.18, and each line's friction of eq.
 //! 6.6 for `tau_mL`, `tau_mR`); `vertical_friction.c`; the `bearing`
@@ -285,7 +286,11 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             "driving_wheel.m_w",
             "driving_wheel.I_wxx",
             "driving_wheel.b1",
+            "castor.m_c",
+            "castor.r_c",
+            "castor.b_c",
             "castor.L1",
+            "castor.lift",
             "base.m_b",
             "base.I_bzz",
             "base.d",
@@ -409,10 +414,19 @@ mod tests {
 
     #[test]
     fn at_rest_the_forces_are_test_1s() {
+        // With the castors: within 0.5 N of the Adams model's 296.72 /
+        // 313.29 / 33.5 N (ch. 5 test 1).
         let m = with(&[]);
-        assert!((get(&m, "Fz_L") - 296.26).abs() < 0.02, "{}", get(&m, "Fz_L"));
-        assert!((get(&m, "Fz_R") - 312.84).abs() < 0.02, "{}", get(&m, "Fz_R"));
-        assert!((get(&m, "Fz_castor") - 30.71).abs() < 0.02);
+        for (name, adams) in [("Fz_L", 296.72), ("Fz_R", 313.29), ("Fz_castor", 33.5)] {
+            assert!((get(&m, name) - adams).abs() < 0.5, "{name} = {}", get(&m, name));
+        }
+        // Without them, as table A.3: the mathematical model's 296.26 /
+        // 312.84 / 30.71 N (DESIGN section 8), to the 0.02 N that the
+        // contacts' penetrations move by pitching the robot 0.2 mrad.
+        let m = with(&[("castor.m_c", 0.0), ("castor.b_c", 0.0), ("castor.lift", 0.0)]);
+        assert!((get(&m, "Fz_L") - 296.26).abs() < 0.04, "{}", get(&m, "Fz_L"));
+        assert!((get(&m, "Fz_R") - 312.84).abs() < 0.04, "{}", get(&m, "Fz_R"));
+        assert!((get(&m, "Fz_castor") - 30.71).abs() < 0.04);
         assert!(get_bool(&m, "castor_front"));
         assert!(get_bool(&m, "safe"));
         assert!(!get_bool(&m, "lift_L") && !get_bool(&m, "lift_R"));
@@ -560,9 +574,10 @@ mod tests {
                 count += 1;
             }
         }
-        // g; the wheel's 4; L1; the base's 4; the upper volume's 5; the
-        // hitch's 3; the transmission's 9; the bearing's 6; c; mu_s.
-        assert_eq!(count, 1 + 4 + 1 + 4 + 5 + 3 + 9 + 6 + 1 + 1);
+        // g; the wheel's 4; the castor's 5; the base's 4; the upper
+        // volume's 5; the hitch's 3; the transmission's 9; the bearing's 6;
+        // c; mu_s.
+        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 1 + 1);
         m.initialize().unwrap();
         let proto_model = InverseModel::new(&proto);
         assert_eq!(m.model, proto_model);

@@ -37,9 +37,12 @@ fn started(fmu: &Fmu, bearing_friction: bool) -> Instance {
 fn test_1_at_rest_then_a_hard_start_on_the_rear_castor() {
     let fmu = fmu();
     let mut inst = started(&fmu, false);
-    assert!((real(&fmu, &mut inst, "Fz_L") - 296.26).abs() < 0.02);
-    assert!((real(&fmu, &mut inst, "Fz_R") - 312.84).abs() < 0.02);
-    assert!((real(&fmu, &mut inst, "Fz_castor") - 30.71).abs() < 0.02);
+    // Ch. 5 test 1: the Adams model, which carries the castors as the
+    // design robot does, has 296.72 / 313.29 / 33.5 N.
+    for (name, adams) in [("Fz_L", 296.72), ("Fz_R", 313.29), ("Fz_castor", 33.5)] {
+        let ours = real(&fmu, &mut inst, name);
+        assert!((ours - adams).abs() < 0.5, "{name} = {ours}");
+    }
     assert!(boolean(&fmu, &mut inst, "castor_front"));
     assert!(boolean(&fmu, &mut inst, "safe"));
 

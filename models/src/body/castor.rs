@@ -27,10 +27,10 @@
 //!
 //! At `β = 0` the wheel trails behind its axis for forward travel (a front
 //! castor "trailing inward", at `L1 − b_c` from the axle; a rear one at
-//! `L1 + b_c`). The lift `ℓ` ([`super::BodyParameters::castor_lift`]) is
-//! the clearance of a castor's lowest point above the plane that touches the
-//! undeformed driving wheels, with the chassis level: the thesis shifts the
-//! castors "slightly above" without a value. The default 0.5 mm is the
+//! `L1 + b_c`). The lift `ℓ` (`castor.lift` of the robot, [`Castor::lift`])
+//! is the clearance of a castor's lowest point above the plane that touches
+//! the undeformed driving wheels, with the chassis level: the thesis shifts
+//! the castors "slightly above" without a value. The default 0.5 mm is the
 //! smallest round value above the driving wheels' static penetration
 //! (0.41–0.43 mm), so the front and the rear castors can never touch
 //! together, and the smallest lift pitches the chassis least away from the
@@ -112,6 +112,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+#[cfg(doc)]
+use crate::robot::Castor;
 use crate::robot::{CastorSide, Robot};
 
 /// Most castors a layout has: the real robot's four.
@@ -198,8 +200,8 @@ pub struct CastorGeometry {
 
 impl CastorGeometry {
     /// The castors of `robot` in `layout`, the four-castor pairs at `±y_c`
-    /// \[m\] from the longitudinal axis, with lift `lift` \[m\].
-    pub fn new(robot: &Robot, layout: CastorLayout, y_c: f64, lift: f64) -> Self {
+    /// \[m\] from the longitudinal axis.
+    pub fn new(robot: &Robot, layout: CastorLayout, y_c: f64) -> Self {
         let c = &robot.castor;
         let d = robot.base.d;
         let (front, rear) = (d + c.x(CastorSide::Front), d + c.x(CastorSide::Rear));
@@ -212,7 +214,7 @@ impl CastorGeometry {
         Self {
             layout,
             axis,
-            z: -robot.driving_wheel.R + c.r_c + lift,
+            z: -robot.driving_wheel.R + c.r_c + c.lift,
             b_c: c.b_c,
             r_c: c.r_c,
             half_length: 0.5 * c.s_c,
@@ -273,8 +275,9 @@ mod tests {
 
     #[test]
     fn trailing_front_castor_touches_at_l1_minus_the_trail() {
-        let r = Robot::design();
-        let g = CastorGeometry::new(&r, CastorLayout::Merged, 0.19, 1e-3);
+        let mut r = Robot::design();
+        r.castor.lift = 1e-3;
+        let g = CastorGeometry::new(&r, CastorLayout::Merged, 0.19);
         let (front, axle) = g.wheel(0, 0.0);
         assert_close(front.x, 0.2275 - 0.015, 1e-15);
         assert_eq!(front.y, 0.0);
@@ -294,8 +297,8 @@ mod tests {
     #[test]
     fn four_castors_sit_symmetric_about_both_axes_with_half_a_merged_castor_each() {
         let r = Robot::design();
-        let g = CastorGeometry::new(&r, CastorLayout::Four, 0.19, 1e-3);
-        let merged = CastorGeometry::new(&r, CastorLayout::Merged, 0.19, 1e-3);
+        let g = CastorGeometry::new(&r, CastorLayout::Four, 0.19);
+        let merged = CastorGeometry::new(&r, CastorLayout::Merged, 0.19);
         let expected = [(0.2125, 0.19), (0.2125, -0.19), (-0.2425, 0.19), (-0.2425, -0.19)];
         for (j, (x, y)) in expected.into_iter().enumerate() {
             let (centre, axle) = g.wheel(j, 0.0);

@@ -161,7 +161,7 @@ mod tests {
 
     fn with(layout: CastorLayout) -> (Robot, Chassis) {
         let robot = Robot::design();
-        let castors = CastorGeometry::new(&robot, layout, 0.19, 1e-3);
+        let castors = CastorGeometry::new(&robot, layout, 0.19);
         let parts = Chassis::parts(&robot, &castors, 0.372);
         (robot, Chassis::from_parts(&parts).unwrap())
     }
@@ -176,7 +176,7 @@ mod tests {
         assert_close(c.mass, robot.M_with_castors(), 1e-12);
         // Without the castors the mass centre is Robot::mass_centre().
         let castor_moment = {
-            let g = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19, 1e-3);
+            let g = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19);
             (g.wheel(0, 0.0).0 + g.wheel(1, 0.0).0) * robot.castor.m_c
         };
         let without = (c.centre * c.mass - castor_moment) / robot.M();
@@ -192,7 +192,7 @@ mod tests {
         // I_zz about the vertical axis through the logic centre.
         let d2 = c.centre.x.powi(2) + c.centre.y.powi(2);
         let I_zz_O = c.inertia[(2, 2)] + c.mass * d2;
-        let g = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19, 1e-3);
+        let g = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19);
         let castors: f64 =
             [0, 1].iter().map(|&s| robot.castor.m_c * g.wheel(s, 0.0).0.x.powi(2)).sum();
         assert_rel(I_zz_O, robot.J() + castors, 1e-12);
@@ -235,7 +235,7 @@ mod tests {
         let I = 0.5 * 2.5 + 23.0 * 0.372f64.powi(2) / 12.0;
         assert_eq!(format!("{I:.1}"), "1.5");
         let (robot, _) = design();
-        let castors = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19, 1e-3);
+        let castors = CastorGeometry::new(&robot, CastorLayout::Merged, 0.19);
         let upper = Chassis::parts(&robot, &castors, 0.372)[1];
         assert_close(upper.I.x, 0.5 * 3.78 + 57.9 * 0.372f64.powi(2) / 12.0, 1e-12);
         assert_eq!(format!("{:.2}", upper.I.x), "2.56");

@@ -60,8 +60,13 @@ pub(super) struct Eval {
 
 impl Model {
     pub(super) fn new(robot: &Robot, params: BodyParameters) -> Result<Self, String> {
-        let castors =
-            CastorGeometry::new(robot, params.castor_layout, params.castor_y, params.castor_lift);
+        if params.castor_friction && robot.castor.I_czz <= 0.0 {
+            return Err(format!(
+                "castor.I_czz = {}: castor friction swivels each castor, which needs its vertical inertia > 0",
+                robot.castor.I_czz
+            ));
+        }
+        let castors = CastorGeometry::new(robot, params.castor_layout, params.castor_y);
         let parts = Chassis::parts(robot, &castors, params.upper_volume_height);
         let w = &robot.driving_wheel;
         Ok(Self {

@@ -7,11 +7,11 @@
 //! height, roll and pitch on the model's own geometry (Newton iteration),
 //! the castors trailing; with four castors the pair's mean penetration is
 //! that of half the merged castor's load (three unknowns cannot set four
-//! contacts: the roll shares the pair). What remains to settle is the
-//! difference of the two models (the castors' 0.4 kg, the trail, the
-//! pair's share): about 2 N, settled
-//! within 0.5 s (the chassis's pitch on the soft castor contact is the
-//! slowest mode).
+//! contacts: the roll shares the pair). The two models carry the same
+//! masses and castor geometry, so what remains to settle is what the
+//! inverse model does not have (the wheels' width, 0.07 N; with four
+//! castors, the pair's share), settled within 0.5 s (the chassis's pitch on
+//! the soft castor contact is the slowest mode).
 
 use nalgebra::{UnitQuaternion, Vector3};
 

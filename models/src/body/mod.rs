@@ -82,7 +82,7 @@
 //! at each end at `(d ± L1, ±castor_y)` (default `castor_y = 0.19 m`, from
 //! the base's size), each with half a merged castor's mass and inertias so
 //! that the chassis weighs the same 65.62 kg. Each castor has the trail
-//! `b_c` and table 3.11's castor contact, and is lifted `castor_lift` above
+//! `b_c` and table 3.11's castor contact, and is lifted `castor.lift` above
 //! the plane of the driving wheels, so that the front castors and the rear
 //! ones never touch together. With four castors the robot stands on four
 //! contacts, the two driving wheels and the lower pair: hyperstatic for
@@ -93,6 +93,19 @@
 //! freely) and self-aligns each castor through the trail; off (ch. 5, the
 //! default) a castor carries only its normal force and trails the motion of
 //! its mount kinematically.
+//!
+//! # What the contacts' compliance shows
+//!
+//! The contacts are the thesis's Adams law (eq. 3.1, table 3.11): a driving
+//! wheel under its own load is damped about critically, but the chassis
+//! pitching on the soft castor contact is under-damped. After a torque step
+//! the castor's load rings at about 5 Hz with a damping ratio of 0.22: it
+//! overshoots its new level by half the step and settles to 10 % within
+//! 0.3 s (the closed form of one damped contact, which `tests_ringing`
+//! checks the body against). A step large enough to nearly unload the
+//! castor (test 4's start: 33 N down to a few newtons) rings longer, since
+//! the damping ramps to zero over the last `d = 0.1 mm`. The wheels' loads
+//! and the path hardly feel it; a rigid contact would step once.
 //!
 //! # Linearisation
 //!
@@ -106,6 +119,7 @@
 //! The revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
 //! resistance, a towed cart (DESIGN §5 lists one among AgvBody's
 //! parameters), and the upper volume's springs of ch. 4.1 item 4 (rigid
+//! here).
 //!
 //! # Validation
 //!
@@ -137,6 +151,8 @@ mod wheel_contact;
 mod tests;
 #[cfg(test)]
 mod tests_four_castors;
+#[cfg(test)]
+mod tests_ringing;
 
 pub use castor::CastorLayout;
 pub use integration::{BodyInputs, BodyStats};

@@ -20,9 +20,6 @@ pub struct BodyParameters {
     pub castor_y: f64,
     /// Castor friction (lateral, self-aligning) on. Ch. 5 has it off.
     pub castor_friction: bool,
-    /// Castor lift `ℓ` \[m\]: clearance of a castor above the plane of the
-    /// undeformed driving wheels with the chassis level (`castor` module).
-    pub castor_lift: f64,
     /// Height `H` \[m\] of the column that approximates the upper volume's
     /// roll and pitch inertia (`chassis` module): table 3.8's `L_BS`.
     pub upper_volume_height: f64,
@@ -41,7 +38,7 @@ pub struct BodyParameters {
 
 impl Default for BodyParameters {
     /// Flat ground, the merged castors (`castor_y = 0.19 m` for the four),
-    /// castor friction off (ch. 5), 0.5 mm lift, `H = 0.372 m`, `v_a = 1
+    /// castor friction off (ch. 5), `H = 0.372 m`, `v_a = 1
     /// mm/s`, `rtol = 1e-6`, `atol = 1e-8` (module doc), 5 cm, 30°.
     fn default() -> Self {
         Self {
@@ -49,7 +46,6 @@ impl Default for BodyParameters {
             castor_layout: CastorLayout::Merged,
             castor_y: 0.19,
             castor_friction: false,
-            castor_lift: 0.5e-3,
             upper_volume_height: 0.372,
             align_speed: 1e-3,
             rtol: 1e-6,
@@ -61,13 +57,12 @@ impl Default for BodyParameters {
 }
 
 impl BodyParameters {
-    /// Checks the slope, positive castor spacing, lift, height, speed,
+    /// Checks the slope, positive castor spacing, height, speed,
     /// tolerances and limits (tip angle in (0, π/2]); the error names the
     /// parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.slope.validate()?;
         crate::positive("castor_y", self.castor_y)?;
-        crate::positive("castor_lift", self.castor_lift)?;
         crate::positive("upper_volume_height", self.upper_volume_height)?;
         crate::positive("align_speed", self.align_speed)?;
         crate::positive("rtol", self.rtol)?;

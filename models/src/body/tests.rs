@@ -79,7 +79,7 @@ fn starts_at_the_inverse_models_static_loads() {
     let robot = Robot::design();
     let (wc, cc, c) = (robot.wheel_contact, robot.castor_contact, robot.castor);
     let delta_w = 0.5 * (wc.static_penetration(f.f_c1[2]) + wc.static_penetration(f.f_c2[2]));
-    let lift = BodyParameters::default().castor_lift;
+    let lift = Robot::design().castor.lift;
     let pitch = (lift - delta_w + cc.static_penetration(f.f_t3z)) / (c.L1 - c.b_c);
     assert_rel(body.pitch(), pitch, 0.02);
     // The heavier right wheel sinks deeper: left side up.
@@ -90,24 +90,45 @@ fn starts_at_the_inverse_models_static_loads() {
     assert!(!body.wheel_lifted() && !body.tipped_over());
 }
 
-/// Test 1: settled at rest on flat ground.
+/// Test 1: settled at rest on flat ground, the body carries the inverse
+/// model's loads: the same masses (the castors' too), the castor touching a
+/// trail behind its swivel, the robot pitched onto it by the lift.
 #[test]
 fn statics_agree_with_the_inverse_model() {
-    let mut body = design_body(BodyParameters::default());
-    drive(&mut body, |_| Motion::default(), 1.0, 1.5, H);
-    let f = inverse_at_rest(Slope::default()).forces;
-    // Driving wheels within 1 % of 296.26 / 312.84 N.
-    assert_rel(body.Fz_L(), f.f_c1[2], 0.01);
-    assert_rel(body.Fz_R(), f.f_c2[2], 0.01);
-    // The front castor touches, trailing inward: at L1 − b_c from the axle
-    // it carries the inverse model's 30.71 N times L1/(L1 − b_c) = 32.88 N.
-    let c = Robot::design().castor;
-    assert_rel(body.Fz_front(), f.f_t3z * c.L1 / (c.L1 - c.b_c), 0.01);
-    assert_eq!(body.Fz_rear(), 0.0);
-    // It stays put.
-    assert!(body.x().hypot(body.y()) < 1e-3 * 1e-3, "drift {} {}", body.x(), body.y());
-    assert!(body.psi().abs() < 1e-6 && body.v().abs() < 1e-6);
-    assert!(body.lift_off_time().is_none() && body.tip_over_time().is_none());
+    let settled = |robot: &Robot| {
+        let mut body = Body::new(robot, BodyParameters::default(), Pose::default()).unwrap();
+        drive_with(&InverseModel::new(robot), &mut body, |_| Motion::default(), 1.0, 1.5, H);
+        let f = InverseModel::new(robot)
+            .solve(&Motion::default(), [0.0, 0.0, -robot.g], &Tow::default())
+            .forces;
+        let body_loads = [body.Fz_L(), body.Fz_R(), body.Fz_front()];
+        let gaps = [body.Fz_L() - f.f_c1[2], body.Fz_R() - f.f_c2[2], body.Fz_front() - f.f_t3z];
+        eprintln!("body {body_loads:?}, body - inverse {gaps:?}, pitch {}", body.pitch());
+        assert_eq!(body.Fz_rear(), 0.0);
+        assert!(body.x().hypot(body.y()) < 1e-6, "drift {} {}", body.x(), body.y());
+        assert!(body.psi().abs() < 1e-6 && body.v().abs() < 1e-6);
+        assert!(body.lift_off_time().is_none() && body.tip_over_time().is_none());
+        gaps
+    };
+    // The whole weight and the castor to 10 mN: the inverse model pitches
+    // the robot onto the castor by the lift and the contacts' static
+    // penetrations, as the body settles. What is left is the wheels' width,
+    // which the inverse model does not have: the right wheel, 17 N heavier,
+    // sinks deeper, the body rolls 41 µrad, and both wheels' pressure
+    // centres move 0.07 mm across their 5 cm width (the two-edge patch of
+    // `wheel_contact`): 0.04 N·m of roll, 0.07 N from the right wheel to
+    // the left.
+    let design = Robot::design();
+    let [l, r, c] = settled(&design);
+    assert!((l + r + c).abs() < 0.01, "total {}", l + r + c);
+    assert!(c.abs() < 0.01, "castor {c}");
+    assert!(l.abs() < 0.1 && r.abs() < 0.1, "wheels {l} {r}");
+    // A wheel a hundredth as wide takes the roll's share away: then each
+    // wheel agrees to 0.02 N.
+    let mut narrow = design;
+    narrow.driving_wheel.s_w /= 100.0;
+    let [l, r, c] = settled(&narrow);
+    assert!(l.abs() < 0.02 && r.abs() < 0.02 && c.abs() < 0.01, "{l} {r} {c}");
 }
 
 /// The sum of the normal forces carries the whole weight.
@@ -285,18 +306,14 @@ fn spinning_in_place_follows_the_nominal_yaw_rate() {
 /// torques: the loads agree and the wheels creep at the friction law's
 /// creep speed, the robot slower.
 ///
-/// The inverse model leaves out the castors' 0.4 kg (test 1's difference
-/// between the models); its torques hold 0.6 % too little weight, and the
-/// rest accelerates the rolling robot by about 3 mm/s², with no slip at all.
-/// Here they are the inverse model's for the body's mass.
+/// The torques are the inverse model's, which carries the castors' mass as
+/// the body does: with it left out, they would hold 0.6 % too little weight,
+/// and the rest would accelerate the rolling robot by about 3 mm/s².
 #[test]
 fn holding_on_a_5_degree_slope_creeps_at_the_regularised_friction_speed() {
     let slope = Slope { angle: 5f64.to_radians(), fall_direction: 0.0 };
     let mut body = design_body(BodyParameters { slope, ..Default::default() });
-    let robot = Robot::design();
-    let mut inverse = InverseModel::new(&robot);
-    inverse.m_b += 2.0 * robot.castor.m_c;
-    drive_with(&inverse, &mut body, |_| Motion::default(), 1.0, 1.0, H);
+    drive(&mut body, |_| Motion::default(), 1.0, 1.0, H);
     let f = inverse_at_rest(slope).forces;
     assert_rel(body.Fz_L(), f.f_c1[2], 0.01);
     assert_rel(body.Fz_R(), f.f_c2[2], 0.01);
@@ -421,7 +438,6 @@ fn bad_parameters_are_named() {
     let robot = Robot::design();
     let bad = |p: BodyParameters| Body::new(&robot, p, Pose::default()).unwrap_err();
     let d = BodyParameters::default();
-    assert!(bad(BodyParameters { castor_lift: 0.0, ..d }).contains("castor_lift"));
     assert!(bad(BodyParameters { rtol: f64::NAN, ..d }).contains("rtol"));
     assert!(bad(BodyParameters { tip_angle: 2.0, ..d }).contains("tip_angle"));
     let steep = Slope { angle: 2.0, ..Slope::default() };
@@ -429,4 +445,12 @@ fn bad_parameters_are_named() {
     let mut r = Robot::design();
     r.driving_wheel.R = -1.0;
     assert!(Body::new(&r, d, Pose::default()).unwrap_err().contains("driving_wheel.R"));
+    // Massless castors (table A.3's robot) stand, but cannot swivel by friction.
+    let mut massless = Robot::design();
+    (massless.castor.m_c, massless.castor.I_cxx, massless.castor.I_cyy) = (0.0, 0.0, 0.0);
+    massless.castor.I_czz = 0.0;
+    assert!(Body::new(&massless, d, Pose::default()).is_ok());
+    let swivelling = BodyParameters { castor_friction: true, ..d };
+    let err = Body::new(&massless, swivelling, Pose::default()).unwrap_err();
+    assert!(err.contains("castor.I_czz"), "{err}");
 }

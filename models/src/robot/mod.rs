@@ -180,6 +180,18 @@ impl Robot {
         }
     }
 
+    /// This robot with its castors as table A.3 has them: massless (`m_c`
+    /// and the castor inertias 0), touching the ground under their swivels
+    /// (`b_c = 0`), level with the driving wheels (`lift = 0`). Both models
+    /// then leave the castors' mass and geometry out: for the design robot,
+    /// the thesis's mathematical model of ch. 5 test 1 (65.2 kg against
+    /// Adams's 65.6 kg).
+    pub fn with_point_castors(mut self) -> Self {
+        let c = &mut self.castor;
+        (c.m_c, c.I_cxx, c.I_cyy, c.I_czz, c.b_c, c.lift) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        self
+    }
+
     /// Checks every part; the error names the first bad field by its path,
     /// e.g. `driving_wheel.R must be finite and > 0, got 0`.
     pub fn validate(&self) -> Result<(), String> {
@@ -198,9 +210,9 @@ impl Robot {
         within("supply", self.supply.validate())
     }
 
-    /// Total mass `M = M_m + m_b + 2 m_w` \[kg\] of the robot without cart: the
-    /// four parts of the Newton–Euler model (ch. 4.2, table A.3); the castors
-    /// are not in it (test 1: 65.2 kg, against Adams's 65.6 kg with them).
+    /// Total mass `M = M_m + m_b + 2 m_w` \[kg\] of the robot without cart and
+    /// castors: the four parts of table A.3 (ch. 4.2; test 1: 65.2 kg,
+    /// against Adams's 65.6 kg with the castors, [`Self::M_with_castors`]).
     pub fn M(&self) -> f64 {
         self.upper_volume.M_m + self.base.m_b + 2.0 * self.driving_wheel.m_w
     }

@@ -97,6 +97,12 @@ pub struct Castor {
     /// Distance `L1` \[m\] of each castor's joint from the base mass centre along
     /// the longitudinal axis (table A.6); see the module doc for the sign.
     pub L1: f64,
+    /// Lift `ℓ` \[m\]: clearance of a castor's lowest point above the plane
+    /// of the driving wheels' contacts, with the chassis level. The thesis
+    /// sets the castors "slightly above" the ground without a value; with a
+    /// lift the front and the rear castor never touch together, and the
+    /// robot rests pitched onto one of them by `ℓ/(L1 ∓ b_c)`.
+    pub lift: f64,
 }
 
 impl Default for Castor {
@@ -112,23 +118,31 @@ impl Default for Castor {
             I_cyy: 0.31e-4,
             I_czz: 0.30e-4,
             L1: 0.2275,
+            lift: 0.5e-3,
         }
     }
 }
 
 impl Castor {
-    /// Checks that every field is finite and `> 0`, except the trail `b_c`
-    /// (finite and `>= 0`); the error names the first bad field.
+    /// Checks that the sizes `r_c`, `h_c`, `s_c` and `L1` are finite and
+    /// `> 0`, and the mass, the inertias, the trail and the lift finite and
+    /// `>= 0`; the error names the first bad field.
+    ///
+    /// A zero mass (and inertias) leaves the castors' mass out of every
+    /// model, as table A.3 does; a zero trail and lift put the contact under
+    /// the swivel, level with the driving wheels. Both models read the same
+    /// values, so what one leaves out the other does too.
     pub fn validate(&self) -> Result<(), String> {
-        crate::positive("m_c", self.m_c)?;
+        crate::non_negative("m_c", self.m_c)?;
         crate::positive("r_c", self.r_c)?;
         crate::positive("h_c", self.h_c)?;
         crate::positive("s_c", self.s_c)?;
         crate::non_negative("b_c", self.b_c)?;
-        crate::positive("I_cxx", self.I_cxx)?;
-        crate::positive("I_cyy", self.I_cyy)?;
-        crate::positive("I_czz", self.I_czz)?;
-        crate::positive("L1", self.L1)
+        crate::non_negative("I_cxx", self.I_cxx)?;
+        crate::non_negative("I_cyy", self.I_cyy)?;
+        crate::non_negative("I_czz", self.I_czz)?;
+        crate::positive("L1", self.L1)?;
+        crate::non_negative("lift", self.lift)
     }
 
     /// Table A.3's signed `L1` \[m\] for the sub-model with the castor on

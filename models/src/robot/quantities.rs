@@ -97,6 +97,7 @@ pub static QUANTITIES: &[Quantity] = &[
         "m",
         "distance L1 of each castor's swivel from the base mass centre (table A.6)"
     ),
+    quantity!(castor.lift, "m", "castor's clearance above the driving wheels' contact plane"),
     // ---- the base (tables 3.7, A.5, A.6) ----
     quantity!(base.m_b, "kg", "base mass m_b (table A.5)"),
     quantity!(base.I_bxx, "kg.m2", "base's longitudinal inertia J_bx (table 3.7)"),

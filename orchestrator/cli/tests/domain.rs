@@ -62,10 +62,11 @@ fn inverse_along_test_4_starts_with_test_1_and_ends_turned_by_90_degrees() {
     let to = header.iter().position(|h| h == "tau_L").unwrap();
     assert_eq!(to - from - 1, 23, "{header:?}");
 
-    // Test 1's static normal forces (DESIGN section 8) at t = 0.
+    // Test 1's static normal forces at t = 0: the design robot carries its
+    // castors, as the Adams model does (296.72 / 313.29 / 33.5 N).
     let at = |name: &str, row: usize| column(&header, &rows, name)[row];
-    for (name, value) in [("f_c1z", 296.26), ("f_c2z", 312.84), ("f_t3z", 30.71)] {
-        assert!((at(name, 0) - value).abs() < 0.02, "{name} = {}", at(name, 0));
+    for (name, adams) in [("f_c1z", 296.72), ("f_c2z", 313.29), ("f_t3z", 33.5)] {
+        assert!((at(name, 0) - adams).abs() < 0.5, "{name} = {}", at(name, 0));
     }
     assert_eq!(at("castor_front", 0), 1.0);
 

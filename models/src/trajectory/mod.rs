@@ -9,7 +9,7 @@
 //!
 //! The module reads in four parts: the [`Profile`] of [`Phase`]s and its
 //! evaluation (`profile.rs`), the pose of eq. 5.2 along a phase
-//! (`pose.rs`), the thesis's scenarios and test profiles (`scenarios.rs`,
+//! (`pose.rs`), the thesis's scenarios and test profiles (`scenarios/`,
 //! built by `builder.rs`), and the `Trajectory` unit's nine-phase family with
 //! its reference step (`family.rs`).
 

@@ -18,12 +18,14 @@
 //! ones [`InverseModel::new`] reads: `g`; the driving wheel's `R`, `m_w`,
 //! `I_wxx`, `b1`; the base's `m_b`, `I_bzz`, `d`, `h_b`; the whole
 //! `upper_volume`; the castors' `m_c`, `r_c`, `b_c`, `L1` and `lift`
-//! (their mass and where they touch, as AgvBody has them); the whole `hitch`; the whole `transmission`
-//! (ratio, stiction zone, rotor inertias behind the spin inertia `J_spin =
-//! J_w + n^2 (J_mot + J_rid)` of eq. 4.18, and each line's friction of eq.
-//! 6.6 for `tau_mL`, `tau_mR`); `vertical_friction.c`; the `bearing`
-//! friction of eq. 4.4-4.5, used when `bearing_friction` is on; and the
-//! safety check's friction coefficient, the driving wheel's
+//! (their mass and where they touch, as AgvBody has them); the whole
+//! `hitch`; the whole `transmission` (ratio, stiction zone, rotor inertias
+//! behind the spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)` of eq.
+//! 4.18, and each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`);
+//! `vertical_friction.c`; the `bearing` friction of eq. 4.4-4.5, used when
+//! `bearing_friction` is on; the stiffness `k` and exponent `e` of both
+//! contacts (their static penetrations pitch the robot onto its castor);
+//! and the safety check's friction coefficient, the driving wheel's
 //! `wheel_contact.mu_s` (0.6). So one robot description binds this unit and
 //! the others alike. The unit's own parameters are the rest of the safety
 //! check (`margin`, `tau_m_max`), the slope, the cart and
@@ -300,7 +302,11 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             "transmission",
             "bearing",
             "vertical_friction",
+            "wheel_contact.k",
+            "wheel_contact.e",
             "wheel_contact.mu_s",
+            "castor_contact.k",
+            "castor_contact.e",
         ],
     )
 });
@@ -576,8 +582,8 @@ mod tests {
         }
         // g; the wheel's 4; the castor's 5; the base's 4; the upper
         // volume's 5; the hitch's 3; the transmission's 9; the bearing's 6;
-        // c; mu_s.
-        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 1 + 1);
+        // c; the wheel contact's k, e, mu_s; the castor contact's k, e.
+        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 1 + 3 + 2);
         m.initialize().unwrap();
         let proto_model = InverseModel::new(&proto);
         assert_eq!(m.model, proto_model);

@@ -102,10 +102,12 @@
 //! the castor's load rings at about 5 Hz with a damping ratio of 0.22: it
 //! overshoots its new level by half the step and settles to 10 % within
 //! 0.3 s (the closed form of one damped contact, which `tests_ringing`
-//! checks the body against). A step large enough to nearly unload the
-//! castor (test 4's start: 33 N down to a few newtons) rings longer, since
-//! the damping ramps to zero over the last `d = 0.1 mm`. The wheels' loads
-//! and the path hardly feel it; a rigid contact would step once.
+//! checks the body against). Test 4's start (1.3 N·m on each wheel) swings
+//! it from 33 N to 7.5 N and back to 20 N before it settles at 15.5 N. A
+//! step that leaves the castor less than about 5 N rings longer, as the
+//! damping ramps to zero over the last `d = 0.1 mm` of penetration. The
+//! wheels' loads and the path hardly feel it; a rigid contact would step
+//! once.
 //!
 //! # Linearisation
 //!

@@ -1,0 +1,176 @@
+//! The solve of table A.3 (eq. 4.24) for one motion and load case, by
+//! elimination in closed form in the order of the module doc's 'How it is
+//! solved', with the castors' masses, trail and pitch of
+//! [`Castors`](super::Castors).
+//!
+//! With the bearing friction on, the elimination is repeated until the
+//! friction torques it depends on settle (a fixed point; see the choices in
+//! the `inverse` module doc).
+
+use super::{Forces, InverseModel, Solution};
+use crate::cart::Cart;
+use crate::environment::{Slope, Tow};
+use crate::kinematics::Motion;
+use crate::robot::Hitch;
+
+impl InverseModel {
+    /// The load case composed and solved: gravity in the robot frame at
+    /// heading `psi` \[rad\] on `slope` ([`Slope::gravity`], ch. 4.1 item 6),
+    /// the tow of `cart` hitched at the model's `x_L`, `y_L`, `z_L` (eq.
+    /// 4.25–4.26; `None`: no cart, no tow), and table A.3 solved for
+    /// `motion` ([`Self::solve`]). Returns the solution and the tow it used.
+    pub fn solve_towing(
+        &self,
+        motion: &Motion,
+        slope: &Slope,
+        psi: f64,
+        cart: Option<&Cart>,
+    ) -> (Solution, Tow) {
+        let g = slope.gravity(self.g, psi);
+        let hitch = Hitch { x_L: self.x_L, y_L: self.y_L, z_L: self.z_L };
+        let tow = cart.map_or(Tow::default(), |c| c.tow(motion, g, &hitch));
+        (self.solve(motion, g, &tow), tow)
+    }
+
+    /// Solves table A.3 for `motion`, with gravity `g_r` in the robot frame
+    /// ([`Slope::gravity`]) and a tow load.
+    pub fn solve(&self, m: &Motion, g_r: [f64; 3], tow: &Tow) -> Solution {
+        let Self { d, b1, R, .. } = *self;
+        let (v, v_dot, w, w_dot) = (m.v, m.v_dot, m.omega, m.omega_dot);
+        let [g1, g2, g3] = g_r;
+        // Wheel speeds and accelerations (eq. 5.1).
+        let th_dot = [(v - b1 * w) / R, (v + b1 * w) / R];
+        let th_ddot = [(v_dot - b1 * w_dot) / R, (v_dot + b1 * w_dot) / R];
+        // Accelerations of the parts (eq. 4.13-4.14): base, wheels, upper volume.
+        let a_b = [v_dot - d * w * w, v * w + d * w_dot];
+        let a_w =
+            [[v_dot - b1 * w_dot, v * w - b1 * w * w], [v_dot + b1 * w_dot, v * w + b1 * w * w]];
+        let xm = d + self.x_m;
+        let a_m = [v_dot - self.y_m * w_dot - xm * w * w, v * w - self.y_m * w * w + xm * w_dot];
+
+        // Upper volume.
+        let f_tm = [self.M_m * (g1 - a_m[0]), self.M_m * (g2 - a_m[1]), self.M_m * g3];
+        let tau_tmz = -self.I_mzz * w_dot;
+        // The castors' masses, carried by the base: their load on it and its
+        // moments [roll, pitch, yaw] about the base's mass centre.
+        let c = &self.castors;
+        let (mut f_tc, mut m_tc) = ([0.0; 3], [0.0; 3]);
+        for x_s in c.swivels(d) {
+            let x = x_s - c.b_c;
+            let a = [v_dot - x * w * w, v * w + x * w_dot];
+            let f = [c.m_c * (g1 - a[0]), c.m_c * (g2 - a[1]), c.m_c * g3];
+            let r = [x - d, 0.0, c.z_c + self.h_b];
+            for i in 0..3 {
+                f_tc[i] += f[i];
+            }
+            m_tc[0] += r[1] * f[2] - r[2] * f[1];
+            m_tc[1] += r[2] * f[0] - r[0] * f[2];
+            m_tc[2] += r[0] * f[1] - r[1] * f[0];
+        }
+        // Base x, y: the sums over both wheels of the forces on the base,
+        // then of the contact forces (f_ti = f_ci + m_w (g - a_i)).
+        let sum_ftx = self.m_b * (a_b[0] - g1) - tow.f_tLx - f_tm[0] - f_tc[0];
+        let sum_fty = self.m_b * (a_b[1] - g2) - tow.f_tLy - f_tm[1] - f_tc[1];
+        let wheel_x = [self.m_w * (g1 - a_w[0][0]), self.m_w * (g1 - a_w[1][0])];
+        let wheel_y = [self.m_w * (g2 - a_w[0][1]), self.m_w * (g2 - a_w[1][1])];
+        let sum_fcx = sum_ftx - wheel_x[0] - wheel_x[1];
+        let f_cy = (sum_fty - wheel_y[0] - wheel_y[1]) / 2.0;
+        let f_ty = [f_cy + wheel_y[0], f_cy + wheel_y[1]];
+        // Wheel roll: the gyroscopic moment of the spinning wheel.
+        let tau_tx = [R * f_cy + self.I_wyy * w * th_dot[0], R * f_cy + self.I_wyy * w * th_dot[1]];
+        // Base z: the normal forces on the base carry everything above the wheels.
+        let sum_ftz_and_castor = -f_tm[2] - f_tc[2] - self.m_b * g3;
+        // Base roll, but for the castor's share: the moments about the
+        // base's mass centre that the wheels' normal forces balance.
+        let z_Lb = self.z_L - (R - self.h_b);
+        let roll = tau_tx[0] + tau_tx[1] - self.h_b * (f_ty[0] + f_ty[1]) + self.y_m * f_tm[2]
+            - z_Lb * tow.f_tLy
+            - self.z_m * f_tm[1]
+            + m_tc[0];
+        // The weights' moment arm per radian of pitch: a nose-down pitch θ
+        // moves each mass θ z ahead (z above the axle), and the robot rests
+        // pitched onto its castor by the lift.
+        let weight_height =
+            -g3 * (self.M_m * (self.z_m - self.h_b) - self.m_b * self.h_b + 2.0 * c.m_c * c.z_c);
+        let castor_wheels = c.swivels(d).map(|x_s| c.trailing(x_s, v, w));
+
+        let mut tau_a = [0.0; 2];
+        let mut solution = Solution::default();
+        for _ in 0..self.bearing.map_or(1, |_| 50) {
+            // Base pitch: the drives' reaction torques and the moments of
+            // the forces about the base's mass centre give the castor force.
+            let sum_tau_ty =
+                -self.J_spin * (th_ddot[0] + th_ddot[1]) - tau_a[0] - tau_a[1] - R * sum_fcx;
+            let pitch = sum_tau_ty + d * sum_ftz_and_castor + self.h_b * sum_ftx
+                - self.x_m * f_tm[2]
+                + z_Lb * tow.f_tLx
+                + self.z_m * f_tm[0]
+                + m_tc[1];
+            // The castor touches under its wheel centre [x, y] from the logic
+            // centre, at x + θ z_c once pitched by θ onto it: with the wheels'
+            // share d (S - f_t3z) moved over, pitch + θ W z = x f_t3z.
+            let load = |[x, _]: [f64; 2], theta: f64| {
+                (pitch + theta * weight_height) / (x + theta * c.z_c)
+            };
+            let [front, rear] = castor_wheels.map(|wheel| load(wheel, c.lift / wheel[0]));
+            let castor_front = front >= 0.0 && (front > 0.0 || rear <= 0.0);
+            let wheel = castor_wheels[if castor_front { 0 } else { 1 }];
+            // The wheels take the rest: the sum, and the difference from the
+            // roll balance with the castor's share at its lateral offset.
+            let f_cz_with = |f_t3z: f64| {
+                let sum_ftz = sum_ftz_and_castor - f_t3z;
+                let diff_ftz = -(roll + wheel[1] * f_t3z) / b1;
+                [
+                    (sum_ftz + diff_ftz) / 2.0 - self.m_w * g3,
+                    (sum_ftz - diff_ftz) / 2.0 - self.m_w * g3,
+                ]
+            };
+            // The contacts' static penetrations at these loads add to the
+            // lift's pitch; one correction suffices, the loads hardly move
+            // with it (a gain of about 0.04).
+            let rigid = if castor_front { front } else { rear };
+            let f_t3z = load(wheel, (c.lift + c.sink(f_cz_with(rigid), rigid)) / wheel[0]);
+            let f_cz = f_cz_with(f_t3z);
+            let f_tz = [f_cz[0] + self.m_w * g3, f_cz[1] + self.m_w * g3];
+            // Wheel yaw: vertical friction torque at the contact, opposing omega.
+            let tau_tz = [
+                -self.c_v * w * f_cz[0] - self.I_wxx * w_dot,
+                -self.c_v * w * f_cz[1] - self.I_wxx * w_dot,
+            ];
+            // Base yaw gives the difference of the traction forces.
+            let yaw = tau_tz[0] + tau_tz[1] + tow.tau_tLz + tau_tmz - d * (f_ty[0] + f_ty[1])
+                + self.x_L * tow.f_tLy
+                + self.x_m * f_tm[1]
+                - self.y_L * tow.f_tLx
+                - self.y_m * f_tm[0];
+            let diff_ftx = -(self.I_bzz * w_dot - yaw) / b1;
+            let f_tx = [(sum_ftx + diff_ftx) / 2.0, (sum_ftx - diff_ftx) / 2.0];
+            let f_cx = [f_tx[0] - wheel_x[0], f_tx[1] - wheel_x[1]];
+            // Wheel spin (eq. 4.22).
+            let tau_ty = [
+                -self.J_spin * th_ddot[0] - tau_a[0] - R * f_cx[0],
+                -self.J_spin * th_ddot[1] - tau_a[1] - R * f_cx[1],
+            ];
+            solution.forces = Forces {
+                f_c1: [f_cx[0], f_cy, f_cz[0]],
+                f_c2: [f_cx[1], f_cy, f_cz[1]],
+                f_t1: [f_tx[0], f_ty[0], f_tz[0]],
+                tau_t1: [tau_tx[0], tau_ty[0], tau_tz[0]],
+                f_t2: [f_tx[1], f_ty[1], f_tz[1]],
+                tau_t2: [tau_tx[1], tau_ty[1], tau_tz[1]],
+                f_t3z,
+                f_tm,
+                tau_tmz,
+            };
+            solution.castor_front = castor_front;
+            let Some(bearing) = &self.bearing else { break };
+            let next = [0, 1].map(|i| bearing.torque(th_dot[i], f_ty[i], f_tx[i].hypot(f_tz[i])));
+            let change = (next[0] - tau_a[0]).abs().max((next[1] - tau_a[1]).abs());
+            tau_a = next;
+            if change <= 1e-12 * (1.0 + next[0].abs().max(next[1].abs())) {
+                break;
+            }
+        }
+        self.finish(solution, th_dot)
+    }
+}

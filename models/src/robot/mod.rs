@@ -75,7 +75,7 @@
 //! The code keeps the thesis's values with their tables (and unit
 //! conversions, as table 3.11's), the files the SI numbers users edit.
 //!
-//! The parts are in `parts.rs`, the upper volume from its components in
+//! The parts are in `parts/`, the upper volume from its components in
 //! `mass.rs`, the TOML file format in `file.rs`, the named quantities in
 //! `quantities.rs`.
 

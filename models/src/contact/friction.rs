@@ -55,8 +55,9 @@ use super::{step, Contact};
 
 impl Contact {
     /// Friction coefficient `μ(v)` \[1\] at the signed slip speed `v` [m/s]
-    /// (ch. 3.1.2, Adams's curve, see the module doc): odd, 0 at 0, `μ_s` at
-    /// `v_s`, `μ_d` from `v_d` on. The friction force is `−μ(v) F_n`.
+    /// (ch. 3.1.2, Adams's curve, see [`contact::friction`](crate::contact::friction)):
+    /// odd, 0 at 0, `μ_s` at `v_s`, `μ_d` from `v_d` on. The friction force is
+    /// `−μ(v) F_n`.
     #[inline]
     pub fn mu(&self, v: f64) -> f64 {
         let a = v.abs();

@@ -11,10 +11,10 @@
 //!
 //! The laws are in three modules, each with its derivation, the thesis
 //! numbers its tests reproduce and the seed's ambiguities it settles: the
-//! normal force `F_n = max(0, k δ^e + c(δ) δ')` of eq. 3.1–3.3 (`normal.rs`),
+//! normal force `F_n = max(0, k δ^e + c(δ) δ')` of eq. 3.1–3.3 ([`normal`]),
 //! the Coulomb friction with stiction `F_f = −μ(|v|) F_n v/|v|` of ch. 3.1.2
-//! (`friction.rs`), and the vertical friction torque `T_z = −c ω f_cz` of
-//! test 5b with the spinning-wheel tests of ch. 3.3 (`vertical.rs`). Adams's
+//! ([`friction`]), and the vertical friction torque `T_z = −c ω f_cz` of
+//! test 5b with the spinning-wheel tests of ch. 3.3 ([`vertical`]). Adams's
 //! STEP ramp, which the first two share, is here.
 //!
 //! # Conventions
@@ -44,12 +44,13 @@
 // Thesis symbols (F_n, T_d, R, L, …) keep their capitals.
 #![allow(non_snake_case)]
 
-mod friction;
-mod normal;
-mod vertical;
+pub mod friction;
+pub mod normal;
+pub mod vertical;
 
 use serde::{Deserialize, Serialize};
 
+#[doc(inline)]
 pub use vertical::VerticalFriction;
 
 /// Wheel–ground contact of the Adams model (thesis ch. 3.1, table 3.11): an

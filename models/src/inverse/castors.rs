@@ -54,12 +54,20 @@ impl Castors {
     }
 
     /// How much deeper \[m\] the castor sinks than the driving wheels,
-    /// `δ_c − δ_w`, under the castor load `f_t3z` and the wheel loads `f_cz`
-    /// \[N\].
-    pub(super) fn sink(&self, f_cz: [f64; 2], f_t3z: f64) -> f64 {
-        let w = &self.wheel_contact;
-        let delta_w = 0.5 * (w.static_penetration(f_cz[0]) + w.static_penetration(f_cz[1]));
-        self.castor_contact.static_penetration(f_t3z) - delta_w
+    /// `δ_c − δ_w`, under the castor load `f_t3z` and the wheels' mean load
+    /// `f_cz` \[N\]. The wheels' mean penetration is taken at their mean
+    /// load: `δ` is nearly linear in the load (`e = 1.1`), so that is exact
+    /// to 3e-5 of it for wheels 5 % apart, 3e-3 for wheels 50 % apart.
+    pub(super) fn sink(&self, f_cz: f64, f_t3z: f64) -> f64 {
+        self.castor_contact.static_penetration(f_t3z) - self.wheel_contact.static_penetration(f_cz)
+    }
+
+    /// Yaw inertia `2 m_c L1²` \[kg·m²\] of the two castors about their
+    /// midpoint, `d − b_c` from the logic centre: as one body, the pair has
+    /// the mass `2 m_c` there and this inertia, and no product of inertia
+    /// (both at the same height, on the axis).
+    pub(super) fn yaw_inertia(&self) -> f64 {
+        2.0 * self.m_c * self.L1 * self.L1
     }
 
     /// The swivel axes' distances `d + L1`, `d − L1` \[m\] ahead of the
@@ -73,8 +81,13 @@ impl Castors {
     /// x_s]` in motion `(v, omega)`; at rest, behind it.
     pub(super) fn trailing(&self, x_s: f64, v: f64, omega: f64) -> [f64; 2] {
         let (u_x, u_y) = (v, omega * x_s);
-        let speed = u_x.hypot(u_y);
-        let h = if speed > 0.0 { [u_x / speed, u_y / speed] } else { [1.0, 0.0] };
-        [x_s - self.b_c * h[0], -self.b_c * h[1]]
+        // Speeds of m/s: no overflow to guard against, so no hypot.
+        let speed = (u_x * u_x + u_y * u_y).sqrt();
+        if speed > 0.0 {
+            let trail = self.b_c / speed;
+            [x_s - trail * u_x, -trail * u_y]
+        } else {
+            [x_s - self.b_c, 0.0]
+        }
     }
 }

@@ -54,10 +54,14 @@
 //!   at their wheel centres, the one in contact touches a trail `b_c`
 //!   behind its swivel (trailing the motion), and the robot rests pitched
 //!   onto it by the lift and the contacts' static penetrations, which moves
-//!   every mass `θ z` forward. So both models carry the same masses (test
-//!   1: 65.62 kg, the Adams model's 65.6) and stand alike: at rest the
-//!   forward model's loads are these to 0.1 N. [`Robot::with_point_castors`]
-//!   gives table A.3's castors back (and the forward model gets them too).
+//!   every mass `θ z` forward. The pitch enters the pitch balance (the
+//!   weights' arms) and the yaw balance (the lateral forces' arms: the yaw
+//!   is held only by the vertical friction, so 3 mN·m of it turns test 4
+//!   0.15° short), to first order in `θ` (2.7 mrad). So both models carry
+//!   the same masses (test 1: 65.62 kg, the Adams model's 65.6) and stand
+//!   alike: at rest the forward model's loads are these to 0.1 N.
+//!   [`Robot::with_point_castors`] gives table A.3's castors back (and the
+//!   forward model gets them too).
 //! - The drives' reaction on the base is the full torque `tau_tiy` (motor
 //!   stator and gearbox housing are fixed to the base), where table A.3
 //!   writes the approximation `-R f_cix` of eq. 4.23, which leaves out the

@@ -51,22 +51,20 @@ impl InverseModel {
         // Upper volume.
         let f_tm = [self.M_m * (g1 - a_m[0]), self.M_m * (g2 - a_m[1]), self.M_m * g3];
         let tau_tmz = -self.I_mzz * w_dot;
-        // The castors' masses, carried by the base: their load on it and its
-        // moments [roll, pitch, yaw] about the base's mass centre.
+        // The castors' masses, carried by the base, as one body: their
+        // load on it and its moments [roll, pitch, yaw] about the base's
+        // mass centre.
         let c = &self.castors;
-        let (mut f_tc, mut m_tc) = ([0.0; 3], [0.0; 3]);
-        for x_s in c.swivels(d) {
-            let x = x_s - c.b_c;
-            let a = [v_dot - x * w * w, v * w + x * w_dot];
-            let f = [c.m_c * (g1 - a[0]), c.m_c * (g2 - a[1]), c.m_c * g3];
-            let r = [x - d, 0.0, c.z_c + self.h_b];
-            for i in 0..3 {
-                f_tc[i] += f[i];
-            }
-            m_tc[0] += r[1] * f[2] - r[2] * f[1];
-            m_tc[1] += r[2] * f[0] - r[0] * f[2];
-            m_tc[2] += r[0] * f[1] - r[1] * f[0];
-        }
+        let x_c = d - c.b_c;
+        let a_c = [v_dot - x_c * w * w, v * w + x_c * w_dot];
+        let m_c = 2.0 * c.m_c;
+        let f_tc = [m_c * (g1 - a_c[0]), m_c * (g2 - a_c[1]), m_c * g3];
+        let (r_x, r_z) = (-c.b_c, c.z_c + self.h_b);
+        let m_tc = [
+            -r_z * f_tc[1],
+            r_z * f_tc[0] - r_x * f_tc[2],
+            r_x * f_tc[1] - c.yaw_inertia() * w_dot,
+        ];
         // Base x, y: the sums over both wheels of the forces on the base,
         // then of the contact forces (f_ti = f_ci + m_w (g - a_i)).
         let sum_ftx = self.m_b * (a_b[0] - g1) - tow.f_tLx - f_tm[0] - f_tc[0];
@@ -108,30 +106,27 @@ impl InverseModel {
                 + m_tc[1];
             // The castor touches under its wheel centre [x, y] from the logic
             // centre, at x + θ z_c once pitched by θ onto it: with the wheels'
-            // share d (S - f_t3z) moved over, pitch + θ W z = x f_t3z.
-            let load = |[x, _]: [f64; 2], theta: f64| {
-                (pitch + theta * weight_height) / (x + theta * c.z_c)
-            };
-            let [front, rear] = castor_wheels.map(|wheel| load(wheel, c.lift / wheel[0]));
+            // share d (S - f_t3z) moved over, pitch + θ W z = x f_t3z. The
+            // pitch is θ = h/x for a clearance h under the castor's wheel.
+            let load =
+                |[x, _]: [f64; 2], h: f64| (pitch * x + h * weight_height) / (x * x + h * c.z_c);
+            let [front, rear] = castor_wheels.map(|wheel| load(wheel, c.lift));
             let castor_front = front >= 0.0 && (front > 0.0 || rear <= 0.0);
-            let wheel = castor_wheels[if castor_front { 0 } else { 1 }];
+            let (wheel, rigid) =
+                if castor_front { (castor_wheels[0], front) } else { (castor_wheels[1], rear) };
+            // The contacts' static penetrations at these loads add to the
+            // lift's clearance; one correction suffices, the loads hardly
+            // move with it (a gain of about 0.04).
+            let wheel_load = 0.5 * (sum_ftz_and_castor - rigid) - self.m_w * g3;
+            let clearance = c.lift + c.sink(wheel_load, rigid);
+            let f_t3z = load(wheel, clearance);
+            let theta = clearance / wheel[0];
             // The wheels take the rest: the sum, and the difference from the
             // roll balance with the castor's share at its lateral offset.
-            let f_cz_with = |f_t3z: f64| {
-                let sum_ftz = sum_ftz_and_castor - f_t3z;
-                let diff_ftz = -(roll + wheel[1] * f_t3z) / b1;
-                [
-                    (sum_ftz + diff_ftz) / 2.0 - self.m_w * g3,
-                    (sum_ftz - diff_ftz) / 2.0 - self.m_w * g3,
-                ]
-            };
-            // The contacts' static penetrations at these loads add to the
-            // lift's pitch; one correction suffices, the loads hardly move
-            // with it (a gain of about 0.04).
-            let rigid = if castor_front { front } else { rear };
-            let f_t3z = load(wheel, (c.lift + c.sink(f_cz_with(rigid), rigid)) / wheel[0]);
-            let f_cz = f_cz_with(f_t3z);
-            let f_tz = [f_cz[0] + self.m_w * g3, f_cz[1] + self.m_w * g3];
+            let sum_ftz = sum_ftz_and_castor - f_t3z;
+            let diff_ftz = -(roll + wheel[1] * f_t3z) / b1;
+            let f_tz = [(sum_ftz + diff_ftz) / 2.0, (sum_ftz - diff_ftz) / 2.0];
+            let f_cz = [f_tz[0] - self.m_w * g3, f_tz[1] - self.m_w * g3];
             // Wheel yaw: vertical friction torque at the contact, opposing omega.
             let tau_tz = [
                 -self.c_v * w * f_cz[0] - self.I_wxx * w_dot,
@@ -142,7 +137,17 @@ impl InverseModel {
                 + self.x_L * tow.f_tLy
                 + self.x_m * f_tm[1]
                 - self.y_L * tow.f_tLx
-                - self.y_m * f_tm[0];
+                - self.y_m * f_tm[0]
+                + m_tc[2]
+                // Pitched by θ, each part sits θ z further forward of the
+                // base's mass centre (z above it): the lateral forces' arms
+                // grow by that, which the yaw, held only by the vertical
+                // friction, feels (0.15 deg over test 4's turn).
+                + theta
+                    * (self.z_m * f_tm[1]
+                        + r_z * f_tc[1]
+                        + self.h_b * (f_ty[0] + f_ty[1])
+                        + z_Lb * tow.f_tLy);
             let diff_ftx = -(self.I_bzz * w_dot - yaw) / b1;
             let f_tx = [(sum_ftx + diff_ftx) / 2.0, (sum_ftx - diff_ftx) / 2.0];
             let f_cx = [f_tx[0] - wheel_x[0], f_tx[1] - wheel_x[1]];

@@ -142,6 +142,50 @@ fn newtons_second_law_holds_for_the_whole_robot_in_any_motion() {
     }
 }
 
+/// Euler's law for the yaw of the whole robot, about the logic centre: the
+/// moments of the ground's, the tow's and gravity's forces, and the
+/// vertical friction and tow torques, change the angular momentum of the
+/// point masses (`m (x a_y - y a_x)`) and turn the bodies' own yaw
+/// inertias (`I_bzz`, `I_mzz`, each wheel's `I_wxx`). On a level robot (no
+/// lift, stiff contacts): pitched by θ, every part would sit θ z further
+/// forward.
+#[test]
+fn the_yaw_moments_balance_for_the_whole_robot_in_any_motion() {
+    let mut m = model();
+    m.castors.lift = 0.0;
+    m.castors.wheel_contact.k *= 1e12;
+    m.castors.castor_contact.k *= 1e12;
+    let tow = Tow { f_tLx: -40.0, f_tLy: 7.0, tau_tLz: 3.0 };
+    let g = Slope { angle: 0.05, fall_direction: 2.0 }.gravity(9.81, 0.7);
+    let (v, v_dot, w, w_dot) = (0.8, 0.6, 0.4, -0.9);
+    let s = m.solve(&motion(v, v_dot, w, w_dot), g, &tow);
+    let f = &s.forces;
+    let c = &m.castors;
+    // Point masses at (x, y) from the logic centre.
+    let masses = [
+        (m.m_b, m.d, 0.0),
+        (m.M_m, m.d + m.x_m, m.y_m),
+        (m.m_w, 0.0, m.b1),
+        (m.m_w, 0.0, -m.b1),
+        (c.m_c, m.d + c.L1 - c.b_c, 0.0),
+        (c.m_c, m.d - c.L1 - c.b_c, 0.0),
+    ];
+    let angular = |(mass, x, y): (f64, f64, f64)| {
+        let a = [v_dot - w_dot * y - w * w * x, v * w + w_dot * x - w * w * y];
+        mass * (x * a[1] - y * a[0])
+    };
+    let change: f64 =
+        masses.into_iter().map(angular).sum::<f64>() + (m.I_bzz + m.I_mzz + 2.0 * m.I_wxx) * w_dot;
+    let gravity: f64 = masses.into_iter().map(|(mass, x, y)| mass * (x * g[1] - y * g[0])).sum();
+    let (x_h, y_h) = (m.d + m.x_L, m.y_L);
+    let vertical_friction = -m.c_v * w * (f.f_c1[2] + f.f_c2[2]);
+    let moments = m.b1 * (f.f_c2[0] - f.f_c1[0]) + vertical_friction + x_h * tow.f_tLy
+        - y_h * tow.f_tLx
+        + tow.tau_tLz
+        + gravity;
+    assert!((moments - change).abs() < 1e-9, "{moments} vs {change}");
+}
+
 #[test]
 fn a_centred_mass_accelerates_straight_with_equal_torques() {
     let robot = Robot::design();

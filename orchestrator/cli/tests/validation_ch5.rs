@@ -19,8 +19,7 @@
 //!   per cent of friction used; on test 4 it loses 5-6 mm along the path.
 //! - the contacts' compliance beyond the pitch onto the castor (which the
 //!   inverse model has): the chassis pitches and rolls under the loads'
-//!   changes; ten times stiffer contacts move test 4's end by 3.5 mm and
-//!   its heading by 0.02 deg.
+//!   changes; ten times stiffer contacts move test 4's end by 1.5 mm.
 //! - the coupling step (1 ms, the torques held over it) moves the end by
 //!   0.7 mm; the recording interval none (the end is the state at the
 //!   stop time, and the robot rests for a second before it).
@@ -102,9 +101,9 @@ fn assert_agrees(name: &str, args: &[&str], metres: f64, degrees: f64) -> End {
     end
 }
 
-/// Test 4 (table 5.1): a 90 degree turn at 0.5 m/s and 0.35 rad/s, 18.5 m
-/// in all. The budget's terms add to about 10 mm and 0.06 deg.
-const TEST_4: (f64, f64) = (0.020, 0.15);
+/// Test 4 (table 5.1): a 90 degree turn, 18.5 m in all. It ends 4 mm and
+/// 0.002 deg off; its budget's terms are each under 6 mm.
+const TEST_4: (f64, f64) = (0.010, 0.02);
 
 #[test]
 fn test_2_ends_on_the_nominal_pose() {
@@ -129,13 +128,17 @@ fn test_4_ends_on_the_nominal_pose() {
     assert_agrees("test 4", &[], TEST_4.0, TEST_4.1);
 }
 
-/// Tests 6a-6d change one figure of test 4's turn: its bounds hold. 6a is
-/// the longest turn (31 s at 0.05 rad/s): a yaw moment the models do not
-/// share would make it drift; it ends as test 4 does.
+/// Tests 6a-6d change one figure of test 4's turn: its bounds hold, but
+/// for 6a's position. 6a is the longest turn (31 s at 0.05 rad/s, 44.6 m
+/// in all): a yaw moment the models do not share would make it drift, and
+/// its heading ends as true as test 4's. The wheels' width, which grows
+/// with the distance run on the asymmetric load, takes it 20 mm off (6 mm
+/// with wheels a hundredth as wide), so its bound is test 4's per metre
+/// of path (24 mm), doubled.
 #[test]
 fn test_6a_ends_on_the_nominal_pose() {
     let args = ["--set", "traj.omega_max=0.05", "--stop", "50.6"];
-    assert_agrees("test 6a", &args, TEST_4.0, TEST_4.1);
+    assert_agrees("test 6a", &args, 2.0 * TEST_4.0 * 44.6 / 18.5, TEST_4.1);
 }
 
 #[test]
@@ -162,11 +165,11 @@ fn test_6d_ends_on_the_nominal_pose() {
 fn test_7_spins_in_place() {
     let end =
         scenario("test 7", &["--set", "traj.v_max=0", "--set", "traj.t_cruise=0", "--stop", "7.5"]);
-    // No translation to err in; the heading lags as in test 4's turn.
+    // No translation to err in; the heading ends within test 4's bound.
     let from_start = end.real[0].hypot(end.real[1]);
     assert!(from_start <= 0.001, "test 7: ends {from_start:.4} m from its start: {end:?}");
     assert!(
-        end.heading_error_deg() <= 0.1,
+        end.heading_error_deg() <= TEST_4.1,
         "test 7: heading off by {:.4} deg: {end:?}",
         end.heading_error_deg()
     );

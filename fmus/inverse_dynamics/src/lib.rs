@@ -319,7 +319,8 @@ impl CoSimModel for InverseDynamicsFmu {
         equations: "table A.3 (23 unknowns of eq. 4.24) solved in closed form, block by block:\n\
                     upper volume: M_m a_m = M_m g - f_tm, I_mzz omega_dot = -tau_tmz; accelerations eq. 4.13-4.14\n\
                     base x, y: sums of the wheels' traction and lateral forces; lateral force shared equally (f_c1y = f_c2y)\n\
-                    base pitch: castor force f_t3z (front castor at +L1 if it comes out >= 0, else rear at -L1)\n\
+                    base pitch: castor force f_t3z (front castor if it comes out >= 0, else rear), touching b_c behind its swivel at +-L1, trailing the motion\n\
+                    castors: mass m_c each at its trailing wheel centre; rest pitch theta = (lift - delta_w + delta_c) / x_c onto the castor (eq. 3.1 at rest)\n\
                     base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -c omega Fz)\n\
                     wheel spin (eq. 4.22): tau_i = J_spin theta_ddot_i + R f_cix + tau_ai,  J_spin = J_w + n^2 (J_mot + J_rid) (eq. 4.18)\n\
                     tau_mi = tau_i / n + tau_f(n theta_dot_i)   (eq. 6.6 friction at the motor side)\n\

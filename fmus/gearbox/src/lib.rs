@@ -146,7 +146,11 @@ impl CoSimModel for GearboxFmu {
     fn do_step(&mut self, _t: f64, h: f64, warnings: &mut Vec<String>) -> Result<(), String> {
         let p = &self.gearbox.params;
         let bound = p.min_stable_omega_t(h);
-        if p.friction.omega_t < bound && self.warned_for_h != Some(h) {
+        // Masters pass steps that differ in the last bits (0.3 - 0.2 is not
+        // 0.1): the same step within the FMI time tolerance is warned once.
+        let warned =
+            self.warned_for_h.is_some_and(|w| (w - h).abs() <= fmi2::TIME_TOLERANCE * w.max(h));
+        if p.friction.omega_t < bound && !warned {
             self.warned_for_h = Some(h);
             warnings.push(format!(
                 "omega_t = {} rad/s is below h n^2 f_coul / J_eff = {bound:.4} rad/s (h = {h} s, J_eff = {} kg.m2): \
@@ -168,6 +172,25 @@ mod tests {
     #[test]
     fn table_is_valid() {
         check_table::<GearboxFmu>().unwrap();
+    }
+
+    #[test]
+    fn a_too_narrow_stiction_zone_is_warned_once_per_step_size() {
+        let mut m = GearboxFmu::default();
+        set_real(&mut m, "J_eff", 1e-6).unwrap();
+        let warnings_for = |m: &mut GearboxFmu, h: f64| {
+            let mut warnings = Vec::new();
+            m.do_step(0.0, h, &mut warnings).unwrap();
+            warnings.len()
+        };
+        assert_eq!(warnings_for(&mut m, 0.1), 1);
+        // The same step as a master computes it, a few ulps off.
+        let h = 0.3 - 0.2;
+        assert_ne!(h, 0.1);
+        assert_eq!(warnings_for(&mut m, h), 0);
+        assert_eq!(warnings_for(&mut m, 0.1), 0);
+        // Another step size is warned again.
+        assert_eq!(warnings_for(&mut m, 0.05), 1);
     }
 
     #[test]

@@ -94,6 +94,12 @@ fn the_experiment_must_be_consistent() {
         "experiment.step = 0.3 s does not divide stop - start = 1 s",
     );
     refused(&with("", "every = 3"), "every = 3 does not divide the 10 macro steps");
+    // More steps than a double counts exactly (2^53) are refused, not
+    // saturated or wrapped.
+    refused(
+        &with("", "").replace("stop = 1.0", "stop = 1e20"),
+        "experiment: stop - start = 1e20 s is 1e21 steps of 0.1 s, more than the 2^53",
+    );
     refused(
         &with("", "").replace("step = 0.1", "step = 0.1\nalgorithm = \"newton\""),
         "system.toml:4: unknown algorithm 'newton'",

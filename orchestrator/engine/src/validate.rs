@@ -375,6 +375,17 @@ fn check_experiment(system: &System) -> Result<u64, SystemError> {
             format!("experiment.step = {} s does not divide stop - start = {span} s (to a relative {STEP_DIVIDES_SPAN:e})", e.step),
         ));
     }
+    // Time is start + k step in f64: beyond 2^53 steps k itself is not exact.
+    const MAX_STEPS: f64 = (1u64 << 53) as f64;
+    if steps > MAX_STEPS {
+        return Err(SystemError::at(
+            &here(),
+            format!(
+                "experiment: stop - start = {span:e} s is {steps:e} steps of {} s, more than the 2^53 that time in double precision can count",
+                e.step
+            ),
+        ));
+    }
     Ok(steps as u64)
 }
 

@@ -87,7 +87,7 @@ impl InverseModel {
             + m_tc[0];
         // The weights' moment arm per radian of pitch: a nose-down pitch θ
         // moves each mass θ z ahead (z above the axle), and the robot rests
-        // pitched onto its castor by the lift.
+        // pitched onto its castor by the lift and the contacts' penetrations.
         let weight_height =
             -g3 * (self.M_m * (self.z_m - self.h_b) - self.m_b * self.h_b + 2.0 * c.m_c * c.z_c);
         let castor_wheels = c.swivels(d).map(|x_s| c.trailing(x_s, v, w));

@@ -24,6 +24,10 @@ pub fn draw_plots(
     for p in plots {
         let path = dir.join(&p.file);
         let fail = |e: &dyn std::fmt::Display| format!("{}: plot {}: {e}", p.at, path.display());
+        // Validation keeps `file` inside `dir`; its subdirectories are made here.
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| fail(&e))?;
+        }
         let series = (p.y.iter().enumerate())
             .map(|(i, e)| {
                 let x = p.x_of(i).map_or(Ok(0), column)?;

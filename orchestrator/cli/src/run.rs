@@ -4,6 +4,8 @@ use crate::plot;
 use agvsim_engine::execution::Execution;
 use agvsim_engine::load::{self, Overrides};
 use agvsim_engine::observer::{CsvWriter, Observer, PlotCollector, Summary};
+use agvsim_engine::plan::Plan;
+use agvsim_engine::system::Number;
 use agvsim_engine::validate;
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -13,13 +15,14 @@ use std::time::{Duration, Instant};
 pub fn check(path: &Path, overrides: &Overrides) -> Result<(), String> {
     let system = load::load(path, overrides).map_err(|e| e.to_string())?;
     let plan = validate::plan(&system).map_err(|e| e.to_string())?;
+    warn(&plan);
     println!(
         "{}: {} components, {} connections, {} steps of {} s: ok",
         path.display(),
         plan.components.len(),
         plan.links.len(),
         plan.steps,
-        plan.experiment.step
+        Number(plan.experiment.step)
     );
     if let Some(set) = &system.shared {
         println!("robot: {}", set.file.display());
@@ -42,6 +45,7 @@ pub fn check(path: &Path, overrides: &Overrides) -> Result<(), String> {
 pub fn run(path: &Path, out: &Path, overrides: &Overrides, quiet: bool) -> Result<(), String> {
     let system = load::load(path, overrides).map_err(|e| e.to_string())?;
     let plan = validate::plan(&system).map_err(|e| e.to_string())?;
+    warn(&plan);
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let names = plan.column_names();
     let mut csv = CsvWriter::create(&out.join("results.csv"), &names)?;
@@ -70,6 +74,13 @@ pub fn run(path: &Path, out: &Path, overrides: &Overrides, quiet: bool) -> Resul
         );
     }
     Ok(())
+}
+
+/// Prints the plan's warnings to stderr.
+fn warn(plan: &Plan) {
+    for w in &plan.warnings {
+        eprintln!("agvsim: warning: {w}");
+    }
 }
 
 /// The progress bar of a run: only runs that last over a second get one.

@@ -4,7 +4,7 @@
 //! message, leaving every row recorded before the failure.
 mod common;
 
-use common::{agvsim, column, read_csv, run, stderr, system};
+use common::{column, read_csv, refused_by_both, run, stderr, system};
 
 /// Two FirstOrder units `a`, `b` and a Gearbox `gear`; `connections` is
 /// written on line 12 of system.toml.
@@ -30,16 +30,7 @@ connections = [{connections}]
 /// Asserts that checking and running the system both fail with `needle`.
 fn refused(toml: &str, needle: &str) {
     let (_dir, path) = system(toml);
-    for command in ["check", "run"] {
-        let out = if command == "run" {
-            run(&path, &[]).0
-        } else {
-            agvsim(&["check", path.to_str().unwrap()])
-        };
-        assert!(!out.status.success(), "{command} accepted a bad system");
-        let message = stderr(&out);
-        assert!(message.contains(needle), "{command}: '{needle}' not in: {message}");
-    }
+    refused_by_both(&path, &[], needle);
 }
 
 #[test]
@@ -78,7 +69,10 @@ fn types_must_match_across_a_connection() {
 
 #[test]
 fn settings_must_be_parameters_or_inputs_within_their_range() {
-    refused(&with("", "parameters = { y = 1.0 }"), "system.toml:8: 'b.y' is not a parameter");
+    refused(
+        &with("", "parameters = { y = 1.0 }"),
+        "system.toml:8: 'b.y' cannot take a start value: it is an output with initial=\"calculated\"",
+    );
     refused(&with("", "inputs = { k = 1.0 }"), "'b.k' is not an input");
     refused(&with("", "parameters = { k = -1.0 }"), "system.toml:8: 'b.k': -1 is outside [0, inf]");
     refused(

@@ -5,12 +5,8 @@
 //! its file, line and name, and a non-zero exit.
 mod common;
 
-use common::{agvsim, column, fmu, project_system, read_csv, run, stderr};
+use common::{agvsim, column, fmu, project_system, read_csv, run, stderr, SSD_HEAD as HEAD};
 use std::path::{Path, PathBuf};
-
-const HEAD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0" name="t">
-"#;
 
 /// Units of the tests: mm and m, degC and K, N.
 const UNITS: &str = r#"<ssd:Units>

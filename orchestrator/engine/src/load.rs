@@ -25,21 +25,26 @@ pub fn load(path: &Path, overrides: &Overrides) -> Result<System, SystemError> {
     // Both forms land in the one system model (DESIGN section 6).
     let mut system = if ssp::is_ssp(path) { ssp::read(path)? } else { system_toml::read(path)? };
     let e = &mut system.experiment;
+    // What the options replace is theirs to answer for in messages.
+    let origins = &mut system.experiment_origins;
     if let Some(stop) = overrides.stop {
         e.stop = stop;
+        origins.push(("stop", Location::option("--stop")));
     }
     if let Some(step) = overrides.step {
         e.step = step;
+        origins.push(("step", Location::option("--step")));
     }
     if let Some(a) = &overrides.algorithm {
         e.algorithm =
             a.parse().map_err(|m: String| SystemError::new(format!("--algorithm: {m}")))?;
     }
+    if let Some(t) = overrides.threads {
+        e.threads = t;
+        origins.push(("threads", Location::option("--threads")));
+    }
     if let Some(robot) = &overrides.robot {
         system.shared = Some(shared::read(robot)?);
-    }
-    if let Some(t) = overrides.threads {
-        e.threads = t.max(1);
     }
     for text in &overrides.set {
         let bad = || SystemError::new(format!("--set {text}: expected component.variable=value"));

@@ -48,6 +48,9 @@ pub struct Plan {
     pub unconnected_inputs: Vec<String>,
     /// Names of the shared parameter set that no component has.
     pub unused_shared: Vec<String>,
+    /// What is valid but likely not what was meant (a start value that a
+    /// connection replaces), each naming where it was written.
+    pub warnings: Vec<String>,
     /// For naming variables in messages: per component, each variable's
     /// reference, type and name.
     pub(crate) names: Vec<Vec<(u32, VariableType, String)>>,

@@ -17,7 +17,13 @@ pub struct Location {
 impl Location {
     /// A value given on the command line (`--set`).
     pub fn command_line() -> Self {
-        Self { file: PathBuf::from("--set"), line: 0 }
+        Self::option("--set")
+    }
+
+    /// A value given with the command-line option `flag` (`--stop`, …):
+    /// messages blame the option, not the description.
+    pub fn option(flag: &str) -> Self {
+        Self { file: PathBuf::from(flag), line: 0 }
     }
 }
 
@@ -67,10 +73,27 @@ pub enum Value {
     String(String),
 }
 
+/// A number as messages show it: Rust's shortest round-trip digits, in
+/// exponent form when plain `{}` would spell out many zeros (`1e-300`
+/// rather than 300 digits); within [1e-5, 1e16) it is exactly `{}`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Number(pub f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude == 0.0 || !magnitude.is_finite() || (1e-5..1e16).contains(&magnitude) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
 impl fmt::Display for Value {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Value::Real(v) => write!(f, "{v}"),
+            Value::Real(v) => write!(f, "{}", Number(*v)),
             Value::Integer(v) => write!(f, "{v}"),
             Value::Boolean(v) => write!(f, "{v}"),
             Value::String(v) => write!(f, "{v:?}"),
@@ -219,10 +242,16 @@ impl Default for Recording {
     }
 }
 
+/// The files every run writes into its output directory, which no plot
+/// may take.
+pub const RUN_FILES: &[&str] = &["results.csv", "summary.json"];
+
 /// An SVG plot of recorded variables against time or other variables.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
-    /// Relative to the output directory.
+    /// Relative to the output directory, and inside it: validation refuses
+    /// absolute paths, `..` and [`RUN_FILES`]; a subdirectory is created
+    /// when the plot is drawn.
     pub file: PathBuf,
     /// Empty: every `y` against time; one: every `y` against it; as many as
     /// `y`: each `y` against its own `x` (e.g. two paths in one plot).
@@ -259,10 +288,43 @@ pub struct System {
     pub shared: Option<SharedSet>,
     /// Names of the shared set the components may hold different values for.
     pub allow_differing: Vec<String>,
+    /// Where experiment settings were written, by key (`stop`, `step`,
+    /// `threads`, `tolerance`, `max_iterations`, …): their line in the
+    /// description, or the command-line option that replaced them.
+    pub experiment_origins: Vec<(&'static str, Location)>,
 }
 
 impl System {
+    /// Where the experiment's `key` was set: see [`Self::experiment_origins`];
+    /// the description file when nothing is recorded for it (a default).
+    pub fn experiment_at(&self, key: &str) -> Location {
+        self.experiment_origins
+            .iter()
+            .rev()
+            .find(|(k, _)| *k == key)
+            .map_or_else(|| Location { file: self.source.clone(), line: 0 }, |(_, at)| at.clone())
+    }
+
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Number;
+
+    #[test]
+    fn numbers_print_their_shortest_digits_and_tiny_or_huge_ones_in_exponent_form() {
+        let shown = |x: f64| Number(x).to_string();
+        assert_eq!(shown(0.1), "0.1");
+        assert_eq!(shown(0.30000000000000004), "0.30000000000000004");
+        assert_eq!(shown(25.0), "25");
+        assert_eq!(shown(-1.5e-3), "-0.0015");
+        assert_eq!(shown(1e-300), "1e-300");
+        assert_eq!(shown(2.5e20), "2.5e20");
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(f64::NAN), "NaN");
+        assert_eq!(shown(f64::INFINITY), "inf");
     }
 }

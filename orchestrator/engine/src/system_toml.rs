@@ -54,93 +54,13 @@
 //! `connections` may stand at the top, before any table, or, as in the
 //! example above, after a component's table (where TOML puts it inside
 //! that table); both are the system's connections. Unknown keys are errors.
-use crate::shared::{self, line_of, Leaf, Tree};
+mod raw;
+
+use crate::shared::{self, line_of, Leaf};
 use crate::system::*;
-use serde::Deserialize;
-use std::collections::BTreeMap;
+use raw::{RawConnection, RawSystem, RawX};
 use std::path::Path;
 use toml::Spanned;
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawSystem {
-    robot: Option<String>,
-    #[serde(default)]
-    allow_differing: Vec<String>,
-    #[serde(default)]
-    experiment: RawExperiment,
-    #[serde(default)]
-    components: BTreeMap<String, Spanned<RawComponent>>,
-    #[serde(default)]
-    connections: Vec<Spanned<RawConnection>>,
-    #[serde(default)]
-    recording: RawRecording,
-    #[serde(default)]
-    plots: Vec<Spanned<RawPlot>>,
-}
-
-#[derive(Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawExperiment {
-    start: Option<f64>,
-    stop: Option<f64>,
-    step: Option<f64>,
-    algorithm: Option<Spanned<String>>,
-    threads: Option<usize>,
-    tolerance: Option<f64>,
-    max_iterations: Option<usize>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawComponent {
-    fmu: String,
-    every: Option<Spanned<i64>>,
-    #[serde(default)]
-    parameters: Tree,
-    #[serde(default)]
-    inputs: Tree,
-    #[serde(default)]
-    connections: Vec<Spanned<RawConnection>>,
-}
-
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum RawConnection {
-    Arrow(String),
-    Table {
-        from: String,
-        to: String,
-        factor: Option<f64>,
-        offset: Option<f64>,
-        convert: Option<bool>,
-    },
-}
-
-#[derive(Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawRecording {
-    variables: Option<Vec<Spanned<String>>>,
-    every: Option<Spanned<i64>>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawPlot {
-    file: String,
-    x: Option<RawX>,
-    y: Vec<String>,
-    #[serde(default)]
-    equal_scale: bool,
-}
-
-/// A plot's `x`: one variable for every y, or one per y.
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum RawX {
-    One(String),
-    PerY(Vec<String>),
-}
 
 /// Reads the TOML system at `path`.
 pub fn read(path: &Path) -> Result<System, SystemError> {
@@ -151,6 +71,12 @@ pub fn read(path: &Path) -> Result<System, SystemError> {
 
 /// Parses `text`, the TOML system written at `path`.
 pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
+    if text.trim().is_empty() {
+        return Err(SystemError::new(format!(
+            "{}: the file is empty (a system needs at least one [components.NAME] with its fmu)",
+            path.display()
+        )));
+    }
     let raw: RawSystem = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(0, |s| line_of(text, s.start));
         let message = e.message().to_owned();
@@ -168,14 +94,35 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
         None => default.algorithm,
         Some(a) => a.get_ref().parse().map_err(|m: String| SystemError::at(&at(a.span()), m))?,
     };
+    let mut experiment_origins = Vec::new();
+    let mut value = |key: &'static str, v: Option<Spanned<f64>>, default: f64| match v {
+        None => default,
+        Some(v) => {
+            experiment_origins.push((key, at(v.span())));
+            v.into_inner()
+        }
+    };
+    let (start, stop, step, tolerance) = (
+        value("start", e.start, default.start),
+        value("stop", e.stop, default.stop),
+        value("step", e.step, default.step),
+        value("tolerance", e.tolerance, default.tolerance),
+    );
+    let mut count = |key: &'static str, v: Option<Spanned<usize>>, default: usize| match v {
+        None => default,
+        Some(v) => {
+            experiment_origins.push((key, at(v.span())));
+            v.into_inner()
+        }
+    };
     let experiment = Experiment {
-        start: e.start.unwrap_or(default.start),
-        stop: e.stop.unwrap_or(default.stop),
-        step: e.step.unwrap_or(default.step),
+        start,
+        stop,
+        step,
         algorithm,
-        threads: e.threads.unwrap_or(default.threads).max(1),
-        tolerance: e.tolerance.unwrap_or(default.tolerance),
-        max_iterations: e.max_iterations.unwrap_or(default.max_iterations),
+        threads: count("threads", e.threads, default.threads),
+        tolerance,
+        max_iterations: count("max_iterations", e.max_iterations, default.max_iterations),
     };
 
     let mut components = Vec::new();
@@ -273,6 +220,7 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
         plots,
         shared,
         allow_differing: raw.allow_differing,
+        experiment_origins,
     })
 }
 
@@ -299,9 +247,7 @@ fn connection(raw: &RawConnection, at: Location) -> Result<Connection, SystemErr
             })?;
             (from, to, None, None, None)
         }
-        RawConnection::Table { from, to, factor, offset, convert } => {
-            (from.as_str(), to.as_str(), *factor, *offset, *convert)
-        }
+        RawConnection::Table(t) => (t.from.as_str(), t.to.as_str(), t.factor, t.offset, t.convert),
     };
     Ok(Connection {
         from: endpoint(from, &at)?,
@@ -417,6 +363,41 @@ y = ["b.y"]
         assert_eq!(e.to_string(), "s.toml:12: every = 0 must be a positive integer");
         let e = parse(&TEXT.replace("stop = 2", "stopp = 2"), Path::new("s.toml")).unwrap_err();
         assert!(e.to_string().starts_with("s.toml:2: unknown field `stopp`"), "{e}");
+    }
+
+    #[test]
+    fn a_connection_table_is_as_strict_as_every_other_table() {
+        let table = r#"{ from = "b.y", to = "a.u", factor = 2.0, offset = -1.0 }"#;
+        let parse_with = |t: &str| parse(&TEXT.replace(table, t), Path::new("s.toml"));
+        let e = parse_with(r#"{ from = "b.y", to = "a.u", factr = 2 }"#).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "s.toml:17: unknown field `factr`, expected one of `from`, `to`, `factor`, `offset`, `convert`"
+        );
+        let e = parse_with(r#"{ from = "b.y", to = "a.u", factor = "2" }"#).unwrap_err();
+        assert_eq!(e.to_string(), "s.toml:17: invalid type: string \"2\", expected f64");
+        let e = parse_with(r#"{ from = "b.y" }"#).unwrap_err();
+        assert_eq!(e.to_string(), "s.toml:17: missing field `to`");
+        let e = parse_with("3").unwrap_err();
+        assert!(
+            e.to_string().starts_with(
+                "s.toml:17: invalid type: integer `3`, expected a connection: \"a.y -> b.u\" or {"
+            ),
+            "{e}"
+        );
+        // An integer factor is a number like any other.
+        let s = parse_with(r#"{ from = "b.y", to = "a.u", factor = 2 }"#).unwrap();
+        assert_eq!(s.connections[1].factor, 2.0);
+    }
+
+    #[test]
+    fn experiment_settings_remember_their_lines_and_an_empty_file_is_named() {
+        let s = parse(TEXT, Path::new("s.toml")).unwrap();
+        assert_eq!(s.experiment_at("step"), Location { file: "s.toml".into(), line: 3 });
+        // Not written: the file, without a line.
+        assert_eq!(s.experiment_at("tolerance"), Location { file: "s.toml".into(), line: 0 });
+        let e = parse(" \n", Path::new("s.toml")).unwrap_err();
+        assert!(e.to_string().starts_with("s.toml: the file is empty"), "{e}");
     }
 
     #[test]

@@ -1,31 +1,25 @@
 //! Checks a [`System`] against the model descriptions of its FMUs before
 //! anything runs, and resolves every name into a value reference: the
-//! result, a [`Plan`], is what the execution runs.
+//! result, a [`Plan`], is what the execution runs. `check` and `run` both
+//! plan, so what the run would refuse before its first step (a value the
+//! FMU or FMI 2.0 rejects, a setting the masters cannot use) is refused
+//! here.
 //!
 //! [`plan`] goes through the description in the order of its sections:
-//! the experiment, the components (their FMUs loaded), their start values,
+//! the experiment and the run's own settings (`run_settings`), the
+//! components (their FMUs loaded), their start values (`start_values`),
 //! the connections, then what is recorded. Each error names where it was
-//! written (file and line) and the variable.
-//!
-//! The shared parameter set ([`crate::shared`]) binds by name: a value of
-//! it becomes the start value of every component parameter (causality
-//! parameter, not constant) of that name. A component's start values, in
-//! increasing precedence: its FMU's default (modelDescription), the shared
-//! set, its own `parameters`, then `--set`. Names no component has are
-//! allowed (listed in [`Plan::unused_shared`]).
-//!
-//! Then the components must agree: for each name of the shared set, the
-//! effective start values of all components with a parameter of that name
-//! are compared, and any two that differ are an error unless the name is in
-//! `allow_differing`. The comparison is exact (the values, converted to the
-//! variable's type, must be equal), since agreeing values come from the
-//! same decimal text; the error names the disagreeing `component.variable`,
-//! its value and where it was set, and the components holding the other
-//! value.
+//! written (file and line, or the command-line option) and the variable.
+mod run_settings;
+mod start_values;
+
 use crate::plan::{Link, Plan, PlannedComponent, VarRef};
 use crate::system::*;
 use fmi2::import::Fmu;
-use fmi2::schema::{Causality, ScalarVariable, Variability, VariableType};
+use fmi2::schema::{Causality, ScalarVariable, VariableType};
+use run_settings::{check_once_per_process, check_plot_files, check_run_settings};
+pub(crate) use start_values::is_parameter;
+use start_values::{check_shared, overridden_starts, resolve_settings, unused_shared};
 
 /// The relative tolerance to which the macro step must divide the
 /// experiment's span, so the last step ends at the stop time for the FMUs:
@@ -35,12 +29,16 @@ pub const STEP_DIVIDES_SPAN: f64 = fmi2::TIME_TOLERANCE;
 /// Loads the FMUs of `system` and checks everything the run will rely on.
 pub fn plan(system: &System) -> Result<Plan, SystemError> {
     let steps = check_experiment(system)?;
+    check_run_settings(system)?;
+    check_plot_files(system)?;
     let mut components = load_components(system, steps)?;
+    check_once_per_process(system, &components)?;
     let lookup = Lookup { system, components: &components };
     let (settings, shared) = resolve_settings(system, &lookup)?;
     check_shared(system, &components, &settings, &shared)?;
     let unused_shared = unused_shared(system, &components);
     let links = resolve_connections(system, &lookup)?;
+    let warnings = overridden_starts(system, &settings, &links);
     let recorded = resolve_recorded(system, &lookup)?;
     let unconnected_inputs = unconnected_inputs(&components, &links);
     let names = variable_names(&components);
@@ -57,6 +55,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
         record_every: system.recording.every,
         unconnected_inputs,
         unused_shared,
+        warnings,
         names,
     })
 }
@@ -86,139 +85,6 @@ fn load_components(system: &System, steps: u64) -> Result<Vec<PlannedComponent>,
         });
     }
     Ok(components)
-}
-
-/// A resolved start value with where it was written.
-type Resolved = (VarRef, Value, Location);
-
-/// Per component, its start values, with the variables whose value is the
-/// shared set's: first the shared set's values of its parameters, then
-/// its settings, each a parameter or an input as it asks, converted to the
-/// variable's type and within its range; a later setting of a variable
-/// replaces an earlier one.
-#[allow(clippy::type_complexity)]
-fn resolve_settings(
-    system: &System,
-    lookup: &Lookup,
-) -> Result<(Vec<Vec<Resolved>>, Vec<Vec<VarRef>>), SystemError> {
-    let mut settings = vec![Vec::new(); system.components.len()];
-    let mut shared = vec![Vec::new(); system.components.len()];
-    for (i, c) in system.components.iter().enumerate() {
-        for s in system.shared.iter().flat_map(|set| &set.values) {
-            let md = lookup.components[i].fmu.model_description();
-            let Some(sv) = md.variable(&s.name).filter(|sv| is_parameter(sv)) else { continue };
-            let Some(kind) = sv.kind() else { continue };
-            let value = coerce(&s.value, sv)
-                .map_err(|m| SystemError::at(&s.at, format!("'{}.{}': {m}", c.name, s.name)))?;
-            let v = VarRef { component: i, vr: sv.value_reference, kind };
-            settings[i].push((v, value, s.at.clone()));
-            shared[i].push(v);
-        }
-        for s in &c.settings {
-            let (v, sv) = lookup.variable(
-                &Endpoint { component: c.name.clone(), variable: s.variable.clone() },
-                &s.at,
-            )?;
-            let expected: &[Causality] = match s.kind {
-                SettingKind::Parameter => &[Causality::Parameter],
-                SettingKind::Input => &[Causality::Input],
-                SettingKind::ParameterOrInput => &[Causality::Parameter, Causality::Input],
-            };
-            if !expected.contains(&sv.causality) || sv.variability == Variability::Constant {
-                let wanted = match s.kind {
-                    SettingKind::Parameter => "a parameter",
-                    SettingKind::Input => "an input",
-                    SettingKind::ParameterOrInput => "a parameter or an input",
-                };
-                return Err(SystemError::at(
-                    &s.at,
-                    format!(
-                        "'{}.{}' is not {wanted} (it is {}, {:?})",
-                        c.name,
-                        s.variable,
-                        article(sv.causality),
-                        sv.variability
-                    ),
-                ));
-            }
-            let value = coerce(&s.value, sv)
-                .map_err(|m| SystemError::at(&s.at, format!("'{}.{}': {m}", c.name, s.variable)))?;
-            settings[i].retain(|(w, _, _)| *w != v);
-            settings[i].push((v, value, s.at.clone()));
-            shared[i].retain(|w| *w != v);
-        }
-    }
-    Ok((settings, shared))
-}
-
-/// A parameter a start value may be given to.
-pub(crate) fn is_parameter(sv: &ScalarVariable) -> bool {
-    sv.causality == Causality::Parameter && sv.variability != Variability::Constant
-}
-
-/// Refuses components that hold different values for a name of the shared
-/// set, unless `allow_differing` lists it.
-fn check_shared(
-    system: &System,
-    components: &[PlannedComponent],
-    settings: &[Vec<Resolved>],
-    shared: &[Vec<VarRef>],
-) -> Result<(), SystemError> {
-    let Some(set) = &system.shared else { return Ok(()) };
-    for s in set.values.iter().filter(|s| !system.allow_differing.contains(&s.name)) {
-        // (component.variable, value, where set, whether it is the set's)
-        let mut held = Vec::new();
-        for (i, c) in components.iter().enumerate() {
-            let md = c.fmu.model_description();
-            let Some(sv) = md.variable(&s.name).filter(|sv| is_parameter(sv)) else { continue };
-            if let Some((v, value, at)) = settings[i]
-                .iter()
-                .find(|(v, _, _)| v.vr == sv.value_reference && Some(v.kind) == sv.kind())
-            {
-                held.push((format!("{}.{}", c.name, s.name), value, at, shared[i].contains(v)));
-            }
-        }
-        // The reference: the set's value if a component holds it.
-        let Some(reference) = held.iter().find(|h| h.3).or(held.first()) else { continue };
-        let Some(odd) = held.iter().find(|h| h.1 != reference.1) else { continue };
-        let others: Vec<_> = held.iter().filter(|h| h.1 == reference.1).collect();
-        let list = |with_place: bool| {
-            others
-                .iter()
-                .map(|(name, value, at, _)| match with_place {
-                    true => format!("{name} = {value} ({at})"),
-                    false => format!("{name} = {value}"),
-                })
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let held_by = if others.iter().all(|h| h.3) {
-            format!("the robot's value held by {} ({})", list(false), set.file.display())
-        } else {
-            format!("the value held by {}", list(true))
-        };
-        return Err(SystemError::new(format!(
-            "{} = {} ({}) differs from {held_by}; set it in the robot file, or list \"{}\" in allow_differing",
-            odd.0, odd.1, odd.2, s.name
-        )));
-    }
-    Ok(())
-}
-
-/// The names of the shared set that no component has as a parameter.
-fn unused_shared(system: &System, components: &[PlannedComponent]) -> Vec<String> {
-    let has = |name: &str| {
-        components
-            .iter()
-            .any(|c| c.fmu.model_description().variable(name).is_some_and(is_parameter))
-    };
-    system
-        .shared
-        .iter()
-        .flat_map(|set| &set.values)
-        .filter(|s| !has(&s.name))
-        .map(|s| s.name.clone())
-        .collect()
 }
 
 /// The connections as links: each from an output to an input driven only
@@ -253,6 +119,19 @@ fn resolve_connections(system: &System, lookup: &Lookup) -> Result<Vec<Link>, Sy
                 &c.at,
                 format!("input '{}' is driven twice (first at {first})", c.to),
             ));
+        }
+        for (name, x) in [("factor", c.factor), ("offset", c.offset)] {
+            if !x.is_finite() {
+                return Err(SystemError::at(
+                    &c.at,
+                    format!(
+                        "connection {} -> {}: {name} = {} is not a finite number",
+                        c.from,
+                        c.to,
+                        Number(x)
+                    ),
+                ));
+            }
         }
         check_types(c, from.kind, to.kind)?;
         links.push((Link { from, to, factor: c.factor, offset: c.offset }, &c.at));
@@ -354,35 +233,40 @@ fn article(c: Causality) -> &'static str {
 /// Step, start and stop; returns the number of macro steps.
 fn check_experiment(system: &System) -> Result<u64, SystemError> {
     let e = &system.experiment;
-    let here = || Location { file: system.source.clone(), line: 0 };
+    // The line (or the command-line option) that set the value at fault.
+    let here = |key: &str| system.experiment_at(key);
     if !(e.step.is_finite() && e.step > 0.0) {
         return Err(SystemError::at(
-            &here(),
-            format!("experiment.step = {} s must be positive", e.step),
+            &here("step"),
+            format!("experiment.step = {} s must be positive", Number(e.step)),
         ));
     }
     if !(e.start.is_finite() && e.stop.is_finite() && e.stop > e.start) {
         return Err(SystemError::at(
-            &here(),
-            format!("experiment: stop = {} s must be after start = {} s", e.stop, e.start),
+            &here("stop"),
+            format!(
+                "experiment: stop = {} s must be after start = {} s",
+                Number(e.stop),
+                Number(e.start)
+            ),
         ));
     }
     let span = e.stop - e.start;
     let steps = (span / e.step).round();
     if (steps * e.step - span).abs() > STEP_DIVIDES_SPAN * span {
         return Err(SystemError::at(
-            &here(),
-            format!("experiment.step = {} s does not divide stop - start = {span} s (to a relative {STEP_DIVIDES_SPAN:e})", e.step),
+            &here("step"),
+            format!("experiment.step = {} s does not divide stop - start = {} s (to a relative {STEP_DIVIDES_SPAN:e})", Number(e.step), Number(span)),
         ));
     }
     // Time is start + k step in f64: beyond 2^53 steps k itself is not exact.
     const MAX_STEPS: f64 = (1u64 << 53) as f64;
     if steps > MAX_STEPS {
         return Err(SystemError::at(
-            &here(),
+            &here("step"),
             format!(
                 "experiment: stop - start = {span:e} s is {steps:e} steps of {} s, more than the 2^53 that time in double precision can count",
-                e.step
+                Number(e.step)
             ),
         ));
     }
@@ -434,42 +318,6 @@ impl Lookup<'_> {
         })?;
         Ok((VarRef { component: i, vr: sv.value_reference, kind }, sv))
     }
-}
-
-/// The value converted to the variable's type, and within its [min, max].
-fn coerce(value: &Value, sv: &ScalarVariable) -> Result<Value, String> {
-    let kind = sv.kind().expect("resolved variables have a type");
-    let v = match (kind, value) {
-        (VariableType::Real, Value::Real(x)) => Value::Real(*x),
-        (VariableType::Real, Value::Integer(i)) => Value::Real(*i as f64),
-        (VariableType::Integer | VariableType::Enumeration, Value::Integer(i)) => {
-            Value::Integer(*i)
-        }
-        (VariableType::Boolean, Value::Boolean(b)) => Value::Boolean(*b),
-        (VariableType::String, Value::String(s)) => Value::String(s.clone()),
-        (kind, value) => return Err(format!("{value} is not a value of a {kind:?} variable")),
-    };
-    let (min, max) = match (&v, &sv.real, sv.integer.as_ref().or(sv.enumeration.as_ref())) {
-        (Value::Real(x), Some(r), _) => (r.min.filter(|m| x < m), r.max.filter(|m| x > m)),
-        (Value::Integer(i), _, Some(a)) => (
-            a.min.filter(|m| i < &(*m as i64)).map(f64::from),
-            a.max.filter(|m| i > &(*m as i64)).map(f64::from),
-        ),
-        _ => (None, None),
-    };
-    if min.is_some() || max.is_some() {
-        let (lo, hi) = match (&sv.real, sv.integer.as_ref().or(sv.enumeration.as_ref())) {
-            (Some(r), _) => (r.min, r.max),
-            (_, Some(a)) => (a.min.map(f64::from), a.max.map(f64::from)),
-            _ => (None, None),
-        };
-        return Err(format!(
-            "{v} is outside [{}, {}]",
-            lo.map_or("-inf".into(), |m| m.to_string()),
-            hi.map_or("inf".into(), |m| m.to_string())
-        ));
-    }
-    Ok(v)
 }
 
 fn check_types(c: &Connection, from: VariableType, to: VariableType) -> Result<(), SystemError> {

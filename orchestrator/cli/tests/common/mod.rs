@@ -2,6 +2,8 @@
 //! to a temporary directory, the `agvsim` binary, and results.csv.
 #![allow(dead_code)] // each test binary uses a part
 
+pub mod zipped;
+
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -94,3 +96,26 @@ pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// Asserts that `agvsim check` and `agvsim run` of the system at `path`,
+/// with the options `extra`, both fail with `needle` in their messages.
+pub fn refused_by_both(path: &Path, extra: &[&str], needle: &str) {
+    for command in ["check", "run"] {
+        let out = if command == "run" {
+            run(path, extra).0
+        } else {
+            let mut args = vec!["check", path.to_str().unwrap()];
+            args.extend_from_slice(extra);
+            agvsim(&args)
+        };
+        assert!(!out.status.success(), "{command} accepted a bad system");
+        let message = stderr(&out);
+        assert!(message.contains(needle), "{command}: '{needle}' not in: {message}");
+    }
+}
+
+/// The head of an SSD (namespaces ssd, ssc, ssv, ssm), up to its root
+/// element's opening tag.
+pub const SSD_HEAD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0" name="t">
+"#;

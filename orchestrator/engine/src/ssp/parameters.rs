@@ -31,14 +31,49 @@ pub struct Bound {
 pub struct Files {
     pub dir: PathBuf,
     pub shown: PathBuf,
+    /// The files are an `.ssp` archive's: every source must resolve inside
+    /// it (a directory's or an `.ssd`'s may point anywhere, as a TOML
+    /// system's `fmu` may).
+    pub archive: bool,
 }
 
 impl Files {
+    /// The file a `source` (relative to the SSD, optionally `file:`) names:
+    /// where to read it and how to name it. In an archive, a source that
+    /// leaves it (absolute, `..`, or a link out of it) is refused, naming
+    /// the source and the archive.
+    pub fn locate(&self, source: &str, from: &Location) -> Result<(PathBuf, PathBuf), SystemError> {
+        use std::path::Component;
+        let relative = source.strip_prefix("file:").unwrap_or(source);
+        let relative = relative.strip_prefix("./").unwrap_or(relative);
+        let (path, shown) = (self.dir.join(relative), self.shown.join(relative));
+        if self.archive {
+            let plain = Path::new(relative)
+                .components()
+                .all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
+            // The unpacker refuses links that leave the archive; this holds
+            // whatever unpacked it. A missing file is named when it is read.
+            let linked_out = match (path.canonicalize(), self.dir.canonicalize()) {
+                (Ok(file), Ok(dir)) => !file.starts_with(dir),
+                _ => false,
+            };
+            if !plain || linked_out {
+                return Err(SystemError::at(
+                    from,
+                    format!(
+                        "source '{source}' points outside the archive {}: the sources of an .ssp resolve inside it",
+                        self.shown.display()
+                    ),
+                ));
+            }
+        }
+        Ok((path, shown))
+    }
+
     /// Reads and parses the file at `source` (relative to the SSD).
     pub fn parse(&self, source: &str, from: &Location) -> Result<(Element, PathBuf), SystemError> {
-        let relative = source.strip_prefix("./").unwrap_or(source);
-        let shown = self.shown.join(relative);
-        let text = std::fs::read_to_string(self.dir.join(relative))
+        let (path, shown) = self.locate(source, from)?;
+        let text = std::fs::read_to_string(path)
             .map_err(|e| SystemError::at(from, format!("{}: {e}", shown.display())))?;
         Ok((xml::parse(&text, &shown)?, shown))
     }

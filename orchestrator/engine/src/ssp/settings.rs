@@ -49,6 +49,8 @@ pub struct Settings {
     /// The `.ssv` of the shared parameter set, and where it is named.
     pub shared: Option<(String, Location)>,
     pub allow_differing: Vec<String>,
+    /// Where the `Settings` element is, if there is one.
+    pub at: Option<Location>,
 }
 
 /// The settings in the `Annotations` of the SSD root, if any.
@@ -63,6 +65,7 @@ pub fn read(root: &Element, file: &Path) -> Result<Settings, SystemError> {
     let Some(s) = annotation.first("Settings") else {
         return Err(SystemError::at(&at(annotation), format!("annotation {TYPE} has no Settings")));
     };
+    settings.at = Some(at(s));
     settings.step = number(s, "step", &at(s))?;
     settings.algorithm = s
         .attribute("algorithm")

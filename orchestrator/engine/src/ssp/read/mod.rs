@@ -29,14 +29,15 @@ use std::path::{Path, PathBuf};
 /// Reads the SSP at `path`.
 pub fn read(path: &Path) -> Result<System, SystemError> {
     let files = if path.is_dir() {
-        Files { dir: path.to_owned(), shown: path.to_owned() }
+        Files { dir: path.to_owned(), shown: path.to_owned(), archive: false }
     } else if path.extension().is_some_and(|e| e == "ssd") {
         let dir = path.parent().unwrap_or(Path::new(".")).to_owned();
-        Files { dir: dir.clone(), shown: dir }
+        Files { dir: dir.clone(), shown: dir, archive: false }
     } else {
         Files {
             dir: super::archive::unpack(path).map_err(SystemError::new)?,
             shown: path.to_owned(),
+            archive: true,
         }
     };
     let ssd_name = match path.extension().is_some_and(|e| e == "ssd") {
@@ -118,10 +119,22 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
         None => None,
     };
     let d = Experiment::default();
+    let mut experiment_origins = Vec::new();
+    if let Some(settings_at) = &s.at {
+        let given = [
+            ("step", s.step.is_some()),
+            ("threads", s.threads.is_some()),
+            ("tolerance", s.tolerance.is_some()),
+            ("max_iterations", s.max_iterations.is_some()),
+        ];
+        for (key, _) in given.into_iter().filter(|(_, given)| *given) {
+            experiment_origins.push((key, settings_at.clone()));
+        }
+    }
     let mut experiment = Experiment {
         step: s.step.unwrap_or(d.step),
         algorithm: s.algorithm.unwrap_or(d.algorithm),
-        threads: s.threads.unwrap_or(d.threads).max(1),
+        threads: s.threads.unwrap_or(d.threads),
         tolerance: s.tolerance.unwrap_or(d.tolerance),
         max_iterations: s.max_iterations.unwrap_or(d.max_iterations),
         ..d
@@ -141,6 +154,7 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
         };
         experiment.start = time("startTime")?.unwrap_or(experiment.start);
         experiment.stop = time("stopTime")?.unwrap_or(experiment.stop);
+        experiment_origins.extend([("start", at(de)), ("stop", at(de))]);
     }
     let mut components = flat.components;
     for (name, every, at) in s.every {
@@ -158,6 +172,7 @@ pub fn parse(text: &str, file: &Path, files: &Files, source: &Path) -> Result<Sy
         plots: s.plots,
         shared,
         allow_differing: s.allow_differing,
+        experiment_origins,
     })
 }
 

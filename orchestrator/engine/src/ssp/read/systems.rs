@@ -21,8 +21,18 @@ impl Flat<'_> {
         self.connectors_of(s, path)?;
         self.bindings_of(s, path, -depth)?;
         let elements = s.first("Elements").map(|e| e.children.as_slice()).unwrap_or_default();
-        for e in elements {
+        for (i, e) in elements.iter().enumerate() {
             let name = self.name(e)?;
+            if let Some(first) = elements[..i].iter().find(|f| f.attribute("name") == Some(name)) {
+                return Err(SystemError::at(
+                    &self.at(e),
+                    format!(
+                        "element name '{name}' is used twice in system '{}' (first at line {}): element names in a system must be unique",
+                        s.attribute("name").unwrap_or(path),
+                        first.line
+                    ),
+                ));
+            }
             let child = join(path, name);
             match e.local_name() {
                 "Component" => self.component(e, &child)?,
@@ -65,14 +75,13 @@ impl Flat<'_> {
         let source = e
             .attribute("source")
             .ok_or_else(|| SystemError::at(&at, format!("component '{path}' has no source")))?;
-        let relative = source.strip_prefix("file:").unwrap_or(source);
-        let relative = relative.strip_prefix("./").unwrap_or(relative);
+        let (fmu, _) = self.files.locate(source, &at)?;
         self.connectors_of(e, path)?;
         // Component bindings come after every system's: rank 1.
         self.bindings_of(e, path, 1)?;
         self.components.push(Component {
             name: path.to_owned(),
-            fmu: self.files.dir.join(relative),
+            fmu,
             every: 1,
             settings: Vec::new(),
             at,

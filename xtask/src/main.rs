@@ -30,6 +30,7 @@ const UNITS: &[&str] = &[
     "gain",
     "failing",
     "relay",
+    "foreign",
 ];
 
 fn main() -> ExitCode {

@@ -29,8 +29,16 @@ pub fn fmu(id: &str) -> String {
 /// is replaced by the path of the FMU `Name`.
 pub fn system(toml: &str) -> (tempfile::TempDir, PathBuf) {
     let mut text = toml.to_owned();
-    for id in ["BldcMotor", "Gearbox", "SpeedController", "FirstOrder", "Gain", "Failing", "Relay"]
-    {
+    for id in [
+        "BldcMotor",
+        "Gearbox",
+        "SpeedController",
+        "FirstOrder",
+        "Gain",
+        "Failing",
+        "Relay",
+        "Foreign",
+    ] {
         text = text.replace(&format!("{{{id}}}"), &fmu(id));
     }
     let dir = tempfile::tempdir().unwrap();

@@ -1,0 +1,152 @@
+//! A loaded FMU: its description, its library and its resolved functions.
+use super::instance::Instance;
+use super::logger::{allocate, free, host_logger, logger, LogSink};
+use super::unpack::unpack;
+use super::{CallError, Functions, LoadError};
+use crate::abi::*;
+use crate::schema::ModelDescription;
+use std::ffi::{c_void, CString};
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+
+/// A loaded FMU; cheap to clone, shared by its instances.
+#[derive(Clone)]
+pub struct Fmu(pub(super) Arc<Loaded>);
+
+pub(super) struct Loaded {
+    pub(super) functions: Functions,
+    model_description: ModelDescription,
+    resources_uri: CString,
+    _library: libloading::Library,
+}
+
+/// the cache) without opening its library: what `agvsim inspect` needs.
+pub fn read_model_description(path: &Path) -> Result<ModelDescription, LoadError> {
+    unpack_description(path).map(|(md, _)| md)
+}
+
+fn unpack_description(path: &Path) -> Result<(ModelDescription, std::path::PathBuf), LoadError> {
+    let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
+    let dir = unpack(path).map_err(|e| at(&e))?;
+    let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+        .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
+    let md =
+        ModelDescription::from_xml(&xml).map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
+    Ok((md, dir))
+}
+
+/// An error with the chain of its causes (the dynamic loader's reason, for
+/// one, is the source of libloading's "dlopen failed").
+fn with_causes(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        text.push_str(&format!(": {c}"));
+        cause = c.source();
+    }
+    text
+}
+
+impl Fmu {
+    /// Unpacks (into the cache), reads and opens the `.fmu` at `path`.
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
+        let (model_description, dir) = unpack_description(path)?;
+        let id = &model_description
+            .co_simulation
+            .as_ref()
+            .ok_or_else(|| at(&"not a Co-Simulation FMU (no <CoSimulation> element)"))?
+            .model_identifier;
+        let binary = dir.join("binaries").join(crate::package::PLATFORM).join(format!("{id}.so"));
+        if !binary.exists() {
+            return Err(at(&format!(
+                "no binary for {} (expected binaries/{}/{id}.so)",
+                crate::package::PLATFORM,
+                crate::package::PLATFORM
+            )));
+        }
+        // SAFETY: opening a shared library runs its initialisers; an FMU's
+        // are the FMU author's responsibility, as in every FMI host.
+        let library =
+            unsafe { libloading::Library::new(&binary) }.map_err(|e| at(&with_causes(&e)))?;
+        // SAFETY: these symbols are the FMI 2.0 functions of that name.
+        let functions = unsafe { Functions::resolve(&library) }
+            .map_err(|missing| at(&format!("{id}.so lacks {}", missing.join(", "))))?;
+        let resources_uri = CString::new(file_uri(&dir.join("resources"))).map_err(|e| at(&e))?;
+        Ok(Self(Arc::new(Loaded {
+            functions,
+            model_description,
+            resources_uri,
+            _library: library,
+        })))
+    }
+
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.0.model_description
+    }
+
+    /// The raw C functions, for hosts that test the FMU's answers to misuse.
+    pub fn functions(&self) -> &Functions {
+        &self.0.functions
+    }
+
+    /// `fmi2Instantiate` a Co-Simulation instance named `name`. With
+    /// `echo`, every message the instance logs is also printed to stderr
+    /// with the instance name.
+    pub fn instantiate(&self, name: &str, echo: bool) -> Result<Instance, CallError> {
+        let sink =
+            Box::new(LogSink { name: name.to_owned(), echo, records: Mutex::new(Vec::new()) });
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            logger: logger(host_logger),
+            allocateMemory: Some(allocate),
+            freeMemory: Some(free),
+            stepFinished: None,
+            componentEnvironment: &*sink as *const LogSink as *mut c_void,
+        });
+        let c_name = CString::new(name).unwrap_or_default();
+        let guid = CString::new(self.0.model_description.guid.as_str()).unwrap_or_default();
+        // SAFETY: all pointers are valid and outlive the instance (the
+        // boxes move into it).
+        let component = unsafe {
+            (self.0.functions.instantiate)(
+                c_name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                self.0.resources_uri.as_ptr(),
+                &*callbacks,
+                fmi2False,
+                fmi2False,
+            )
+        };
+        if component.is_null() {
+            return Err(CallError {
+                instance: name.to_owned(),
+                function: "fmi2Instantiate",
+                status: fmi2Status::ERROR,
+                messages: sink.take().into_iter().map(|r| r.message).collect(),
+            });
+        }
+        Ok(Instance {
+            fmu: self.clone(),
+            component,
+            fatal: false,
+            _callbacks: callbacks,
+            log: sink,
+        })
+    }
+}
+
+/// `file://` URI of a path, percent-encoding what a URI may not hold.
+fn file_uri(path: &Path) -> String {
+    let mut uri = String::from("file://");
+    for byte in path.to_string_lossy().bytes() {
+        match byte {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
+                uri.push(byte as char)
+            }
+            _ => uri.push_str(&format!("%{byte:02X}")),
+        }
+    }
+    uri.push('/');
+    uri
+}

@@ -234,13 +234,9 @@ fn instantiation_checks_the_guid_and_the_interface_type() {
         let sink = &*(env as *const std::sync::Mutex<Vec<String>>);
         sink.lock().unwrap().push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
     }
-    let callbacks = fmi2CallbackFunctions {
-        logger: fmi2::import::logger(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: &logged as *const _ as *mut std::ffi::c_void,
-    };
+    let target =
+        fmi2::import::LogTarget::new(logger, &logged as *const _ as *const std::ffi::c_void);
+    let callbacks = target.callbacks();
     let guid = std::ffi::CString::new(fmu.model_description().guid.clone()).unwrap();
     let instantiate = |kind, guid: &std::ffi::CStr| unsafe {
         (f.instantiate)(c"x".as_ptr(), kind, guid.as_ptr(), null(), &callbacks, 0, 0)

@@ -90,13 +90,8 @@ unsafe extern "C" fn logger(
 #[test]
 fn items_are_set_and_got_by_value_and_others_refused() {
     let log = Mutex::new(Vec::<String>::new());
-    let callbacks = fmi2CallbackFunctions {
-        logger: fmi2::import::logger(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: &log as *const _ as *mut c_void,
-    };
+    let target = fmi2::import::LogTarget::new(logger, &log as *const _ as *const c_void);
+    let callbacks = target.callbacks();
     let guid = std::ffi::CString::new(fmi2::model::guid::<Wave>()).unwrap();
     unsafe {
         let c = export::instantiate::<Wave>(

@@ -32,7 +32,9 @@ impl CoSimModel for Fragile {
         &VARIABLES
     }
     fn do_step(&mut self, _t: f64, _h: f64, _w: &mut Vec<String>) -> Result<(), String> {
-        assert!(self.u >= 0.0, "u = {} is negative", self.u);
+        // The `%` checks that the glue escapes it and the host's formatting
+        // logger turns `%%` back into one `%`.
+        assert!(self.u >= 0.0, "u = {} is negative (0 % of it allowed)", self.u);
         self.y = 2.0 * self.u;
         Ok(())
     }
@@ -53,13 +55,8 @@ unsafe extern "C" fn logger(
 #[test]
 fn a_panicking_step_is_an_error_not_a_crash() {
     let log: Mutex<Vec<(fmi2Status, String, String)>> = Mutex::new(Vec::new());
-    let callbacks = fmi2CallbackFunctions {
-        logger: fmi2::import::logger(logger),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: &log as *const _ as *mut c_void,
-    };
+    let target = fmi2::import::LogTarget::new(logger, &log as *const _ as *const c_void);
+    let callbacks = target.callbacks();
     let guid = std::ffi::CString::new(fmi2::model::guid::<Fragile>()).unwrap();
     unsafe {
         let start = |name: &CStr, u: f64| {
@@ -89,7 +86,7 @@ fn a_panicking_step_is_an_error_not_a_crash() {
         assert!(
             logged.iter().any(|(s, cat, m)| *s == fmi2Status::ERROR
                 && cat == "logStatusError"
-                && m.contains("internal error: u = -1 is negative")),
+                && m.contains("internal error: u = -1 is negative (0 % of it allowed)")),
             "{logged:?}"
         );
         assert_eq!(

@@ -1,11 +1,11 @@
 //! A loaded FMU: its description, its library and its resolved functions.
 use super::instance::Instance;
-use super::logger::{allocate, free, host_logger, logger, LogSink};
+use super::logger::{allocate, free, host_logger, LogSink, LogTarget};
 use super::unpack::unpack;
 use super::{CallError, Functions, LoadError};
 use crate::abi::*;
 use crate::schema::ModelDescription;
-use std::ffi::{c_void, CString};
+use std::ffi::CString;
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
@@ -96,12 +96,11 @@ impl Fmu {
     pub fn instantiate(&self, name: &str, echo: bool) -> Result<Instance, CallError> {
         let sink =
             Box::new(LogSink { name: name.to_owned(), echo, records: Mutex::new(Vec::new()) });
+        let target = Box::new(LogTarget::new(host_logger, &*sink as *const LogSink as _));
         let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: logger(host_logger),
             allocateMemory: Some(allocate),
             freeMemory: Some(free),
-            stepFinished: None,
-            componentEnvironment: &*sink as *const LogSink as *mut c_void,
+            ..target.callbacks()
         });
         let c_name = CString::new(name).unwrap_or_default();
         let guid = CString::new(self.0.model_description.guid.as_str()).unwrap_or_default();
@@ -131,6 +130,7 @@ impl Fmu {
             component,
             fatal: false,
             _callbacks: callbacks,
+            _log_target: target,
             log: sink,
         })
     }

@@ -1,5 +1,5 @@
 //! An instance of a loaded FMU and its safe calls.
-use super::logger::{LogRecord, LogSink};
+use super::logger::{LogRecord, LogSink, LogTarget};
 use super::{Fmu, Functions};
 use crate::abi::*;
 use std::ffi::{CStr, CString};
@@ -39,6 +39,7 @@ pub struct Instance {
     pub(super) component: fmi2Component,
     pub(super) fatal: bool,
     pub(super) _callbacks: Box<fmi2CallbackFunctions>,
+    pub(super) _log_target: Box<LogTarget>,
     pub(super) log: Box<LogSink>,
 }
 

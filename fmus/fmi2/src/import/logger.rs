@@ -26,32 +26,53 @@ impl LogSink {
     }
 }
 
-/// A logger with the five fixed arguments of `fmi2CallbackLogger`.
-pub type FixedArgumentLogger =
+/// A Rust function that receives each message already formatted, with the
+/// other arguments of `fmi2CallbackLogger` as the FMU passed them.
+pub type MessageSink =
     unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
 
-/// `f` as the standard's variadic logger type, for a host written in Rust
-/// (see the module doc: stable Rust cannot define a variadic function; on
-/// x86-64 System V a callee that ignores the variadic part is called
-/// correctly through the variadic type, as ctypes hosts rely on too).
-pub fn logger(f: FixedArgumentLogger) -> fmi2CallbackLogger {
-    // SAFETY: the two types differ only in the trailing `...`, which the
-    // callee never reads; the calling convention is the same.
-    Some(unsafe {
-        std::mem::transmute::<
-            FixedArgumentLogger,
-            unsafe extern "C" fn(
-                fmi2ComponentEnvironment,
-                fmi2String,
-                fmi2Status,
-                fmi2String,
-                fmi2String,
-                ...
-            ),
-        >(f)
-    })
+/// What a host hands an FMU as `componentEnvironment` with
+/// [`LogTarget::callbacks`]: the C logger reads it to find the sink, and
+/// calls `sink(environment, instanceName, status, category, text)` with the
+/// formatted text. It must outlive every instance that logs to it.
+#[repr(C)]
+pub struct LogTarget {
+    sink: MessageSink,
+    environment: *mut c_void,
 }
 
+extern "C" {
+    /// The variadic logger of `format_logger.c`.
+    fn agvsim_fmi2_format_logger(
+        component_environment: fmi2ComponentEnvironment,
+        instance_name: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
+}
+
+impl LogTarget {
+    pub fn new(sink: MessageSink, environment: *const c_void) -> Self {
+        Self { sink, environment: environment.cast_mut() }
+    }
+
+    /// Callbacks whose logger formats each message and passes it to this
+    /// target; no memory functions and no `stepFinished`.
+    pub fn callbacks(&self) -> fmi2CallbackFunctions {
+        fmi2CallbackFunctions {
+            logger: Some(agvsim_fmi2_format_logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: self as *const Self as *mut c_void,
+        }
+    }
+}
+
+/// The sink of [`crate::import::Instance`]s: the environment is their
+/// [`LogSink`].
 pub(super) unsafe extern "C" fn host_logger(
     environment: fmi2ComponentEnvironment,
     _instance_name: fmi2String,
@@ -69,8 +90,7 @@ pub(super) unsafe extern "C" fn host_logger(
     let Some(sink) = (environment as *const LogSink).as_ref() else {
         return;
     };
-    let record =
-        LogRecord { status, category: text(category), message: text(message).replace("%%", "%") };
+    let record = LogRecord { status, category: text(category), message: text(message) };
     if sink.echo {
         eprintln!("[{}] {:?} {}: {}", sink.name, record.status, record.category, record.message);
     }

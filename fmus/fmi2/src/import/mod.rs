@@ -10,14 +10,16 @@
 //! every common and Co-Simulation `fmi2*` function up front, naming all that
 //! are missing.
 //!
-//! The logger: FMI declares it variadic (`message` is a printf format), and
-//! stable Rust cannot define a variadic function. The host logger here is a
-//! plain `extern "C"` function with the five fixed arguments, which the
-//! x86-64 System V calling convention makes safe to call as the variadic
-//! type (ctypes hosts such as FMPy do the same). It therefore sees the
-//! format string, not its arguments: messages of FMUs that use `%s`
-//! arguments show the format. Our FMUs format in Rust and escape `%`, so
-//! their messages arrive whole.
+//! The logger: FMI declares it variadic (`message` is a printf format, and
+//! FMUs of Dymola, OpenModelica and others pass arguments), and stable Rust
+//! cannot define a variadic function. So the logger is a few lines of C
+//! (`format_logger.c`, built by `build.rs` with the `cc` crate) that format
+//! the message with `vsnprintf`, sized in a first pass so nothing is cut,
+//! and hand the text to a Rust [`MessageSink`] through a [`LogTarget`]; the
+//! other Rust hosts in the repository (tests that call an FMU's C functions
+//! directly) use the same pair. As with every C host, a message whose
+//! conversions do not match its arguments is the FMU's undefined behaviour;
+//! a literal `%` must be written `%%` (our export glue does).
 mod fmu;
 mod functions;
 mod instance;
@@ -27,7 +29,7 @@ mod unpack;
 pub use fmu::{read_model_description, Fmu};
 pub use functions::Functions;
 pub use instance::{CallError, FmuState, Instance};
-pub use logger::{logger, FixedArgumentLogger, LogRecord};
+pub use logger::{LogRecord, LogTarget, MessageSink};
 pub use unpack::{cache_root, unpack_cached};
 
 /// Why an FMU could not be loaded.

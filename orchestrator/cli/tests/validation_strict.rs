@@ -198,6 +198,37 @@ fn only_variables_fmi2_lets_a_master_set_take_start_values() {
     refused(PAIR, &["--set", "b.y=1"], &format!("--set: 'b.y' {calculated}"));
 }
 
+#[test]
+fn an_output_with_an_exact_start_takes_a_start_value_before_initialization() {
+    // Foreign's x is an output with initial="exact": x(t) = x0 + k t, x0
+    // its start; counter (Integer, exact) counts the steps from its start.
+    let toml = "[experiment]\nstop = 1.0\nstep = 0.1\n[components.f]\nfmu = \"{Foreign}\"\nparameters = { x = 3.0, k = 0.5, counter = 5 }\n";
+    let (_d, path) = system(toml);
+    for (extra, x0) in [(&[][..], 3.0), (&["--set", "f.x=-2"][..], -2.0)] {
+        let (out, dir) = run(&path, extra);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let (header, rows) = read_csv(&dir.join("results.csv"));
+        let (t, x) = (column(&header, &rows, "time"), column(&header, &rows, "f.x"));
+        assert_eq!(t.len(), 11);
+        for (t, x) in t.iter().zip(&x) {
+            assert!((x - (x0 + 0.5 * t)).abs() < 1e-14, "x({t}) = {x}, not {x0} + 0.5 t");
+        }
+        let counter = column(&header, &rows, "f.counter");
+        assert_eq!(counter, (5..=15).map(f64::from).collect::<Vec<_>>());
+    }
+    let range = "is outside the range of an FMI 2.0 Integer";
+    refused(
+        &toml.replace("counter = 5", "counter = 4294967297"),
+        &[],
+        &format!("system.toml:6: 'f.counter': 4294967297 {range}"),
+    );
+    refused(
+        toml,
+        &["--set", "f.level=2"],
+        "--set: 'f.level' cannot take a start value: it is an output with initial=\"calculated\"",
+    );
+}
+
 /// PAIR with a plot of b.y into `file`, written on line 10.
 fn plotted(file: &str) -> String {
     format!("{PAIR}[[plots]]\nfile = \"{file}\"\ny = [\"b.y\"]\n")

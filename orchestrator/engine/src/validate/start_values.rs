@@ -245,8 +245,8 @@ fn coerce(value: &Value, sv: &ScalarVariable) -> Result<Value, String> {
         };
         return Err(format!(
             "{v} is outside [{}, {}]",
-            lo.map_or("-inf".into(), |m| m.to_string()),
-            hi.map_or("inf".into(), |m| m.to_string())
+            lo.map_or("-inf".into(), |m| Number(m).to_string()),
+            hi.map_or("inf".into(), |m| Number(m).to_string())
         ));
     }
     Ok(v)

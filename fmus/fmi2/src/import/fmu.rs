@@ -1,7 +1,7 @@
 //! A loaded FMU: its description, its library and its resolved functions.
 use super::instance::Instance;
 use super::logger::{allocate, free, host_logger, LogSink, LogTarget};
-use super::unpack::unpack;
+use super::unpack::{read_entry, unpack, unpack_limit};
 use super::{CallError, Functions, LoadError};
 use crate::abi::*;
 use crate::schema::ModelDescription;
@@ -20,19 +20,16 @@ pub(super) struct Loaded {
     _library: libloading::Library,
 }
 
-/// the cache) without opening its library: what `agvsim inspect` needs.
+/// Reads the model description of the `.fmu` at `path` straight from the
+/// archive, unpacking nothing and opening no library: what `agvsim
+/// inspect` needs, and the first thing [`Fmu::load`] does, so that a
+/// description that breaks the standard is refused before anything is
+/// unpacked or opened.
 pub fn read_model_description(path: &Path) -> Result<ModelDescription, LoadError> {
-    unpack_description(path).map(|(md, _)| md)
-}
-
-fn unpack_description(path: &Path) -> Result<(ModelDescription, std::path::PathBuf), LoadError> {
     let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
-    let dir = unpack(path).map_err(|e| at(&e))?;
-    let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
-        .map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
-    let md =
-        ModelDescription::from_xml(&xml).map_err(|e| at(&format!("modelDescription.xml: {e}")))?;
-    Ok((md, dir))
+    let limit = unpack_limit().map_err(|e| at(&e))?;
+    let xml = read_entry(path, "modelDescription.xml", limit).map_err(|e| at(&e))?;
+    ModelDescription::from_xml(&xml).map_err(|e| at(&format!("modelDescription.xml: {e}")))
 }
 
 /// An error with the chain of its causes (the dynamic loader's reason, for
@@ -51,7 +48,8 @@ impl Fmu {
     /// Unpacks (into the cache), reads and opens the `.fmu` at `path`.
     pub fn load(path: &Path) -> Result<Self, LoadError> {
         let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
-        let (model_description, dir) = unpack_description(path)?;
+        let model_description = read_model_description(path)?;
+        let dir = unpack(path).map_err(|e| at(&e))?;
         let id = &model_description
             .co_simulation
             .as_ref()

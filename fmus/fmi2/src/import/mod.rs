@@ -2,10 +2,11 @@
 //! through a safe API. The orchestrator and every test host use it, so
 //! there is one importer.
 //!
-//! Loading unzips the archive into a cache directory named by the SHA-256
-//! of its bytes (reused across runs; an extraction is renamed into place
-//! whole, so runs that start at once never see half of one), reads
-//! `modelDescription.xml` with the tolerant [`crate::schema`], opens
+//! Loading reads `modelDescription.xml` from the archive with the tolerant
+//! [`crate::schema`] (which refuses what breaks the standard), unzips the
+//! archive into a cache directory named by the SHA-256 of its bytes (reused
+//! across runs; bounded in size, and renamed into place whole, so runs that
+//! start at once never see half of one: see `unpack`), opens
 //! `binaries/linux64/<modelIdentifier>.so` with libloading and resolves
 //! every common and Co-Simulation `fmi2*` function up front, naming all that
 //! are missing.
@@ -30,7 +31,10 @@ pub use fmu::{read_model_description, Fmu};
 pub use functions::Functions;
 pub use instance::{CallError, FmuState, Instance};
 pub use logger::{LogRecord, LogTarget, MessageSink};
-pub use unpack::{cache_root, unpack_cached};
+pub use unpack::{
+    cache_root, unpack_cached, unpack_cached_with_limit, unpack_limit, DEFAULT_UNPACK_LIMIT,
+    UNPACK_LIMIT_VARIABLE,
+};
 
 /// Why an FMU could not be loaded.
 #[derive(Debug)]

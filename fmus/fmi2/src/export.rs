@@ -370,7 +370,7 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
 ) -> fmi2Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     with::<M>(c, F, |inst| {
-        *out(size, F)? = inst.serialize_fmu_state(state)?.len();
+        *out(size, F)? = inst.serialize_fmu_state(F, state)?.len();
         Ok(fmi2Status::OK)
     })
 }
@@ -385,7 +385,7 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
 ) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     with::<M>(c, F, |inst| {
-        let data = inst.serialize_fmu_state(state)?;
+        let data = inst.serialize_fmu_state(F, state)?;
         let buffer = slice_mut(bytes as *mut u8, size, F, "serializedState")?;
         let target = buffer.get_mut(..data.len()).ok_or_else(|| {
             format!(

@@ -484,11 +484,16 @@ impl<M: CoSimModel> Instance<M> {
         format!("agvsim-fmi2-state/1 {} {}", M::INFO.model_identifier, self.guid)
     }
 
-    pub fn serialize_fmu_state(&self, state: fmi2FMUstate) -> Result<Vec<u8>, String> {
-        self.require("fmi2SerializeFMUstate", allowed::ANY)?;
-        let s = &self.saved[self.saved_index("fmi2SerializeFMUstate", state)?];
-        postcard::to_stdvec(&(self.serial_header(), &**s))
-            .map_err(|e| format!("fmi2SerializeFMUstate: {e}"))
+    /// The bytes of a saved state, for `function` (`fmi2SerializeFMUstate`
+    /// or `fmi2SerializedFMUstateSize`, which errors name).
+    pub fn serialize_fmu_state(
+        &self,
+        function: &str,
+        state: fmi2FMUstate,
+    ) -> Result<Vec<u8>, String> {
+        self.require(function, allowed::ANY)?;
+        let s = &self.saved[self.saved_index(function, state)?];
+        postcard::to_stdvec(&(self.serial_header(), &**s)).map_err(|e| format!("{function}: {e}"))
     }
 
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], slot: &mut fmi2FMUstate) -> Outcome {

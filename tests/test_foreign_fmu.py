@@ -39,19 +39,18 @@ def test_x_is_exact_and_the_run_stops_at_t_terminate(foreign):
     np.testing.assert_array_equal(result["counter"], np.round(t / 0.1))
 
 
-def test_fmpy_shows_the_formatted_log_messages(foreign):
-    messages = []
-
-    def logger(_env, _instance, status, _category, message):
-        messages.append((status, message.decode()))
-
+def test_fmpy_shows_the_formatted_log_messages(foreign, capsys):
+    # FMPy's default logger prints "[STATUS] message" after its native proxy
+    # has formatted the arguments. (Not simulate_fmu(logger=...): the proxy
+    # keeps that callback in a global, which dangles once the call returns
+    # and crashes the next FMU that logs in this process.)
     fmpy.simulate_fmu(
         foreign,
         stop_time=2.0,
         output_interval=0.1,
         start_values={"label": "left", "t_terminate": 0.5},
-        logger=logger,
     )
-    assert (0, "left has 3 items (0.500)") in messages
+    lines = capsys.readouterr().out.splitlines()
+    assert "[OK] left has 3 items (0.500)" in lines
     # FMPy names the instance after the model identifier.
-    assert (2, "Foreign: the simulation ends at t = 0.5 s") in messages
+    assert "[DISCARD] Foreign: the simulation ends at t = 0.5 s" in lines

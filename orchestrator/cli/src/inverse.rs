@@ -197,7 +197,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
             first_unsafe = Some(t);
         }
     }
-    writer.finish(None)?;
+    writer.flush()?;
     plot(&o.out, &rows, 1.0 - model.margin)?;
 
     let verdict = match first_unsafe {

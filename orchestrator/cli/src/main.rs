@@ -118,7 +118,10 @@ fn load(
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Command::Run { system, out, quiet, changes } => {
-            run::run(&system, &out, &changes.into(), quiet)
+            match run::run(&system, &out, &changes.into(), quiet) {
+                Ok(code) => return code,
+                Err(e) => Err(e),
+            }
         }
         Command::Check { system, changes } => run::check(&system, &changes.into()),
         Command::Inspect { fmu } => {

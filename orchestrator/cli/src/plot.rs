@@ -11,7 +11,7 @@ pub fn draw_plots(
     dir: &Path,
     plots: &[Plot],
     names: &[String],
-    rows: &[Vec<f64>],
+    rows: &[&[f64]],
 ) -> Result<(), String> {
     let column = |e: &Endpoint| {
         let name = e.to_string();
@@ -31,7 +31,7 @@ pub fn draw_plots(
                     0 | 1 => e.to_string(),
                     _ => format!("{e} vs {}", p.x[i]),
                 };
-                column(e).map(|c| Series::from_rows(name, rows, x, c))
+                column(e).map(|c| Series::from_rows(name, rows.iter(), x, c))
             })
             .collect::<Result<Vec<_>, _>>()
             .map_err(|m| fail(&m))?;
@@ -57,8 +57,14 @@ pub struct Series {
 
 impl Series {
     /// The series of columns `x` and `y` of `rows`.
-    pub fn from_rows(name: impl Into<String>, rows: &[Vec<f64>], x: usize, y: usize) -> Self {
-        Self { name: name.into(), points: rows.iter().map(|r| (r[x], r[y])).collect() }
+    pub fn from_rows<R: AsRef<[f64]>>(
+        name: impl Into<String>,
+        rows: impl IntoIterator<Item = R>,
+        x: usize,
+        y: usize,
+    ) -> Self {
+        let points = rows.into_iter().map(|r| (r.as_ref()[x], r.as_ref()[y])).collect();
+        Self { name: name.into(), points }
     }
 }
 

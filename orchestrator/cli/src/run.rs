@@ -1,12 +1,18 @@
 //! `agvsim run` and `agvsim check`: a system through the engine, with a
 //! progress bar and the plots its description asks for.
 use crate::plot;
-use agvsim_engine::execution::Execution;
+use agvsim_engine::execution::{Execution, Outcome, RunError, RunReport};
 use agvsim_engine::load::{self, Overrides};
-use agvsim_engine::observer::{CsvWriter, Observer, PlotCollector, Summary};
+use agvsim_engine::observer::{CsvWriter, Observer, OutDir, PlotCollector, Summary};
 use agvsim_engine::validate;
 use std::path::Path;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+/// The results' name in the output directory.
+const RESULTS: &str = "results.csv";
 
 /// `agvsim check`: validates, names the robot file, and lists the inputs
 /// that keep their start value and the robot's quantities no unit has.
@@ -38,38 +44,110 @@ pub fn check(path: &Path, overrides: &Overrides) -> Result<(), String> {
 }
 
 /// `agvsim run`: runs the system into `out` (results.csv, summary.json,
-/// plots). On a failure the rows recorded so far are written first.
-pub fn run(path: &Path, out: &Path, overrides: &Overrides, quiet: bool) -> Result<(), String> {
+/// plots), holding `out` for the run ([`OutDir`]). Every run that starts
+/// writes summary.json, however it ends; the rows recorded before a
+/// failure or an interruption are kept. SIGINT or SIGTERM stops the run at
+/// the end of the current step (a second one ends the process at once);
+/// the exit code is then 128 + the signal's number, as a shell reports a
+/// process the signal ended.
+pub fn run(
+    path: &Path,
+    out: &Path,
+    overrides: &Overrides,
+    quiet: bool,
+) -> Result<ExitCode, String> {
     let system = load::load(path, overrides).map_err(|e| e.to_string())?;
     let plan = validate::plan(&system).map_err(|e| e.to_string())?;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let dir = OutDir::claim(out)?;
+    let signal = Interrupt::register()?;
+    let results = out.join(RESULTS);
+    let mut files = vec![RESULTS.to_owned()];
+    files.extend(system.plots.iter().map(|p| p.file.to_string_lossy().into_owned()));
     let names = plan.column_names();
-    let mut csv = CsvWriter::create(&out.join("results.csv"), &names)?;
+    let mut csv = CsvWriter::create(&results, &names)?;
+    let mut summary = Summary::new(out, &system, &plan.unconnected_inputs, &files);
+    summary.start()?;
     let mut plots = PlotCollector::new(&system.plots, &names);
-    let mut summary = Summary::new(&out.join("summary.json"), &system, &plan.unconnected_inputs);
-    let mut execution = Execution::new(&plan, true).map_err(|e| e.to_string())?;
+    let mut report = match Execution::new(&plan, true) {
+        Ok(mut execution) => {
+            execution.interrupt_on(signal.flag.clone());
+            let mut progress = Progress::new(plan.steps, quiet);
+            let mut observers: [&mut dyn Observer; 2] = [&mut csv, &mut plots];
+            let report = execution.run(&mut observers, &mut |done| progress.show(done));
+            progress.finish();
+            report
+        }
+        Err(e) => RunReport::not_started(e),
+    };
+    // The files of an ending run are written even when it failed, each
+    // failure of theirs making the run a failed one, summary.json last.
+    let written = csv.finish(&report).and_then(|_| plots.finish(&report)).and_then(|_| {
+        let rows: Vec<&[f64]> = plots.rows().collect();
+        plot::draw_plots(out, &system.plots, plots.names(), &rows)
+    });
+    if let (Err(e), Outcome::Completed | Outcome::Interrupted) = (&written, &report.outcome) {
+        let error = RunError { component: None, time: report.time, message: e.clone() };
+        report.outcome = Outcome::Failed(error);
+    }
+    summary.finish(&report)?;
+    drop(dir);
+    let wall = report.wall.as_secs_f64();
+    match &report.outcome {
+        Outcome::Failed(e) => {
+            Err(format!("{e} (rows up to the failure are in {})", results.display()))
+        }
+        Outcome::Interrupted => {
+            let (name, code) = signal.received();
+            eprintln!(
+                "agvsim: interrupted by {name} at t = {} s after {} steps; results up to it in {}",
+                report.time,
+                report.steps,
+                out.display()
+            );
+            Ok(ExitCode::from(code))
+        }
+        Outcome::Completed => {
+            if !quiet {
+                println!(
+                    "{} steps in {wall:.3} s (real-time factor {:.1}); results in {}",
+                    report.steps,
+                    (report.time - system.experiment.start) / wall,
+                    out.display()
+                );
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
 
-    let mut progress = Progress::new(plan.steps, quiet);
-    let mut observers: [&mut dyn Observer; 3] = [&mut csv, &mut plots, &mut summary];
-    let result = execution.run(&mut observers, &mut |done| progress.show(done));
-    progress.finish();
-    for observer in observers {
-        observer.finish(result.as_ref().ok())?;
+/// SIGINT and SIGTERM, caught for a run: the first sets `flag` (the
+/// execution stops at the end of its step) and records which it was; a
+/// second one, while the first is being handled, ends the process at once.
+struct Interrupt {
+    flag: Arc<AtomicBool>,
+    signal: Arc<AtomicUsize>,
+}
+
+impl Interrupt {
+    fn register() -> Result<Self, String> {
+        use signal_hook::{consts, flag};
+        let this = Self { flag: Arc::default(), signal: Arc::default() };
+        let fail = |e: std::io::Error| format!("catching signals: {e}");
+        for sig in [consts::SIGINT, consts::SIGTERM] {
+            // In this order: the shutdown sees the flag as the signal before set it.
+            flag::register_conditional_shutdown(sig, 128 + sig, this.flag.clone()).map_err(fail)?;
+            flag::register_usize(sig, this.signal.clone(), sig as usize).map_err(fail)?;
+            flag::register(sig, this.flag.clone()).map_err(fail)?;
+        }
+        Ok(this)
     }
-    let report = result.map_err(|e| {
-        format!("{e} (rows up to the failure are in {})", out.join("results.csv").display())
-    })?;
-    plot::draw_plots(out, &system.plots, plots.names(), plots.rows())?;
-    if !quiet {
-        let wall = report.wall.as_secs_f64();
-        println!(
-            "{} steps in {wall:.3} s (real-time factor {:.1}); results in {}",
-            report.steps,
-            (system.experiment.stop - system.experiment.start) / wall,
-            out.display()
-        );
+
+    /// The signal that interrupted the run, and the exit code it gives.
+    fn received(&self) -> (&'static str, u8) {
+        let sig = self.signal.load(Ordering::Relaxed) as i32;
+        let name = if sig == signal_hook::consts::SIGTERM { "SIGTERM" } else { "SIGINT" };
+        (name, u8::try_from(128 + sig).unwrap_or(1))
     }
-    Ok(())
 }
 
 /// The progress bar of a run: only runs that last over a second get one.

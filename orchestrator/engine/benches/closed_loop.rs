@@ -35,7 +35,7 @@ fn main() {
     let mut reports: Vec<RunReport> = (0..5)
         .map(|_| {
             let mut execution = Execution::new(&plan, false).unwrap();
-            execution.run(&mut [], &mut |_| {}).unwrap()
+            execution.run(&mut [], &mut |_| {}).into_result().unwrap()
         })
         .collect();
     reports.sort_by_key(|r| r.wall);

@@ -32,8 +32,8 @@ fn measure(system: &Path, out: &Path, record: bool, runs: usize) -> f64 {
             if record {
                 observers.push(&mut csv);
             }
-            execution.run(&mut observers, &mut |_| {}).unwrap();
-            csv.finish(None).unwrap();
+            execution.run(&mut observers, &mut |_| {}).into_result().unwrap();
+            csv.flush().unwrap();
             began.elapsed().as_secs_f64() * 1e9 / STEPS as f64
         })
         .collect();

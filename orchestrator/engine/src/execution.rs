@@ -4,8 +4,14 @@
 //! ([`crate::observer`]).
 //!
 //! Time is `t0 + k h` from an integer step counter, so the run ends exactly
-//! at the stop time. A failing call stops the run with the component, the
-//! time and what the FMU logged; the rows recorded before it are kept.
+//! at the stop time. Every run ends with a [`RunReport`] whose [`Outcome`]
+//! says how: it reached the stop time, was interrupted (a flag set from
+//! outside, see [`Execution::interrupt_on`]), or a call failed (with the
+//! component, the time and what the FMU logged). The rows recorded before
+//! the end are kept, and the last row is at the time reached.
+//!
+//! The interrupt flag is read once per macro step with a relaxed load: a
+//! plain memory read, nothing beside the FMU calls of a step.
 use crate::algorithm::{GaussSeidel, Jacobi, Master, MultiRate};
 use crate::coupling::{Coupling, Source};
 use crate::graph;
@@ -16,6 +22,8 @@ use crate::system::{Algorithm, Value};
 use crate::unit::{ByType, Unit};
 use fmi2::import::{CallError, Instance};
 use fmi2::schema::VariableType;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// Why a run stopped early.
@@ -45,15 +53,66 @@ impl std::fmt::Display for RunError {
 
 impl std::error::Error for RunError {}
 
-/// What a finished run measured.
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// It reached the stop time.
+    Completed,
+    /// The interrupt flag was set: it stopped at the end of a macro step.
+    Interrupted,
+    /// A call failed, or an observer could not take a row.
+    Failed(RunError),
+}
+
+impl Outcome {
+    /// `completed`, `interrupted` or `failed`, as summary.json says it.
+    pub fn status(&self) -> &'static str {
+        match self {
+            Self::Completed => "completed",
+            Self::Interrupted => "interrupted",
+            Self::Failed(_) => "failed",
+        }
+    }
+}
+
+/// How a run ended and what it measured.
 #[derive(Debug, Clone)]
 pub struct RunReport {
+    pub outcome: Outcome,
+    /// The last communication point every unit reached \[s\]: the time of
+    /// the last recorded row (of a failed run: the start of the failed
+    /// step).
+    pub time: f64,
+    /// Macro steps done.
     pub steps: u64,
     pub wall: Duration,
     /// Time spent in each component's calls, by name.
     pub busy: Vec<(String, Duration)>,
     /// The Gauss-Seidel order (Jacobi: description order), by name.
     pub order: Vec<String>,
+}
+
+impl RunReport {
+    /// The report of a run that failed before its first step: `e`.
+    pub fn not_started(e: RunError) -> Self {
+        let time = e.time;
+        Self {
+            outcome: Outcome::Failed(e),
+            time,
+            steps: 0,
+            wall: Duration::ZERO,
+            busy: Vec::new(),
+            order: Vec::new(),
+        }
+    }
+
+    /// The report if the run did not fail, else its error.
+    pub fn into_result(self) -> Result<Self, RunError> {
+        match self.outcome {
+            Outcome::Failed(e) => Err(e),
+            _ => Ok(self),
+        }
+    }
 }
 
 pub struct Execution {
@@ -68,6 +127,8 @@ pub struct Execution {
     step: f64,
     steps: u64,
     record_every: u64,
+    /// Set from outside to stop the run at the end of the current step.
+    interrupt: Arc<AtomicBool>,
 }
 
 impl Execution {
@@ -93,45 +154,100 @@ impl Execution {
             step: e.step,
             steps: plan.steps,
             record_every: plan.record_every,
+            interrupt: Arc::new(AtomicBool::new(false)),
         })
     }
 
-    /// Initializes and runs to the stop time, handing every recorded row
-    /// to each of `observers` (none: nothing is recorded); `progress` is
-    /// told the number of steps done now and then.
+    /// The run stops at the end of the macro step in which `flag` becomes
+    /// true (a signal handler sets it, say).
+    pub fn interrupt_on(&mut self, flag: Arc<AtomicBool>) {
+        self.interrupt = flag;
+    }
+
+    /// Initializes and runs to the stop time (or until interrupted or a
+    /// failure), handing every recorded row to each of `observers` (none:
+    /// nothing is recorded); `progress` is told the number of steps done
+    /// now and then. Terminates the units unless one failed (an instance
+    /// in error may only be freed, which dropping the execution does).
     pub fn run(
         &mut self,
         observers: &mut [&mut dyn Observer],
         progress: &mut dyn FnMut(u64),
-    ) -> Result<RunReport, RunError> {
+    ) -> RunReport {
         let began = Instant::now();
-        self.initialization.run(&mut self.coupling)?;
-        let recording = !observers.is_empty();
-        if recording {
-            self.record(self.start, observers)?;
+        let (mut outcome, done, time) = self.time_loop(observers, progress);
+        if !matches!(outcome, Outcome::Failed(_)) {
+            for unit in &mut self.coupling.units {
+                if let Err(e) = unit.inst.terminate() {
+                    outcome = Outcome::Failed(RunError::call(&unit.name, time, e));
+                    break;
+                }
+            }
         }
-        for k in 0..self.steps {
-            let t = self.start + k as f64 * self.step;
-            self.master.step(&mut self.coupling, k, t)?;
-            let done = k + 1;
+        let units = &self.coupling.units;
+        RunReport {
+            outcome,
+            time,
+            steps: done,
+            wall: began.elapsed(),
+            busy: units.iter().map(|u| (u.name.clone(), u.busy)).collect(),
+            order: self.master.order().iter().map(|u| units[*u].name.clone()).collect(),
+        }
+    }
+
+    /// Initialization and the macro steps: how they ended, the steps done
+    /// and the time reached.
+    fn time_loop(
+        &mut self,
+        observers: &mut [&mut dyn Observer],
+        progress: &mut dyn FnMut(u64),
+    ) -> (Outcome, u64, f64) {
+        if let Err(e) = self.initialization.run(&mut self.coupling) {
+            return (Outcome::Failed(e), 0, self.start);
+        }
+        let recording = !observers.is_empty();
+        let mut recorded = 0;
+        if recording {
+            if let Err(e) = self.record(self.start, observers) {
+                return (Outcome::Failed(e), 0, self.start);
+            }
+        }
+        let mut done = 0;
+        let outcome = loop {
+            if done == self.steps {
+                break Outcome::Completed;
+            }
+            if self.interrupt.load(Ordering::Relaxed) {
+                break Outcome::Interrupted;
+            }
+            let t = self.time(done);
+            if let Err(e) = self.master.step(&mut self.coupling, done, t) {
+                return (Outcome::Failed(e), done, t);
+            }
+            done += 1;
             if recording && (done.is_multiple_of(self.record_every) || done == self.steps) {
-                self.record(self.start + done as f64 * self.step, observers)?;
+                if let Err(e) = self.record(self.time(done), observers) {
+                    return (Outcome::Failed(e), done, self.time(done));
+                }
+                recorded = done;
             }
             if done.is_multiple_of(4096) {
                 progress(done);
             }
+        };
+        let time = self.time(done);
+        // The last row is at the time reached, recorded or not.
+        if recording && recorded != done {
+            if let Err(e) = self.record(time, observers) {
+                return (Outcome::Failed(e), done, time);
+            }
         }
-        let end = self.start + self.steps as f64 * self.step;
-        for unit in &mut self.coupling.units {
-            unit.inst.terminate().map_err(|e| RunError::call(&unit.name, end, e))?;
-        }
-        let units = &self.coupling.units;
-        Ok(RunReport {
-            steps: self.steps,
-            wall: began.elapsed(),
-            busy: units.iter().map(|u| (u.name.clone(), u.busy)).collect(),
-            order: self.master.order().iter().map(|u| units[*u].name.clone()).collect(),
-        })
+        (outcome, done, time)
+    }
+
+    /// The time after `k` macro steps.
+    fn time(&self, k: u64) -> f64 {
+        self.start + k as f64 * self.step
     }
 
     fn record(&mut self, t: f64, observers: &mut [&mut dyn Observer]) -> Result<(), RunError> {

@@ -28,6 +28,12 @@ impl CsvWriter {
             .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
         Ok(Self { csv, name, field: String::new() })
     }
+
+    /// Writes out what is buffered: whole rows, as every row is written
+    /// whole into the buffer.
+    pub fn flush(&mut self) -> Result<(), String> {
+        self.csv.flush().map_err(|e| format!("{}: {e}", self.name))
+    }
 }
 
 impl Observer for CsvWriter {
@@ -43,8 +49,8 @@ impl Observer for CsvWriter {
     }
 
     /// Flushes the file, whether or not the run reached its end.
-    fn finish(&mut self, _report: Option<&RunReport>) -> Result<(), String> {
-        self.csv.flush().map_err(|e| e.to_string())
+    fn finish(&mut self, _report: &RunReport) -> Result<(), String> {
+        self.flush()
     }
 }
 

@@ -3,14 +3,19 @@
 //!
 //! - [`CsvWriter`]: `results.csv`, row by row, so a failed run keeps every
 //!   row before the failure;
-//! - [`PlotCollector`]: keeps in memory the columns the description's
-//!   plots draw, for whoever draws them;
-//! - [`Summary`]: `summary.json`, from the run's report.
+//! - [`PlotCollector`]: keeps the columns the description's plots draw,
+//!   for whoever draws them, within a memory budget ([`decimate`]);
+//! - [`Summary`]: `summary.json`, from the run's report, whatever the end.
+//!
+//! [`OutDir`] holds the directory they write into for one run at a time.
 mod csv_writer;
+pub mod decimate;
+mod out_dir;
 mod plot_collector;
 mod summary;
 
 pub use csv_writer::{write_number, CsvWriter};
+pub use out_dir::OutDir;
 pub use plot_collector::PlotCollector;
 pub use summary::Summary;
 
@@ -24,7 +29,6 @@ pub trait Observer {
         Ok(())
     }
 
-    /// The run ended: `report` is its report when it reached the stop
-    /// time, `None` when it failed.
-    fn finish(&mut self, report: Option<&RunReport>) -> Result<(), String>;
+    /// The run ended, as `report` says.
+    fn finish(&mut self, report: &RunReport) -> Result<(), String>;
 }

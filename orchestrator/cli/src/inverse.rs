@@ -173,7 +173,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
     std::fs::create_dir_all(&o.out).map_err(|e| format!("{}: {e}", o.out.display()))?;
     let csv = o.out.join("inverse.csv");
     let names: Vec<String> = COLUMNS.iter().map(|&c| c.to_owned()).collect();
-    let mut writer = CsvWriter::create(&csv, &names)?;
+    let mut writer = CsvWriter::create(&csv, &names, &[])?;
     let mut rows = Vec::with_capacity(times.len());
     let mut left_use = Extreme::new(f64::NEG_INFINITY);
     let mut right_use = Extreme::new(f64::NEG_INFINITY);
@@ -185,7 +185,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
         let motion = profile.motion(t);
         let (s, tow) = model.solve_towing(&motion, &slope, pose.psi, cart.as_ref());
         let values = row(&pose, &motion, &s, &tow);
-        writer.row(t, &values)?;
+        writer.row(t, &values, &[])?;
         rows.push(std::iter::once(t).chain(values).collect());
         left_use.max(s.use_L, t, "left");
         right_use.max(s.use_R, t, "right");

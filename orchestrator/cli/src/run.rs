@@ -5,6 +5,7 @@ use agvsim_engine::execution::{Execution, Outcome, RunError, RunReport};
 use agvsim_engine::load::{self, Overrides};
 use agvsim_engine::observer::{CsvWriter, Observer, OutDir, PlotCollector, Summary};
 use agvsim_engine::validate;
+use fmi2::schema::VariableType;
 use std::path::Path;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -64,7 +65,11 @@ pub fn run(
     let mut files = vec![RESULTS.to_owned()];
     files.extend(system.plots.iter().map(|p| p.file.to_string_lossy().into_owned()));
     let names = plan.column_names();
-    let mut csv = CsvWriter::create(&results, &names)?;
+    let texts: Vec<usize> = (plan.recorded.iter().enumerate())
+        .filter(|(_, (v, _))| v.kind == VariableType::String)
+        .map(|(i, _)| i)
+        .collect();
+    let mut csv = CsvWriter::create(&results, &names, &texts)?;
     let mut summary = Summary::new(out, &system, &plan.unconnected_inputs, &files);
     summary.start()?;
     let mut plots = PlotCollector::new(&system.plots, &names);
@@ -85,7 +90,7 @@ pub fn run(
         let rows: Vec<&[f64]> = plots.rows().collect();
         plot::draw_plots(out, &system.plots, plots.names(), &rows)
     });
-    if let (Err(e), Outcome::Completed | Outcome::Interrupted) = (&written, &report.outcome) {
+    if let (Err(e), false) = (&written, matches!(report.outcome, Outcome::Failed(_))) {
         let error = RunError { component: None, time: report.time, message: e.clone() };
         report.outcome = Outcome::Failed(error);
     }
@@ -105,6 +110,15 @@ pub fn run(
                 out.display()
             );
             Ok(ExitCode::from(code))
+        }
+        Outcome::Terminated { component } => {
+            eprintln!(
+                "agvsim: component '{component}' ended the run at t = {} s (fmi2Terminated) after {} steps; results in {}",
+                report.time,
+                report.steps,
+                out.display()
+            );
+            Ok(ExitCode::SUCCESS)
         }
         Outcome::Completed => {
             if !quiet {

@@ -26,7 +26,7 @@ fn measure(system: &Path, out: &Path, record: bool, runs: usize) -> f64 {
     let mut times: Vec<f64> = (0..runs)
         .map(|_| {
             let mut execution = Execution::new(&plan, false).unwrap();
-            let mut csv = CsvWriter::create(&out.join("results.csv"), &names).unwrap();
+            let mut csv = CsvWriter::create(&out.join("results.csv"), &names, &[]).unwrap();
             let began = Instant::now();
             let mut observers: Vec<&mut dyn Observer> = Vec::new();
             if record {

@@ -2,7 +2,7 @@
 //! comes from, and which units step in the current macro step. The
 //! masters ([`crate::algorithm`]) decide when values are gathered; the
 //! coupling knows how.
-use crate::execution::RunError;
+use crate::execution::Halt;
 use crate::unit::Unit;
 
 /// Where an input's value comes from: `factor * values[slot] + offset` of
@@ -15,12 +15,21 @@ pub(crate) struct Source {
     pub offset: f64,
 }
 
+/// Where a String input's value comes from: `texts[slot]` of another unit.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TextSource {
+    pub unit: usize,
+    pub slot: usize,
+}
+
 pub struct Coupling {
     pub(crate) units: Vec<Unit>,
     /// Per unit, the sources of its inputs (Real, Integer, Boolean order)…
     pub(crate) sources: Vec<Vec<Source>>,
-    /// …and their gathered values.
+    /// …and their gathered values; the same for its String inputs.
     pub(crate) inputs: Vec<Vec<f64>>,
+    pub(crate) text_sources: Vec<Vec<TextSource>>,
+    pub(crate) text_inputs: Vec<Vec<String>>,
     /// Per unit, its communication step in the current macro step; `None`
     /// while it holds its outputs (see [`crate::algorithm::MultiRate`]).
     pub(crate) schedule: Vec<Option<f64>>,
@@ -28,12 +37,19 @@ pub struct Coupling {
 
 impl Coupling {
     /// Every unit stepping every macro step of `h`.
-    pub(crate) fn new(units: Vec<Unit>, sources: Vec<Vec<Source>>, h: f64) -> Self {
+    pub(crate) fn new(
+        units: Vec<Unit>,
+        sources: Vec<Vec<Source>>,
+        text_sources: Vec<Vec<TextSource>>,
+        h: f64,
+    ) -> Self {
         Self {
             inputs: sources.iter().map(|s| vec![0.0; s.len()]).collect(),
+            text_inputs: text_sources.iter().map(|s| vec![String::new(); s.len()]).collect(),
             schedule: vec![Some(h); units.len()],
             units,
             sources,
+            text_sources,
         }
     }
 
@@ -51,11 +67,14 @@ impl Coupling {
         for (x, s) in self.inputs[u].iter_mut().zip(&self.sources[u]) {
             *x = s.factor * self.units[s.unit].values[s.slot] + s.offset;
         }
+        for (x, s) in self.text_inputs[u].iter_mut().zip(&self.text_sources[u]) {
+            x.clone_from(&self.units[s.unit].texts[s.slot]);
+        }
     }
 
     /// Unit `u`'s gathered inputs set, and `u` stepped from `t` over `h`.
     #[inline]
-    pub(crate) fn advance(&mut self, u: usize, t: f64, h: f64) -> Result<(), RunError> {
-        self.units[u].advance(&self.inputs[u], t, h)
+    pub(crate) fn advance(&mut self, u: usize, t: f64, h: f64) -> Result<(), Halt> {
+        self.units[u].advance(&self.inputs[u], &self.text_inputs[u], t, h)
     }
 }

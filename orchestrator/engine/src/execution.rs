@@ -5,15 +5,20 @@
 //!
 //! Time is `t0 + k h` from an integer step counter, so the run ends exactly
 //! at the stop time. Every run ends with a [`RunReport`] whose [`Outcome`]
-//! says how: it reached the stop time, was interrupted (a flag set from
-//! outside, see [`Execution::interrupt_on`]), or a call failed (with the
-//! component, the time and what the FMU logged). The rows recorded before
-//! the end are kept, and the last row is at the time reached.
+//! says how: it reached the stop time, a unit ended it (fmi2Terminated:
+//! the run ends at that unit's last successful time), it was interrupted
+//! (a flag set from outside, see [`Execution::interrupt_on`]), or a call
+//! failed (with the component, the time and what the FMU logged). The rows
+//! recorded before the end are kept, and the last row is at the time
+//! reached. When a unit ends the run past the last row, one more row is
+//! recorded there: the ending unit's outputs at its last successful time,
+//! those of the units not yet stepped in that macro step as they hold
+//! them, and NaN for the units that had already stepped past it.
 //!
 //! The interrupt flag is read once per macro step with a relaxed load: a
 //! plain memory read, nothing beside the FMU calls of a step.
 use crate::algorithm::{GaussSeidel, Jacobi, Master, MultiRate};
-use crate::coupling::{Coupling, Source};
+use crate::coupling::{Coupling, Source, TextSource};
 use crate::graph;
 use crate::initialization::Initialization;
 use crate::observer::Observer;
@@ -53,11 +58,31 @@ impl std::fmt::Display for RunError {
 
 impl std::error::Error for RunError {}
 
+/// Why a macro step stopped short, as a master reports it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Halt {
+    Failed(RunError),
+    /// The unit ends the run (fmi2Discard with fmi2Terminated) at `time`,
+    /// its last successful time.
+    Terminated {
+        component: String,
+        time: f64,
+    },
+}
+
+impl From<RunError> for Halt {
+    fn from(e: RunError) -> Self {
+        Self::Failed(e)
+    }
+}
+
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Outcome {
     /// It reached the stop time.
     Completed,
+    /// A unit ended it (fmi2Terminated) at the report's time.
+    Terminated { component: String },
     /// The interrupt flag was set: it stopped at the end of a macro step.
     Interrupted,
     /// A call failed, or an observer could not take a row.
@@ -65,10 +90,12 @@ pub enum Outcome {
 }
 
 impl Outcome {
-    /// `completed`, `interrupted` or `failed`, as summary.json says it.
+    /// `completed`, `terminated`, `interrupted` or `failed`, as
+    /// summary.json says it.
     pub fn status(&self) -> &'static str {
         match self {
             Self::Completed => "completed",
+            Self::Terminated { .. } => "terminated",
             Self::Interrupted => "interrupted",
             Self::Failed(_) => "failed",
         }
@@ -119,13 +146,18 @@ pub struct Execution {
     coupling: Coupling,
     master: Box<dyn Master>,
     initialization: Initialization,
-    /// Recorded columns: (unit, slot)…
-    columns: Vec<(usize, usize)>,
-    /// …and the row they fill.
+    /// Recorded numeric columns…
+    columns: Vec<NumberColumn>,
+    /// …and the row they fill (NaN at the String columns)…
     row: Vec<f64>,
+    /// …the String columns: (unit, slot), and their values.
+    text_columns: Vec<(usize, usize)>,
+    texts: Vec<String>,
     start: f64,
     step: f64,
     steps: u64,
+    /// The time after the last step.
+    end: f64,
     record_every: u64,
     /// Set from outside to stop the run at the end of the current step.
     interrupt: Arc<AtomicBool>,
@@ -137,22 +169,28 @@ impl Execution {
     pub fn new(plan: &Plan, echo: bool) -> Result<Self, RunError> {
         let e = &plan.experiment;
         let units = instantiate(plan, echo)?;
-        let (sources, link_targets) = wire_inputs(plan, &units);
-        let columns = recorded_columns(plan, &units);
+        let (sources, text_sources, link_targets) = wire_inputs(plan, &units);
+        let (columns, text_columns) = recorded_columns(plan, &units);
         let master = choose_master(plan).map_err(|message| RunError {
             component: None,
             time: e.start,
             message,
         })?;
         Ok(Self {
-            row: vec![0.0; columns.len()],
+            row: vec![f64::NAN; plan.recorded.len()],
             columns,
+            texts: vec![String::new(); text_columns.len()],
+            text_columns,
             master,
             initialization: Initialization::new(plan, link_targets),
-            coupling: Coupling::new(units, sources, e.step),
+            coupling: Coupling::new(units, sources, text_sources, e.step),
             start: e.start,
             step: e.step,
             steps: plan.steps,
+            end: match plan.last_step {
+                Some(_) => e.stop,
+                None => e.start + plan.steps as f64 * e.step,
+            },
             record_every: plan.record_every,
             interrupt: Arc::new(AtomicBool::new(false)),
         })
@@ -221,8 +259,19 @@ impl Execution {
                 break Outcome::Interrupted;
             }
             let t = self.time(done);
-            if let Err(e) = self.master.step(&mut self.coupling, done, t) {
-                return (Outcome::Failed(e), done, t);
+            match self.master.step(&mut self.coupling, done, t) {
+                Ok(()) => {}
+                Err(Halt::Failed(e)) => return (Outcome::Failed(e), done, t),
+                Err(Halt::Terminated { component, time }) => {
+                    let last_row = self.time(recorded);
+                    if recording && time > last_row {
+                        self.hide_later_units(time);
+                        if let Err(e) = self.record(time, observers) {
+                            return (Outcome::Failed(e), done, time);
+                        }
+                    }
+                    return (Outcome::Terminated { component }, done, time);
+                }
             }
             done += 1;
             if recording && (done.is_multiple_of(self.record_every) || done == self.steps) {
@@ -245,17 +294,38 @@ impl Execution {
         (outcome, done, time)
     }
 
-    /// The time after `k` macro steps.
+    /// For the row at `t` where a unit ended the run: the values of the
+    /// units that stepped past `t` in this macro step are not values at
+    /// `t`, and are recorded as NaN (their Strings empty).
+    #[cold]
+    fn hide_later_units(&mut self, t: f64) {
+        for unit in &mut self.coupling.units {
+            if unit.at > t {
+                unit.values.fill(f64::NAN);
+                unit.texts.iter_mut().for_each(String::clear);
+            }
+        }
+    }
+
+    /// The time after `k` macro steps: the stop time after the last.
     fn time(&self, k: u64) -> f64 {
-        self.start + k as f64 * self.step
+        if k == self.steps {
+            self.end
+        } else {
+            self.start + k as f64 * self.step
+        }
     }
 
     fn record(&mut self, t: f64, observers: &mut [&mut dyn Observer]) -> Result<(), RunError> {
-        for (x, (u, slot)) in self.row.iter_mut().zip(&self.columns) {
-            *x = self.coupling.units[*u].values[*slot];
+        let units = &self.coupling.units;
+        for &(position, u, slot) in &self.columns {
+            self.row[position] = units[u].values[slot];
+        }
+        for (x, &(u, slot)) in self.texts.iter_mut().zip(&self.text_columns) {
+            x.clone_from(&units[u].texts[slot]);
         }
         for observer in observers.iter_mut() {
-            observer.row(t, &self.row).map_err(|message| RunError {
+            observer.row(t, &self.row, &self.texts).map_err(|message| RunError {
                 component: None,
                 time: t,
                 message,
@@ -303,12 +373,26 @@ fn set_start_values(inst: &mut Instance, settings: &[(VarRef, Value)]) -> Result
     Ok(())
 }
 
-/// Per unit, the sources of its inputs in the order it sets them; and per
-/// link, the unit it drives and the position in that unit's inputs.
-fn wire_inputs(plan: &Plan, units: &[Unit]) -> (Vec<Vec<Source>>, Vec<(usize, usize)>) {
+/// Per unit, the sources of its numeric inputs in the order it sets them
+/// and of its String inputs; and per link, the unit it drives and the
+/// position in that unit's inputs of its kind.
+fn wire_inputs(plan: &Plan, units: &[Unit]) -> Wiring {
     let mut sources = vec![Vec::new(); units.len()];
+    let mut text_sources = vec![Vec::new(); units.len()];
     let mut link_targets = vec![(0, 0); plan.links.len()];
+    // `set` was collected from the links' targets, so each has its link.
+    let link_to = |u: usize, vr: u32, kind: &dyn Fn(VariableType) -> bool| {
+        (plan.links.iter().enumerate())
+            .find(|(_, l)| l.to.component == u && l.to.vr == vr && kind(l.to.kind))
+            .expect("every set input has its link")
+    };
     for (u, unit) in units.iter().enumerate() {
+        for (position, vr) in unit.set.string.iter().enumerate() {
+            let (li, l) = link_to(u, *vr, &|k| k == VariableType::String);
+            link_targets[li] = (u, position);
+            let slot = units[l.from.component].slot(l.from);
+            text_sources[u].push(TextSource { unit: l.from.component, slot });
+        }
         for (position, (kind, vr)) in unit.set.ordered().enumerate() {
             let same_kind = |k: VariableType| match kind {
                 VariableType::Integer => {
@@ -316,12 +400,7 @@ fn wire_inputs(plan: &Plan, units: &[Unit]) -> (Vec<Vec<Source>>, Vec<(usize, us
                 }
                 other => k == other,
             };
-            let (li, l) = plan
-                .links
-                .iter()
-                .enumerate()
-                .find(|(_, l)| l.to.component == u && l.to.vr == vr && same_kind(l.to.kind))
-                .expect("every set input has its link");
+            let (li, l) = link_to(u, vr, &same_kind);
             link_targets[li] = (u, position);
             sources[u].push(Source {
                 unit: l.from.component,
@@ -331,16 +410,31 @@ fn wire_inputs(plan: &Plan, units: &[Unit]) -> (Vec<Vec<Source>>, Vec<(usize, us
             });
         }
     }
-    (sources, link_targets)
+    (sources, text_sources, link_targets)
 }
 
-/// Where each recorded variable's value is: (unit, slot).
-fn recorded_columns(plan: &Plan, units: &[Unit]) -> Vec<(usize, usize)> {
-    plan.recorded.iter().map(|(v, _)| (v.component, units[v.component].slot(*v))).collect()
+/// A recorded number: (position in the row, unit, slot).
+type NumberColumn = (usize, usize, usize);
+
+type Wiring = (Vec<Vec<Source>>, Vec<Vec<TextSource>>, Vec<(usize, usize)>);
+
+/// Where each recorded variable's value is: (position, unit, slot) of the
+/// numbers, (unit, slot) of the Strings.
+fn recorded_columns(plan: &Plan, units: &[Unit]) -> (Vec<NumberColumn>, Vec<(usize, usize)>) {
+    let (mut numbers, mut texts) = (Vec::new(), Vec::new());
+    for (position, (v, _)) in plan.recorded.iter().enumerate() {
+        let slot = units[v.component].slot(*v);
+        if v.kind == VariableType::String {
+            texts.push((v.component, slot));
+        } else {
+            numbers.push((position, v.component, slot));
+        }
+    }
+    (numbers, texts)
 }
 
 /// The experiment's algorithm, wrapped for multi-rate when a component
-/// steps less often than every macro step.
+/// steps less often than every macro step or the last step is shorter.
 fn choose_master(plan: &Plan) -> Result<Box<dyn Master>, String> {
     let e = &plan.experiment;
     let n = plan.components.len();
@@ -349,9 +443,10 @@ fn choose_master(plan: &Plan) -> Result<Box<dyn Master>, String> {
         Algorithm::Jacobi => Box::new(Jacobi::new(n, e.threads)?),
     };
     let every: Vec<u64> = plan.components.iter().map(|c| c.every).collect();
-    Ok(if every.iter().all(|&n| n == 1) {
+    let end = plan.last_step.map(|_| e.stop);
+    Ok(if every.iter().all(|&n| n == 1) && end.is_none() {
         master
     } else {
-        Box::new(MultiRate::new(master, every, e.step))
+        Box::new(MultiRate::new(master, every, e.step, end))
     })
 }

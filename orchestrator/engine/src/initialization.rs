@@ -1,11 +1,13 @@
 //! Initialization mode: values propagate through direct feedthrough in
 //! the dependency order of [`graph::initialization_order`]; an algebraic
-//! loop is iterated until its values change by less than the tolerance.
+//! loop is iterated until its values change by less than the tolerance
+//! (a String changes wholly or not at all).
 use crate::coupling::Coupling;
 use crate::execution::RunError;
 use crate::graph::{self, InitStep, Node};
 use crate::plan::{Plan, VarRef};
 use crate::unit::{get_one, set_one};
+use fmi2::schema::VariableType;
 
 /// What initialization needs besides the coupling: the order of its
 /// nodes, and per link its target and the value last set.
@@ -13,8 +15,12 @@ pub(crate) struct Initialization {
     order: Vec<InitStep>,
     /// Per link: the unit it drives and the position in that unit's inputs…
     link_targets: Vec<(usize, usize)>,
-    /// …the value initialization last set it to…
+    /// …the value initialization last set it to (a String link's: in
+    /// `link_texts`)…
     link_values: Vec<f64>,
+    link_texts: Vec<Option<String>>,
+    /// …whether it is a String link…
+    text_link: Vec<bool>,
     /// …and its name, for messages (as the names of the linked outputs).
     link_names: Vec<String>,
     output_names: Vec<(VarRef, String)>,
@@ -31,6 +37,8 @@ impl Initialization {
         Self {
             order: graph::initialization_order(plan),
             link_values: vec![f64::NAN; plan.links.len()],
+            link_texts: vec![None; plan.links.len()],
+            text_link: plan.links.iter().map(|l| l.to.kind == VariableType::String).collect(),
             link_targets,
             link_names: plan.links.iter().map(|l| plan.name_of(l.to)).collect(),
             output_names: plan.links.iter().map(|l| (l.from, plan.name_of(l.from))).collect(),
@@ -93,6 +101,17 @@ impl Initialization {
     fn node(&mut self, c: &mut Coupling, node: Node) -> Result<f64, RunError> {
         let t = self.start;
         match node {
+            Node::Output(v) if v.kind == VariableType::String => {
+                let unit = &mut c.units[v.component];
+                let value = (unit.inst.get_string(&[v.vr]))
+                    .map_err(|e| RunError::call(&unit.name, t, e))?
+                    .pop()
+                    .unwrap_or_default();
+                let slot = unit.slot(v);
+                let change = if unit.texts[slot] == value { 0.0 } else { f64::INFINITY };
+                unit.texts[slot] = value;
+                Ok(change)
+            }
             Node::Output(v) => {
                 let unit = &mut c.units[v.component];
                 let value =
@@ -101,6 +120,18 @@ impl Initialization {
                 let change = (value - unit.values[slot]).abs() / (1.0 + value.abs());
                 unit.values[slot] = value;
                 Ok(change)
+            }
+            Node::Input(link) if self.text_link[link] => {
+                let (u, position) = self.link_targets[link];
+                c.gather(u);
+                let value = c.text_inputs[u][position].clone();
+                let unit = &mut c.units[u];
+                let vr = unit.set.string[position];
+                unit.inst
+                    .set_string(&[vr], &[value.as_str()])
+                    .map_err(|e| RunError::call(&unit.name, t, e))?;
+                let last = self.link_texts[link].replace(value.clone());
+                Ok(if last.as_ref() == Some(&value) { 0.0 } else { f64::INFINITY })
             }
             Node::Input(link) => {
                 let (u, position) = self.link_targets[link];

@@ -39,8 +39,11 @@ pub struct Plan {
     pub components: Vec<PlannedComponent>,
     pub links: Vec<Link>,
     pub experiment: Experiment,
-    /// Number of macro steps from start to stop.
+    /// Number of macro steps from start to stop…
     pub steps: u64,
+    /// …the last one this long when the step does not divide the span
+    /// (every unit can then take steps of other sizes).
+    pub last_step: Option<f64>,
     /// The recorded variables and their column names (`component.variable`).
     pub recorded: Vec<(VarRef, String)>,
     pub record_every: u64,

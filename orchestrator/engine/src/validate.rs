@@ -34,8 +34,12 @@ pub const STEP_DIVIDES_SPAN: f64 = fmi2::TIME_TOLERANCE;
 
 /// Loads the FMUs of `system` and checks everything the run will rely on.
 pub fn plan(system: &System) -> Result<Plan, SystemError> {
-    let steps = check_experiment(system)?;
-    let mut components = load_components(system, steps)?;
+    let (steps, last_step) = check_experiment(system)?;
+    // A shorter last step counts apart: the rates must divide the full ones.
+    let mut components = load_components(system, steps - u64::from(last_step.is_some()))?;
+    if let Some(last) = last_step {
+        check_variable_steps(system, &components, last)?;
+    }
     let lookup = Lookup { system, components: &components };
     let (settings, shared) = resolve_settings(system, &lookup)?;
     check_shared(system, &components, &settings, &shared)?;
@@ -53,6 +57,7 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
         links,
         experiment: system.experiment.clone(),
         steps,
+        last_step,
         recorded,
         record_every: system.recording.every,
         unconnected_inputs,
@@ -261,8 +266,8 @@ fn resolve_connections(system: &System, lookup: &Lookup) -> Result<Vec<Link>, Sy
 }
 
 /// The recorded variables with their column names: those the recording
-/// lists (by default every non-String output), then whatever the plots
-/// draw that is not among them.
+/// lists (by default every output), then whatever the plots draw that is
+/// not among them (numbers: a String cannot be plotted).
 fn resolve_recorded(
     system: &System,
     lookup: &Lookup,
@@ -277,9 +282,7 @@ fn resolve_recorded(
         None => {
             for (i, c) in lookup.components.iter().enumerate() {
                 for v in &c.fmu.model_description().model_variables.variables {
-                    if v.causality == Causality::Output
-                        && v.kind().is_some_and(|k| k != VariableType::String)
-                    {
+                    if v.causality == Causality::Output && v.kind().is_some() {
                         let kind = v.kind().expect("checked");
                         recorded.push((
                             VarRef { component: i, vr: v.value_reference, kind },
@@ -293,17 +296,15 @@ fn resolve_recorded(
     for p in &system.plots {
         for e in p.x.iter().chain(&p.y) {
             let v = lookup.variable(e, &p.at)?.0;
+            if v.kind == VariableType::String {
+                let message =
+                    format!("plot {}: '{e}' is a String; plots draw numbers", p.file.display());
+                return Err(SystemError::at(&p.at, message));
+            }
             if !recorded.iter().any(|(r, _)| *r == v) {
                 recorded.push((v, e.to_string()));
             }
         }
-    }
-    if let Some((v, name)) = recorded.iter().find(|(v, _)| v.kind == VariableType::String) {
-        let at = &system.components[v.component].at;
-        return Err(SystemError::at(
-            at,
-            format!("'{name}' is a String; only numbers and Booleans can be recorded"),
-        ));
     }
     Ok(recorded)
 }
@@ -351,8 +352,9 @@ fn article(c: Causality) -> &'static str {
     }
 }
 
-/// Step, start and stop; returns the number of macro steps.
-fn check_experiment(system: &System) -> Result<u64, SystemError> {
+/// Step, start and stop; returns the number of macro steps and, when the
+/// step does not divide the span, the length of the shorter last one.
+fn check_experiment(system: &System) -> Result<(u64, Option<f64>), SystemError> {
     let e = &system.experiment;
     let here = || Location { file: system.source.clone(), line: 0 };
     if !(e.step.is_finite() && e.step > 0.0) {
@@ -368,12 +370,13 @@ fn check_experiment(system: &System) -> Result<u64, SystemError> {
         ));
     }
     let span = e.stop - e.start;
-    let steps = (span / e.step).round();
+    let mut steps = (span / e.step).round();
+    let mut last_step = None;
     if (steps * e.step - span).abs() > STEP_DIVIDES_SPAN * span {
-        return Err(SystemError::at(
-            &here(),
-            format!("experiment.step = {} s does not divide stop - start = {span} s (to a relative {STEP_DIVIDES_SPAN:e})", e.step),
-        ));
+        // Full steps, then a shorter one to the stop time.
+        let full = (span / e.step).floor();
+        last_step = Some(e.stop - (e.start + full * e.step));
+        steps = full + 1.0;
     }
     // Time is start + k step in f64: beyond 2^53 steps k itself is not exact.
     const MAX_STEPS: f64 = (1u64 << 53) as f64;
@@ -386,7 +389,36 @@ fn check_experiment(system: &System) -> Result<u64, SystemError> {
             ),
         ));
     }
-    Ok(steps as u64)
+    Ok((steps as u64, last_step))
+}
+
+/// A shorter last step (of `last` s) needs every unit to take a step of
+/// another size.
+fn check_variable_steps(
+    system: &System,
+    components: &[PlannedComponent],
+    last: f64,
+) -> Result<(), SystemError> {
+    let fixed: Vec<&str> = (components.iter())
+        .filter(|c| {
+            let cs = c.fmu.model_description().co_simulation.as_ref();
+            !cs.is_some_and(|cs| cs.can_handle_variable_communication_step_size)
+        })
+        .map(|c| c.name.as_str())
+        .collect();
+    if fixed.is_empty() {
+        return Ok(());
+    }
+    let e = &system.experiment;
+    Err(SystemError::at(
+        &Location { file: system.source.clone(), line: 0 },
+        format!(
+            "experiment.step = {} s does not divide stop - start = {} s (to a relative {STEP_DIVIDES_SPAN:e}): the last step would be {last} s, and {} cannot change the step size (canHandleVariableCommunicationStepSize is false)",
+            e.step,
+            e.stop - e.start,
+            fixed.iter().map(|n| format!("'{n}'")).collect::<Vec<_>>().join(", ")
+        ),
+    ))
 }
 
 struct Lookup<'a> {

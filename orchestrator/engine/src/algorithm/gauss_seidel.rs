@@ -2,7 +2,7 @@
 //! outputs of the units before it.
 use super::Master;
 use crate::coupling::Coupling;
-use crate::execution::RunError;
+use crate::execution::Halt;
 
 pub struct GaussSeidel {
     order: Vec<usize>,
@@ -17,7 +17,7 @@ impl GaussSeidel {
 
 impl Master for GaussSeidel {
     #[inline]
-    fn step(&mut self, coupling: &mut Coupling, _k: u64, t: f64) -> Result<(), RunError> {
+    fn step(&mut self, coupling: &mut Coupling, _k: u64, t: f64) -> Result<(), Halt> {
         for &u in &self.order {
             if let Some(h) = coupling.schedule[u] {
                 coupling.gather(u);

@@ -4,7 +4,7 @@
 //! result as serial.
 use super::Master;
 use crate::coupling::Coupling;
-use crate::execution::RunError;
+use crate::execution::Halt;
 use crate::unit::Unit;
 
 pub struct Jacobi {
@@ -26,17 +26,18 @@ impl Jacobi {
 
 impl Master for Jacobi {
     #[inline]
-    fn step(&mut self, coupling: &mut Coupling, _k: u64, t: f64) -> Result<(), RunError> {
+    fn step(&mut self, coupling: &mut Coupling, _k: u64, t: f64) -> Result<(), Halt> {
         for u in 0..coupling.len() {
             if coupling.schedule[u].is_some() {
                 coupling.gather(u);
             }
         }
-        let work = |((unit, input), h): ((&mut Unit, &Vec<f64>), &Option<f64>)| match h {
-            Some(h) => unit.advance(input, t, *h),
+        type Work<'a> = (((&'a mut Unit, &'a Vec<f64>), &'a Vec<String>), &'a Option<f64>);
+        let work = |(((unit, input), texts), h): Work| match h {
+            Some(h) => unit.advance(input, texts, t, *h),
             None => Ok(()),
         };
-        let Coupling { units, inputs, schedule, .. } = coupling;
+        let Coupling { units, inputs, text_inputs, schedule, .. } = coupling;
         match &self.pool {
             Some(pool) => {
                 use rayon::prelude::*;
@@ -44,11 +45,17 @@ impl Master for Jacobi {
                     units
                         .par_iter_mut()
                         .zip(inputs.par_iter())
+                        .zip(text_inputs.par_iter())
                         .zip(schedule.par_iter())
                         .try_for_each(work)
                 })
             }
-            None => units.iter_mut().zip(inputs.iter()).zip(schedule.iter()).try_for_each(work),
+            None => units
+                .iter_mut()
+                .zip(inputs.iter())
+                .zip(text_inputs.iter())
+                .zip(schedule.iter())
+                .try_for_each(work),
         }
     }
 

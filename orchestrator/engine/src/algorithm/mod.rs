@@ -20,13 +20,14 @@ pub use jacobi::Jacobi;
 pub use multi_rate::MultiRate;
 
 use crate::coupling::Coupling;
-use crate::execution::RunError;
+use crate::execution::Halt;
 
 /// A fixed-step master.
 pub trait Master {
     /// Macro step `k`, from `t = t0 + k h`: steps every unit the
-    /// coupling's schedule has due, over its communication step.
-    fn step(&mut self, coupling: &mut Coupling, k: u64, t: f64) -> Result<(), RunError>;
+    /// coupling's schedule has due, over its communication step; stops at
+    /// the first unit that fails or ends the run.
+    fn step(&mut self, coupling: &mut Coupling, k: u64, t: f64) -> Result<(), Halt>;
 
     /// The units (by index) in the order they step, for the run report.
     fn order(&self) -> Vec<usize>;

@@ -1,5 +1,6 @@
 //! Writes each row to a CSV file as it comes (header `time` then the
-//! column names, full f64 precision).
+//! column names, full f64 precision; a String as it is, quoted by the csv
+//! crate where it must be).
 use super::Observer;
 use crate::execution::RunReport;
 use std::fmt::Write as _;
@@ -13,11 +14,14 @@ pub struct CsvWriter {
     name: String,
     /// Reused for formatting, so a row allocates nothing.
     field: String,
+    /// The positions of the String columns, ascending.
+    texts: Vec<usize>,
 }
 
 impl CsvWriter {
-    /// Creates `path` with its header.
-    pub fn create(path: &Path, names: &[String]) -> Result<Self, String> {
+    /// Creates `path` with its header; the columns at `texts` (ascending
+    /// positions among `names`) are Strings.
+    pub fn create(path: &Path, names: &[String], texts: &[usize]) -> Result<Self, String> {
         let file = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut csv = csv::Writer::from_writer(BufWriter::with_capacity(1 << 16, file));
         csv.write_field("time")
@@ -26,7 +30,7 @@ impl CsvWriter {
         let name = path
             .file_name()
             .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned());
-        Ok(Self { csv, name, field: String::new() })
+        Ok(Self { csv, name, field: String::new(), texts: texts.to_vec() })
     }
 
     /// Writes out what is buffered: whole rows, as every row is written
@@ -37,13 +41,28 @@ impl CsvWriter {
 }
 
 impl Observer for CsvWriter {
-    /// The time and the values, each as [`write_number`] formats it.
-    fn row(&mut self, t: f64, values: &[f64]) -> Result<(), String> {
+    /// The time and the values, each number as [`write_number`] formats it.
+    fn row(&mut self, t: f64, values: &[f64], texts: &[String]) -> Result<(), String> {
         let fail = |e: csv::Error| format!("{}: {e}", self.name);
-        for v in std::iter::once(&t).chain(values) {
+        let mut number = |csv: &mut csv::Writer<_>, v: f64| {
             self.field.clear();
-            write_number(&mut self.field, *v);
-            self.csv.write_field(&self.field).map_err(fail)?;
+            write_number(&mut self.field, v);
+            csv.write_field(&self.field)
+        };
+        number(&mut self.csv, t).map_err(fail)?;
+        if self.texts.is_empty() {
+            for v in values {
+                number(&mut self.csv, *v).map_err(fail)?;
+            }
+        } else {
+            let mut strings = self.texts.iter().zip(texts).peekable();
+            for (i, v) in values.iter().enumerate() {
+                match strings.next_if(|(p, _)| **p == i) {
+                    Some((_, text)) => self.csv.write_field(text),
+                    None => number(&mut self.csv, *v),
+                }
+                .map_err(fail)?;
+            }
         }
         self.csv.write_record(None::<&[u8]>).map_err(fail)
     }

@@ -23,9 +23,10 @@ use crate::execution::RunReport;
 
 pub trait Observer {
     /// One recorded row: the time and the recorded values, in the order of
-    /// [`crate::plan::Plan::recorded`]. An observer that only wants the end
-    /// of the run keeps this default.
-    fn row(&mut self, _t: f64, _values: &[f64]) -> Result<(), String> {
+    /// [`crate::plan::Plan::recorded`] (NaN at a String), and the Strings'
+    /// values in the same order. An observer that only wants the end of
+    /// the run keeps this default.
+    fn row(&mut self, _t: f64, _values: &[f64], _texts: &[String]) -> Result<(), String> {
         Ok(())
     }
 

@@ -58,7 +58,7 @@ impl PlotCollector {
 }
 
 impl Observer for PlotCollector {
-    fn row(&mut self, t: f64, values: &[f64]) -> Result<(), String> {
+    fn row(&mut self, t: f64, values: &[f64], _texts: &[String]) -> Result<(), String> {
         if !self.columns.is_empty() {
             self.row.clear();
             self.row.push(t);

@@ -94,6 +94,7 @@ impl Observer for Summary {
             .collect();
         let (component, error) = match &report.outcome {
             Outcome::Failed(e) => (e.component.clone(), Some(e.message.clone())),
+            Outcome::Terminated { component } => (Some(component.clone()), None),
             Outcome::Completed | Outcome::Interrupted => (None, None),
         };
         let simulated = report.time - e.start;

@@ -74,18 +74,18 @@ def fmpy_echo_chain(steps: int, h: float) -> list[tuple[str, str]]:
         s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="Foreign", instanceName=name)
         s.instantiate()
         s.setupExperiment(startTime=0.0)
-        s.setString([vr["label"]], [label.encode()])
+        s.setString([vr["label"]], [label])
         s.enterInitializationMode()
         slaves[name] = s
     a, b = slaves["a"], slaves["b"]
     echo = lambda s: s.getString([vr["echo"]])[0].decode()
-    b.setString([vr["text"]], [echo(a).encode()])
+    b.setString([vr["text"]], [echo(a)])
     for s in (a, b):
         s.exitInitializationMode()
     seen = [(echo(a), echo(b))]
     for k in range(steps):
         a.doStep(k * h, h)
-        b.setString([vr["text"]], [echo(a).encode()])
+        b.setString([vr["text"]], [echo(a)])
         b.doStep(k * h, h)
         seen.append((echo(a), echo(b)))
     for s in (a, b):

@@ -89,10 +89,8 @@ fn settings_must_be_parameters_or_inputs_within_their_range() {
 
 #[test]
 fn the_experiment_must_be_consistent() {
-    refused(
-        &with("", "").replace("step = 0.1", "step = 0.3"),
-        "experiment.step = 0.3 s does not divide stop - start = 1 s",
-    );
+    // A step that does not divide the span is refused only for units that
+    // cannot take a shorter last step: tests/foreign.rs.
     refused(&with("", "every = 3"), "every = 3 does not divide the 10 macro steps");
     // More steps than a double counts exactly (2^53) are refused, not
     // saturated or wrapped.

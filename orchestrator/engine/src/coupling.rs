@@ -30,6 +30,8 @@ pub struct Coupling {
     pub(crate) inputs: Vec<Vec<f64>>,
     pub(crate) text_sources: Vec<Vec<TextSource>>,
     pub(crate) text_inputs: Vec<Vec<String>>,
+    /// Whether any input is a String: without, gathering skips them.
+    texts: bool,
     /// Per unit, its communication step in the current macro step; `None`
     /// while it holds its outputs (see [`crate::algorithm::MultiRate`]).
     pub(crate) schedule: Vec<Option<f64>>,
@@ -47,6 +49,7 @@ impl Coupling {
             inputs: sources.iter().map(|s| vec![0.0; s.len()]).collect(),
             text_inputs: text_sources.iter().map(|s| vec![String::new(); s.len()]).collect(),
             schedule: vec![Some(h); units.len()],
+            texts: text_sources.iter().any(|s| !s.is_empty()),
             units,
             sources,
             text_sources,
@@ -67,8 +70,10 @@ impl Coupling {
         for (x, s) in self.inputs[u].iter_mut().zip(&self.sources[u]) {
             *x = s.factor * self.units[s.unit].values[s.slot] + s.offset;
         }
-        for (x, s) in self.text_inputs[u].iter_mut().zip(&self.text_sources[u]) {
-            x.clone_from(&self.units[s.unit].texts[s.slot]);
+        if self.texts {
+            for (x, s) in self.text_inputs[u].iter_mut().zip(&self.text_sources[u]) {
+                x.clone_from(&self.units[s.unit].texts[s.slot]);
+            }
         }
     }
 

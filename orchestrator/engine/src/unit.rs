@@ -188,14 +188,18 @@ impl Unit {
     #[inline]
     pub fn advance(&mut self, input: &[f64], texts: &[String], t: f64, h: f64) -> Result<(), Halt> {
         let began = Instant::now();
-        let stepped = self.push(input, texts).and_then(|_| self.inst.do_step(t, h));
-        let result = match stepped {
-            Err(e) if e.function == "fmi2DoStep" && e.status == fmi2Status::DISCARD => {
-                return Err(self.discarded(e, input, t, h));
-            }
-            stepped => stepped.and_then(|_| self.fetch()),
-        };
-        result.map_err(|e| Halt::Failed(self.failure(e, input, t, String::new())))?;
+        let fail = |unit: &Self, e| Halt::Failed(unit.failure(e, input, t, String::new()));
+        if let Err(e) = self.push(input, texts) {
+            return Err(fail(self, e));
+        }
+        match self.inst.do_step(t, h) {
+            Ok(_) => {}
+            Err(e) if e.status == fmi2Status::DISCARD => return Err(self.discarded(e, input, t, h)),
+            Err(e) => return Err(fail(self, e)),
+        }
+        if let Err(e) = self.fetch() {
+            return Err(fail(self, e));
+        }
         self.busy += began.elapsed();
         self.at = t + h;
         Ok(())

@@ -26,14 +26,14 @@ fn measure(system: &Path, out: &Path, record: bool, runs: usize) -> f64 {
     let mut times: Vec<f64> = (0..runs)
         .map(|_| {
             let mut execution = Execution::new(&plan, false).unwrap();
-            let mut csv = CsvWriter::create(&out.join("results.csv"), &names).unwrap();
+            let mut csv = CsvWriter::create(&out.join("results.csv"), &names, &[]).unwrap();
             let began = Instant::now();
             let mut observers: Vec<&mut dyn Observer> = Vec::new();
             if record {
                 observers.push(&mut csv);
             }
-            execution.run(&mut observers, &mut |_| {}).unwrap();
-            csv.finish(None).unwrap();
+            execution.run(&mut observers, &mut |_| {}).into_result().unwrap();
+            csv.flush().unwrap();
             began.elapsed().as_secs_f64() * 1e9 / STEPS as f64
         })
         .collect();

@@ -3,14 +3,19 @@
 //!
 //! - [`CsvWriter`]: `results.csv`, row by row, so a failed run keeps every
 //!   row before the failure;
-//! - [`PlotCollector`]: keeps in memory the columns the description's
-//!   plots draw, for whoever draws them;
-//! - [`Summary`]: `summary.json`, from the run's report.
+//! - [`PlotCollector`]: keeps the columns the description's plots draw,
+//!   for whoever draws them, within a memory budget ([`decimate`]);
+//! - [`Summary`]: `summary.json`, from the run's report, whatever the end.
+//!
+//! [`OutDir`] holds the directory they write into for one run at a time.
 mod csv_writer;
+pub mod decimate;
+mod out_dir;
 mod plot_collector;
 mod summary;
 
 pub use csv_writer::{write_number, CsvWriter};
+pub use out_dir::OutDir;
 pub use plot_collector::PlotCollector;
 pub use summary::Summary;
 
@@ -18,13 +23,13 @@ use crate::execution::RunReport;
 
 pub trait Observer {
     /// One recorded row: the time and the recorded values, in the order of
-    /// [`crate::plan::Plan::recorded`]. An observer that only wants the end
-    /// of the run keeps this default.
-    fn row(&mut self, _t: f64, _values: &[f64]) -> Result<(), String> {
+    /// [`crate::plan::Plan::recorded`] (NaN at a String), and the Strings'
+    /// values in the same order. An observer that only wants the end of
+    /// the run keeps this default.
+    fn row(&mut self, _t: f64, _values: &[f64], _texts: &[String]) -> Result<(), String> {
         Ok(())
     }
 
-    /// The run ended: `report` is its report when it reached the stop
-    /// time, `None` when it failed.
-    fn finish(&mut self, report: Option<&RunReport>) -> Result<(), String>;
+    /// The run ended, as `report` says.
+    fn finish(&mut self, report: &RunReport) -> Result<(), String>;
 }

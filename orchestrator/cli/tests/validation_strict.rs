@@ -202,7 +202,7 @@ fn only_variables_fmi2_lets_a_master_set_take_start_values() {
 fn an_output_with_an_exact_start_takes_a_start_value_before_initialization() {
     // Foreign's x is an output with initial="exact": x(t) = x0 + k t, x0
     // its start; counter (Integer, exact) counts the steps from its start.
-    let toml = "[experiment]\nstop = 1.0\nstep = 0.1\n[components.f]\nfmu = \"{Foreign}\"\nparameters = { x = 3.0, k = 0.5, counter = 5 }\n";
+    let toml = "[experiment]\nstop = 1.0\nstep = 0.1\n[components.f]\nfmu = \"{Foreign}\"\nparameters = { x = 3.0, k = 0.5, counter = 5 }\n[recording]\nvariables = [\"f.x\", \"f.counter\"]\n";
     let (_d, path) = system(toml);
     for (extra, x0) in [(&[][..], 3.0), (&["--set", "f.x=-2"][..], -2.0)] {
         let (out, dir) = run(&path, extra);
@@ -268,4 +268,28 @@ fn a_plot_into_a_subdirectory_of_out_is_drawn_there() {
     assert!(out.status.success(), "{}", stderr(&out));
     let svg = std::fs::read_to_string(dir.join("plots/deep/b.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("b.y"), "{svg}");
+}
+
+#[test]
+fn check_reads_the_descriptions_and_only_run_unpacks_the_fmus() {
+    // `check` needs the model descriptions alone: read from the zip, with
+    // nothing put into the FMU cache; `run` unpacks each archive there.
+    let (dir, path) = system(PAIR);
+    let cache = dir.path().join("cache");
+    let with_cache = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_agvsim"))
+            .args(args)
+            .env("AGVSIM_CACHE", &cache)
+            .output()
+            .unwrap()
+    };
+    let entries = || std::fs::read_dir(&cache).map_or(0, |d| d.count());
+    let check = with_cache(&["check", path.to_str().unwrap()]);
+    assert!(check.status.success(), "{}", stderr(&check));
+    assert_eq!(entries(), 0, "check unpacked into {}", cache.display());
+    let out = dir.path().join("out");
+    let run =
+        with_cache(&["run", path.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert_eq!(entries(), 1, "one Gain.fmu, unpacked once for both components");
 }

@@ -25,7 +25,7 @@ use crate::observer::Observer;
 use crate::plan::{Plan, VarRef};
 use crate::system::{Algorithm, Value};
 use crate::unit::{ByType, Unit};
-use fmi2::import::{CallError, Instance};
+use fmi2::import::{CallError, Fmu, Instance};
 use fmi2::schema::VariableType;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -335,14 +335,29 @@ impl Execution {
     }
 }
 
-/// Every component instantiated, set up for the experiment, with its start
-/// values set, and the lists of what it is given and what is read from it.
+/// Every component's FMU unpacked and opened (each archive once, shared by
+/// its components), instantiated, set up for the experiment, with its
+/// start values set, and the lists of what it is given and what is read
+/// from it.
 fn instantiate(plan: &Plan, echo: bool) -> Result<Vec<Unit>, RunError> {
     let e = &plan.experiment;
+    let mut loaded: Vec<Fmu> = Vec::new();
     let mut units = Vec::new();
     for (i, c) in plan.components.iter().enumerate() {
+        let fmu = match loaded.iter().find(|f| f.path() == c.fmu.path()) {
+            Some(fmu) => fmu.clone(),
+            None => {
+                let fmu = c.fmu.load().map_err(|err| RunError {
+                    component: Some(c.name.clone()),
+                    time: e.start,
+                    message: err.to_string(),
+                })?;
+                loaded.push(fmu.clone());
+                fmu
+            }
+        };
         let at_start = |err: CallError| RunError::call(&c.name, e.start, err);
-        let mut inst = c.fmu.instantiate(&c.name, echo).map_err(at_start)?;
+        let mut inst = fmu.instantiate(&c.name, echo).map_err(at_start)?;
         inst.setup_experiment(None, e.start, Some(e.stop)).map_err(at_start)?;
         set_start_values(&mut inst, &c.settings).map_err(at_start)?;
         let set = ByType::collect(plan.links.iter().map(|l| l.to).filter(|v| v.component == i));

@@ -2,7 +2,7 @@
 //! to a value reference. [`crate::validate::plan`] makes one; the
 //! execution runs it.
 use crate::system::{Experiment, Value};
-use fmi2::import::Fmu;
+use fmi2::import::FmuArchive;
 use fmi2::schema::{ModelDescription, VariableType};
 
 /// A variable of a component, resolved.
@@ -14,10 +14,11 @@ pub struct VarRef {
     pub kind: VariableType,
 }
 
-/// A component with its FMU loaded and its start values resolved.
+/// A component with its FMU's description read (the execution unpacks and
+/// opens it) and its start values resolved.
 pub struct PlannedComponent {
     pub name: String,
-    pub fmu: Fmu,
+    pub fmu: FmuArchive,
     pub every: u64,
     pub settings: Vec<(VarRef, Value)>,
     /// The variables among `settings` whose value is the shared parameter

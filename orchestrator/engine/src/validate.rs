@@ -15,7 +15,7 @@ mod start_values;
 
 use crate::plan::{Link, Plan, PlannedComponent, VarRef};
 use crate::system::*;
-use fmi2::import::Fmu;
+use fmi2::import::FmuArchive;
 use fmi2::schema::{Causality, ScalarVariable, VariableType};
 use run_settings::{check_once_per_process, check_plot_files, check_run_settings};
 pub(crate) use start_values::is_parameter;
@@ -65,12 +65,13 @@ pub fn plan(system: &System) -> Result<Plan, SystemError> {
     })
 }
 
-/// Each component with its FMU loaded, its rate checked against the
+/// Each component with its FMU's description read from the archive
+/// (nothing is unpacked or opened: [`crate::execution`] does that), its rate checked against the
 /// number of macro steps, and no start values yet.
 fn load_components(system: &System, steps: u64) -> Result<Vec<PlannedComponent>, SystemError> {
     let mut components = Vec::new();
     for c in &system.components {
-        let fmu = Fmu::load(&c.fmu)
+        let fmu = FmuArchive::read(&c.fmu)
             .map_err(|e| SystemError::at(&c.at, format!("component '{}': {e}", c.name)))?;
         if !steps.is_multiple_of(c.every) {
             return Err(SystemError::at(

@@ -1,12 +1,12 @@
 //! A loaded FMU: its description, its library and its resolved functions.
 use super::instance::Instance;
 use super::logger::{allocate, free, host_logger, LogSink, LogTarget};
-use super::unpack::{read_entry, unpack, unpack_limit};
+use super::unpack::{has_entry, read_entry, unpack, unpack_limit};
 use super::{CallError, Functions, LoadError};
 use crate::abi::*;
 use crate::schema::ModelDescription;
 use std::ffi::CString;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
 /// A loaded FMU; cheap to clone, shared by its instances.
@@ -15,7 +15,8 @@ pub struct Fmu(pub(super) Arc<Loaded>);
 
 pub(super) struct Loaded {
     pub(super) functions: Functions,
-    model_description: ModelDescription,
+    path: PathBuf,
+    model_description: Arc<ModelDescription>,
     resources_uri: CString,
     _library: libloading::Library,
 }
@@ -44,25 +45,55 @@ fn with_causes(e: &dyn std::error::Error) -> String {
     text
 }
 
-impl Fmu {
-    /// Unpacks (into the cache), reads and opens the `.fmu` at `path`.
-    pub fn load(path: &Path) -> Result<Self, LoadError> {
+/// An `.fmu` read from its zip alone: its model description (refused if it
+/// breaks the standard) and the check that it has a binary for this
+/// platform, with nothing unpacked and no library opened. It is what
+/// `agvsim check` needs; [`FmuArchive::load`] unpacks and opens it for a
+/// run (whose loading can still find what only the library shows: a
+/// missing `fmi2*` function, a library the dynamic loader refuses).
+#[derive(Clone)]
+pub struct FmuArchive {
+    path: PathBuf,
+    model_description: Arc<ModelDescription>,
+}
+
+impl FmuArchive {
+    pub fn read(path: &Path) -> Result<Self, LoadError> {
         let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
         let model_description = read_model_description(path)?;
-        let dir = unpack(path).map_err(|e| at(&e))?;
         let id = &model_description
             .co_simulation
             .as_ref()
             .ok_or_else(|| at(&"not a Co-Simulation FMU (no <CoSimulation> element)"))?
             .model_identifier;
-        let binary = dir.join("binaries").join(crate::package::PLATFORM).join(format!("{id}.so"));
-        if !binary.exists() {
-            return Err(at(&format!(
-                "no binary for {} (expected binaries/{}/{id}.so)",
-                crate::package::PLATFORM,
-                crate::package::PLATFORM
-            )));
+        let platform = crate::package::PLATFORM;
+        let binary = format!("binaries/{platform}/{id}.so");
+        if !has_entry(path, &binary).map_err(|e| at(&e))? {
+            return Err(at(&format!("no binary for {platform} (expected {binary})")));
         }
+        Ok(Self { path: path.to_owned(), model_description: Arc::new(model_description) })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn model_description(&self) -> &ModelDescription {
+        &self.model_description
+    }
+
+    /// Unpacks (into the cache) and opens the archive.
+    pub fn load(&self) -> Result<Fmu, LoadError> {
+        let path = &self.path;
+        let at = |what: &dyn std::fmt::Display| LoadError(format!("{}: {what}", path.display()));
+        let dir = unpack(path).map_err(|e| at(&e))?;
+        let id = &self
+            .model_description
+            .co_simulation
+            .as_ref()
+            .expect("read checks it")
+            .model_identifier;
+        let binary = dir.join("binaries").join(crate::package::PLATFORM).join(format!("{id}.so"));
         // SAFETY: opening a shared library runs its initialisers; an FMU's
         // are the FMU author's responsibility, as in every FMI host.
         let library =
@@ -71,12 +102,25 @@ impl Fmu {
         let functions = unsafe { Functions::resolve(&library) }
             .map_err(|missing| at(&format!("{id}.so lacks {}", missing.join(", "))))?;
         let resources_uri = CString::new(file_uri(&dir.join("resources"))).map_err(|e| at(&e))?;
-        Ok(Self(Arc::new(Loaded {
+        Ok(Fmu(Arc::new(Loaded {
             functions,
-            model_description,
+            path: self.path.clone(),
+            model_description: self.model_description.clone(),
             resources_uri,
             _library: library,
         })))
+    }
+}
+
+impl Fmu {
+    /// Reads ([`FmuArchive::read`]), unpacks and opens the `.fmu` at `path`.
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        FmuArchive::read(path)?.load()
+    }
+
+    /// The archive it was loaded from.
+    pub fn path(&self) -> &Path {
+        &self.0.path
     }
 
     pub fn model_description(&self) -> &ModelDescription {

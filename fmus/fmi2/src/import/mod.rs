@@ -3,7 +3,9 @@
 //! there is one importer.
 //!
 //! Loading reads `modelDescription.xml` from the archive with the tolerant
-//! [`crate::schema`] (which refuses what breaks the standard), unzips the
+//! [`crate::schema`] (which refuses what breaks the standard) and checks
+//! the archive lists the platform's binary ([`FmuArchive`], all a check
+//! of a system needs), then unzips the
 //! archive into a cache directory named by the SHA-256 of its bytes (reused
 //! across runs; bounded in size, and renamed into place whole, so runs that
 //! start at once never see half of one: see `unpack`), opens
@@ -27,7 +29,7 @@ mod instance;
 mod logger;
 mod unpack;
 
-pub use fmu::{read_model_description, Fmu};
+pub use fmu::{read_model_description, Fmu, FmuArchive};
 pub use functions::Functions;
 pub use instance::{CallError, FmuState, Instance};
 pub use logger::{LogRecord, LogTarget, MessageSink};

@@ -140,6 +140,14 @@ fn extract<R: Read + std::io::Seek>(
 
 /// The text of the entry `name` of the zip archive at `path`, read from
 /// the archive alone (nothing is unpacked), at most `limit` bytes.
+/// Whether the zip at `path` has an entry `name`, read from its directory.
+pub(super) fn has_entry(path: &Path, name: &str) -> Result<bool, String> {
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let archive = zip::ZipArchive::new(std::io::BufReader::new(file))
+        .map_err(|e| format!("not a zip archive ({e})"))?;
+    Ok(archive.index_for_name(name).is_some())
+}
+
 pub(super) fn read_entry(path: &Path, name: &str, limit: u64) -> Result<String, String> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let mut archive = zip::ZipArchive::new(std::io::BufReader::new(file))

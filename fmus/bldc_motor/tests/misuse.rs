@@ -224,18 +224,7 @@ fn instantiation_checks_the_guid_and_the_interface_type() {
     let fmu = fmu();
     let f = fmu.functions();
     let logged = std::sync::Mutex::new(Vec::<String>::new());
-    unsafe extern "C" fn logger(
-        env: *mut std::ffi::c_void,
-        _: fmi2String,
-        _: fmi2Status,
-        _: fmi2String,
-        msg: fmi2String,
-    ) {
-        let sink = &*(env as *const std::sync::Mutex<Vec<String>>);
-        sink.lock().unwrap().push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
-    }
-    let target =
-        fmi2::import::LogTarget::new(logger, &logged as *const _ as *const std::ffi::c_void);
+    let target = fmi2::import::LogTarget::collecting(&logged);
     let callbacks = target.callbacks();
     let guid = std::ffi::CString::new(fmu.model_description().guid.clone()).unwrap();
     let instantiate = |kind, guid: &std::ffi::CStr| unsafe {

@@ -7,7 +7,6 @@ use fmi2::model::{check_table, model_description};
 use fmi2::schema::{ModelDescription, VariableType};
 use fmi2::{CoSimModel, Enumeration, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
-use std::ffi::{c_void, CStr};
 use std::ptr::null;
 use std::sync::Mutex;
 
@@ -76,21 +75,10 @@ fn the_description_declares_the_type_and_the_start_item() {
     assert!(html.contains("2 (triangle)") && html.contains("1 = square, 2 = triangle, 3 = sine"));
 }
 
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _: fmi2String,
-    _: fmi2Status,
-    _: fmi2String,
-    msg: fmi2String,
-) {
-    let sink = &*(env as *const Mutex<Vec<String>>);
-    sink.lock().unwrap().push(CStr::from_ptr(msg).to_string_lossy().into_owned());
-}
-
 #[test]
 fn items_are_set_and_got_by_value_and_others_refused() {
     let log = Mutex::new(Vec::<String>::new());
-    let target = fmi2::import::LogTarget::new(logger, &log as *const _ as *const c_void);
+    let target = fmi2::import::LogTarget::collecting(&log);
     let callbacks = target.callbacks();
     let guid = std::ffi::CString::new(fmi2::model::guid::<Wave>()).unwrap();
     unsafe {

@@ -5,7 +5,6 @@ use fmi2::abi::*;
 use fmi2::export;
 use fmi2::{CoSimModel, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
-use std::ffi::{c_void, CStr};
 use std::sync::Mutex;
 
 #[derive(Clone, Default, Serialize, Deserialize)]
@@ -31,21 +30,10 @@ impl CoSimModel for Hold {
     }
 }
 
-unsafe extern "C" fn logger(
-    env: *mut c_void,
-    _: fmi2String,
-    _: fmi2Status,
-    _: fmi2String,
-    msg: fmi2String,
-) {
-    let sink = &*(env as *const Mutex<Vec<String>>);
-    sink.lock().unwrap().push(CStr::from_ptr(msg).to_string_lossy().into_owned());
-}
-
 #[test]
 fn each_state_function_names_itself() {
     let log = Mutex::new(Vec::<String>::new());
-    let target = fmi2::import::LogTarget::new(logger, &log as *const _ as *const c_void);
+    let target = fmi2::import::LogTarget::collecting(&log);
     let callbacks = target.callbacks();
     let guid = std::ffi::CString::new(fmi2::model::guid::<Hold>()).unwrap();
     unsafe {

@@ -133,7 +133,7 @@ connections = [{ from = "g.y", to = "g.u", offset = 1.0 }]
 }
 
 #[test]
-fn a_failing_unit_stops_the_run_and_keeps_every_row_before_it() {
+fn a_failing_unit_stops_the_run_keeps_every_row_before_it_and_says_so_in_the_summary() {
     let (_dir, path) = system(
         r#"[experiment]
 stop = 1.0
@@ -158,4 +158,12 @@ connections = ["src.y -> f.u"]
     for (t, y) in t.iter().zip(column(&header, &rows, "src.y")) {
         assert!((y - (-t).exp()).abs() < 1e-15, "{t} {y}");
     }
+    // summary.json names the failure and the time the last row has.
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["status"], "failed");
+    assert_eq!(s["component"], "f");
+    assert_eq!(s["time_reached"], 0.5);
+    let error = s["error"].as_str().unwrap();
+    assert!(error.contains("failing on purpose at t = 0.5 s"), "{error}");
 }

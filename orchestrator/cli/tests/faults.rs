@@ -91,32 +91,6 @@ fn sigterm_stops_the_run_at_a_step_with_whole_rows_and_exit_143() {
     interrupted_by("-TERM", 143);
 }
 
-#[test]
-fn a_failing_unit_leaves_a_summary_naming_it_and_the_time() {
-    let (_dir, path) = system(
-        r#"[experiment]
-stop = 1.0
-step = 0.1
-[components.src]
-fmu = "{FirstOrder}"
-[components.f]
-fmu = "{Failing}"
-parameters = { t_fail = 0.5 }
-connections = ["src.y -> f.u"]
-"#,
-    );
-    let (o, out) = run(&path, &[]);
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    let s = summary(&out);
-    assert_eq!(s["status"], "failed");
-    assert_eq!(s["component"], "f");
-    assert_eq!(s["time_reached"], 0.5);
-    let error = s["error"].as_str().unwrap();
-    assert!(error.contains("failing on purpose at t = 0.5 s"), "{error}");
-    let (header, rows) = read_csv(&out.join("results.csv"));
-    assert_eq!(*column(&header, &rows, "time").last().unwrap(), 0.5);
-}
-
 /// A 1 s run of FirstOrder with one plot per name of `plots`.
 fn with_plots(plots: &[&str]) -> String {
     let mut toml =

@@ -58,6 +58,23 @@ impl LogTarget {
         Self { sink, environment: environment.cast_mut() }
     }
 
+    /// A target that appends each formatted message to `messages`, for
+    /// hosts (tests) that call an FMU's C functions directly.
+    pub fn collecting(messages: &Mutex<Vec<String>>) -> Self {
+        unsafe extern "C" fn collect(
+            environment: fmi2ComponentEnvironment,
+            _: fmi2String,
+            _: fmi2Status,
+            _: fmi2String,
+            message: fmi2String,
+        ) {
+            let messages = &*(environment as *const Mutex<Vec<String>>);
+            let text = CStr::from_ptr(message).to_string_lossy().into_owned();
+            messages.lock().unwrap_or_else(|p| p.into_inner()).push(text);
+        }
+        Self::new(collect, messages as *const Mutex<Vec<String>> as *const c_void)
+    }
+
     /// Callbacks whose logger formats each message and passes it to this
     /// target; no memory functions and no `stepFinished`.
     pub fn callbacks(&self) -> fmi2CallbackFunctions {

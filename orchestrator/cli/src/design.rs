@@ -180,10 +180,14 @@ fn write_report<P: PlantModel>(
     let _ =
         writeln!(out, "Controller: C(s) = {}/s{lags} (controller.toml has every digit).", g(c.K));
     let q = &r.requirements;
+    // omega_n is the larger of what the rise time and the settling time ask.
+    let binding = if q.omega_nr >= q.omega_ns { "rise time" } else { "settling time" };
     let _ = writeln!(
         out,
-        "Requirements (eq. 7.22-7.28): K_cw >= {:.2}, zeta >= {:.3}, omega_n >= {:.2} rad/s, omega_c >= {:.1} rad/s.\n",
-        q.K_cw, q.zeta, q.omega_n, q.omega_c
+        "Requirements (eq. 7.22-7.28): K_cw >= {:.2}, zeta >= {:.3}, omega_n >= {:.2} rad/s \
+         (rise time: omega_nr >= {:.2}, settling time: omega_ns >= {:.2}; the {binding} binds), \
+         omega_c >= {:.1} rad/s.\n",
+        q.K_cw, q.zeta, q.omega_n, q.omega_nr, q.omega_ns, q.omega_c
     );
     out.push_str(&r.table());
     let failing: Vec<&str> = r.sampled_failures();

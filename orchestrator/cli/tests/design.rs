@@ -36,6 +36,12 @@ fn eq_7_30_is_reported_with_its_plots_and_a_controller_file_that_reads_back() {
     // Table 7.3's continuous crossover and the sampled loop's lost margins.
     assert!(row(&report, "crossover").contains("| 15.64 rad/s | pass |"), "{report}");
     assert!(row(&report, "gain margin").ends_with("| 8.164 dB | FAIL |"), "{report}");
+    // Eq. 7.24-7.25: the rise time asks omega_n >= 22.56 rad/s, the
+    // settling time only 9.47 rad/s (the thesis prints both).
+    assert!(
+        report.contains("omega_nr >= 22.56, settling time: omega_ns >= 9.47; the rise time binds"),
+        "{report}"
+    );
     for svg in ["bode_magnitude.svg", "bode_phase.svg", "nichols.svg", "step.svg", "ramp.svg"] {
         let text = read(&dir, svg);
         assert!(text.contains("<polyline"), "{svg}");

@@ -78,8 +78,20 @@ impl Check {
     }
 }
 
-/// The figures of `f` as checks against `requirements` and `spec`.
+/// The figures of `f` as checks against `requirements` and `spec`. An
+/// unstable loop's margins, peaks and step figures mean nothing (its
+/// response grows without bound): only its decay rate is given, so no
+/// other figure can pass.
 pub fn checks(f: &LoopFigures, requirements: &Requirements, spec: &Specification) -> Vec<Check> {
+    let mut checks = all_checks(f, requirements, spec);
+    if f.decay_rate <= 0.0 {
+        checks.iter_mut().skip(1).for_each(|c| c.value = None);
+    }
+    checks
+}
+
+/// Every figure of `f`, the decay rate first.
+fn all_checks(f: &LoopFigures, requirements: &Requirements, spec: &Specification) -> Vec<Check> {
     let r = requirements;
     let never = |t: Option<f64>| Some(t.unwrap_or(f64::INFINITY));
     let rise = |definition| (spec.rise == definition).then_some(Bound::AtMost(spec.t_r));

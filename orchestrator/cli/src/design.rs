@@ -197,6 +197,8 @@ fn write_report<P: PlantModel>(
         r.spec.Ts,
         if failing.is_empty() {
             "every requirement met".to_string()
+        } else if r.sampled.figures.decay_rate <= 0.0 {
+            "unstable: its margins, peaks and step figures mean nothing".to_string()
         } else {
             format!("fails {}", failing.join(", "))
         }

@@ -64,8 +64,16 @@ fn eq_7_30_is_reported_with_its_plots_and_a_controller_file_that_reads_back() {
 fn eq_7_29_sampled_at_50_ms_is_unstable() {
     let (out, dir) = design(&["--controller", "eq7.29"]);
     assert!(out.status.success(), "{}", stderr(&out));
-    let stable = row(&read(&dir, "report.md"), "slowest closed-loop decay rate").to_owned();
+    let report = read(&dir, "report.md");
+    let stable = row(&report, "slowest closed-loop decay rate").to_owned();
     assert!(stable.contains("| pass |") && stable.ends_with("| FAIL |"), "{stable}");
+    // No figure of an unstable loop passes: the sampled column of every
+    // other row is empty, and the verdict says why.
+    let rows = report.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| figure"));
+    for line in rows.skip(1) {
+        assert!(line.ends_with("| - |  |"), "{line}");
+    }
+    assert!(report.contains("Sampled loop at Ts = 0.05 s: unstable"), "{report}");
 }
 
 #[test]

@@ -9,6 +9,7 @@ pub mod cart;
 pub mod contact;
 pub mod envelope;
 pub mod environment;
+pub mod fit;
 pub mod gearbox;
 pub mod inverse;
 pub mod joint_inertia;

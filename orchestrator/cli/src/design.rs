@@ -219,7 +219,7 @@ every requirement at 50 ms, and one at about 21 ms.
 /// Bode, Nichols, step and ramp plots, continuous and sampled.
 fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
     let both = [("continuous", &r.continuous), ("sampled", &r.sampled)];
-    let series = |name: &str, points: Vec<(f64, f64)>| Series { name: name.to_owned(), points };
+    let series = |name: &str, points: Vec<(f64, f64)>| Series::line(name, points);
     // The loop function on the analysis grid, one series per loop.
     let of_l = |label: &str, xy: fn(&BodePoint) -> (f64, f64)| -> Vec<Series> {
         both.iter()

@@ -322,11 +322,11 @@ fn draw_region(path: &Path, region: &[(Orientation, Boundary)], cruise: f64) -> 
     let series: Vec<Series> = region
         .iter()
         .map(|(orientation, points)| match points {
-            Some(points) => Series { name: orientation.name().to_owned(), points: points.clone() },
-            None => Series {
-                name: format!("{} (unsafe at {cruise} m/s cruise)", orientation.name()),
-                points: Vec::new(),
-            },
+            Some(points) => Series::line(orientation.name(), points.clone()),
+            None => Series::line(
+                format!("{} (unsafe at {cruise} m/s cruise)", orientation.name()),
+                Vec::new(),
+            ),
         })
         .collect();
     let x_label = format!("longitudinal acceleration v_dot [m/s^2] at v = {cruise} m/s");

@@ -239,10 +239,10 @@ fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
     };
     let mut friction = against_time(&[("use_L", "left wheel"), ("use_R", "right wheel")]);
     let (t0, t1) = (rows.first().map_or(0.0, |r| r[0]), rows.last().map_or(0.0, |r| r[0]));
-    friction.push(Series {
-        name: format!("1 - margin = {use_limit}"),
-        points: vec![(t0, use_limit), (t1, use_limit)],
-    });
+    friction.push(Series::line(
+        format!("1 - margin = {use_limit}"),
+        vec![(t0, use_limit), (t1, use_limit)],
+    ));
     let time = "time [s]";
     let charts = [
         (

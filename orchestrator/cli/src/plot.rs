@@ -57,9 +57,22 @@ pub fn draw_plots(
 pub struct Series {
     pub name: String,
     pub points: Vec<(f64, f64)>,
+    /// Each point a marker, not joined, in the colour of the next line
+    /// series: measured data before the curve through them.
+    pub markers: bool,
 }
 
 impl Series {
+    /// The line through `points`.
+    pub fn line(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self { name: name.into(), points, markers: false }
+    }
+
+    /// The `points` as markers.
+    pub fn markers(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self { name: name.into(), points, markers: true }
+    }
+
     /// The series of columns `x` and `y` of `rows`.
     pub fn from_rows<R: AsRef<[f64]>>(
         name: impl Into<String>,
@@ -68,7 +81,7 @@ impl Series {
         y: usize,
     ) -> Self {
         let points = rows.into_iter().map(|r| (r.as_ref()[x], r.as_ref()[y])).collect();
-        Self { name: name.into(), points }
+        Self::line(name, points)
     }
 }
 
@@ -84,7 +97,7 @@ pub struct Chart<'a> {
 }
 
 /// The crate's one plotting function: draws `chart` as an SVG at `path`
-/// (900 x 540 px, axes fitted to the finite points, one colour per series).
+/// (900 x 540 px, axes fitted to the finite points, one colour per line series, its markers before it in its colour).
 pub fn draw_chart(path: &Path, chart: &Chart) -> Result<(), String> {
     const SIZE: (u32, u32) = (900, 540);
     const MARGIN: u32 = 12;
@@ -133,8 +146,19 @@ pub fn draw_chart(path: &Path, chart: &Chart) -> Result<(), String> {
         mesh.y_desc(chart.y_label);
     }
     mesh.draw().map_err(|e| fail(&e))?;
-    for (i, series) in chart.series.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
+    // The palette advances with the lines only (see `Series::markers`).
+    let mut lines = 0;
+    for series in chart.series {
+        let color = Palette99::pick(lines).to_rgba();
+        if series.markers {
+            let finite = series.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite());
+            plot.draw_series(finite.map(|&p| Circle::new(p, 4, color.filled())))
+                .map_err(|e| fail(&e))?
+                .label(series.name.clone())
+                .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
+            continue;
+        }
+        lines += 1;
         let mut runs = series
             .points
             .split(|p| !(p.0.is_finite() && p.1.is_finite()))

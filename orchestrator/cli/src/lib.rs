@@ -6,11 +6,13 @@
 //!   rows it collected) and the domain commands' charts;
 //! - the domain commands, on [`agv_models`] directly, without FMUs:
 //!   [`inverse`] (`agvsim inverse`, the inverse dynamics along a profile),
-//!   [`envelope`] (`agvsim envelope`, the safe limits) and [`design`]
-//!   (`agvsim design`, the speed controller of ch. 7), with the options
-//!   they share in [`options`].
+//!   [`envelope`] (`agvsim envelope`, the safe limits), [`design`]
+//!   (`agvsim design`, the speed controller of ch. 7) and [`fit`] (`agvsim
+//!   fit`, the friction lines of ch. 6.1), with the options they share in
+//!   [`options`].
 pub mod design;
 pub mod envelope;
+pub mod fit;
 pub mod inverse;
 pub mod options;
 pub mod plot;

@@ -1,7 +1,7 @@
 //! `agvsim`: the command line, parsed by clap and handed to the commands.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use agvsim::{design, envelope, inverse, run};
+use agvsim::{design, envelope, fit, inverse, run};
 use agvsim_engine::load::{self, Overrides};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -105,6 +105,9 @@ enum Command {
     /// Speed-controller design (ch. 7.3-7.4): requirements, continuous and
     /// sampled loop analysis or synthesis; DIR/report.md, plots, controller.toml.
     Design(design::DesignOptions),
+    /// Transmission friction lines from lifted-wheel tests (ch. 6.1, eq.
+    /// 6.4): DIR/friction.toml (robot-file tables) and DIR/friction.svg.
+    Fit(fit::FitOptions),
 }
 
 /// The system at `path` with `overrides`, its error as text.
@@ -141,6 +144,7 @@ fn main() -> ExitCode {
             }
         }
         Command::Design(options) => design::run(&options),
+        Command::Fit(options) => fit::run(&options),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

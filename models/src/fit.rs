@@ -18,7 +18,7 @@
 //! - `omega_m`: the motor speed [rad/s];
 //! - `tau_a`: the motor torque [N.m] (from the current through `K_m`);
 //!
-//! any other column (the thesis's `I_m`, the current [A]) is ignored.
+//! any other column (the thesis's `I_m`, the current \[A\]) is ignored.
 //!
 //! The fit is the two normal equations, solved on the centred data (no
 //! crate: two sums over a handful of points).

@@ -5,6 +5,8 @@
 //! `agv_models::fit`), prints it beside eq. 6.4-6.5, and writes into
 //! `--out`: `friction.toml`, the two `[transmission.*]` tables of a robot
 //! file, and `friction.svg`, the points and the lines.
+// The clap help texts (doc comments) give units in brackets, like [rad/s].
+#![allow(rustdoc::broken_intra_doc_links)]
 use agv_models::fit::{fit_wheels, read_csv, LineFit, THESIS_DATA};
 use agv_models::gearbox::TransmissionFriction;
 use agv_models::robot::Wheel;

@@ -6,7 +6,10 @@
 //! it checks that the stiction zone `omega_t` is wide enough for the
 //! communication step and `J_eff` (explicit coupling holds the wheel speed
 //! over a step, and a zone too stiff for that makes a wheel at standstill
-//! chatter) and logs a warning once per step size when it is not.
+//! chatter) and logs a warning once per step size when it is not. It also
+//! logs, once, when the motor speed first leaves the range of the friction
+//! data (`omega_fit`: the lifted-wheel tests of ch. 6.1 reach 166.4 rad/s,
+//! and the eq. 6.4-6.5 lines are only valid within it).
 //!
 //! # Parameters
 //!
@@ -39,7 +42,15 @@ pub struct GearboxFmu {
     omega_w: f64,
     /// The communication step the stability warning was last given for.
     warned_for_h: Option<f64>,
+    /// The largest motor speed |omega_m| of the friction data [rad/s].
+    omega_fit: f64,
+    /// Whether leaving `omega_fit` was warned about.
+    warned_beyond_fit: bool,
 }
+
+/// The fastest lifted-wheel test of ch. 6.1 (table 6.2): eq. 6.4-6.5 hold
+/// for |omega_m| <= 166.4 rad/s.
+const OMEGA_FIT_CH6: f64 = 166.4;
 
 impl Default for GearboxFmu {
     fn default() -> Self {
@@ -50,6 +61,8 @@ impl Default for GearboxFmu {
             tau_m: 0.0,
             omega_w: 0.0,
             warned_for_h: None,
+            omega_fit: OMEGA_FIT_CH6,
+            warned_beyond_fit: false,
         };
         unit.on_parameter_change();
         unit
@@ -106,6 +119,14 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             gearbox.params.J_eff
         )
         .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "omega_fit",
+            "rad/s",
+            "largest |omega_m| of the friction data (ch. 6.1: 166.4); beyond it the friction is extrapolated (warned once)",
+            omega_fit
+        )
+        .min(0.0),
     ];
     robot_parameters::table(
         own,
@@ -124,7 +145,8 @@ impl CoSimModel for GearboxFmu {
                     tau_f   = f_visc (omega_m - omega_t) + f_coul         if omega_m >= omega_t\n\
                     tau_f   = f_visc (omega_m + omega_t) - f_coul         if omega_m <= -omega_t\n\
                     f_visc, f_coul: transmission.<wheel>.* (eq. 6.4-6.5, 6.9); n, omega_t: transmission.*\n\
-                    explicit-coupling stability: omega_t >= h n^2 f_coul / J_eff (a warning is logged otherwise)",
+                    explicit-coupling stability: omega_t >= h n^2 f_coul / J_eff (a warning is logged otherwise)\n\
+                    friction data range: |omega_m| <= omega_fit (a warning is logged once beyond it)",
     };
 
     fn variables() -> &'static [V] {
@@ -144,6 +166,16 @@ impl CoSimModel for GearboxFmu {
     }
 
     fn do_step(&mut self, _t: f64, h: f64, warnings: &mut Vec<String>) -> Result<(), String> {
+        let omega_m = self.gearbox.omega_m(self.omega_w);
+        if omega_m.abs() > self.omega_fit && !self.warned_beyond_fit {
+            self.warned_beyond_fit = true;
+            warnings.push(format!(
+                "the motor speed |omega_m| = {:.1} rad/s is beyond the friction data (|omega_m| <= omega_fit = {} rad/s): \
+                 the friction line is extrapolated from here on (warned once)",
+                omega_m.abs(),
+                self.omega_fit
+            ));
+        }
         let p = &self.gearbox.params;
         let bound = p.min_stable_omega_t(h);
         // Masters pass steps that differ in the last bits (0.3 - 0.2 is not
@@ -191,6 +223,26 @@ mod tests {
         assert_eq!(warnings_for(&mut m, 0.1), 0);
         // Another step size is warned again.
         assert_eq!(warnings_for(&mut m, 0.05), 1);
+    }
+
+    #[test]
+    fn a_motor_speed_beyond_the_friction_data_is_warned_once() {
+        // n = 25: omega_w = 6 rad/s turns the motor at 150 rad/s, inside
+        // ch. 6.1's 166.4 rad/s; 7 rad/s (175 rad/s) and -7 are beyond it.
+        let mut m = GearboxFmu::default();
+        let warnings_at = |m: &mut GearboxFmu, omega_w: f64| {
+            set_real(m, "omega_w", omega_w).unwrap();
+            let mut warnings = Vec::new();
+            m.do_step(0.0, 1e-3, &mut warnings).unwrap();
+            // (the stiction-zone warning may come too: not this test's)
+            warnings.retain(|w| w.contains("friction data"));
+            warnings
+        };
+        assert!(warnings_at(&mut m, 6.0).is_empty());
+        let w = warnings_at(&mut m, 7.0);
+        assert_eq!(w.len(), 1);
+        assert!(w[0].contains("|omega_m| = 175.0 rad/s") && w[0].contains("166.4"), "{w:?}");
+        assert!(warnings_at(&mut m, -7.0).is_empty());
     }
 
     #[test]

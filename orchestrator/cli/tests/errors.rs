@@ -159,8 +159,7 @@ connections = ["src.y -> f.u"]
         assert!((y - (-t).exp()).abs() < 1e-15, "{t} {y}");
     }
     // summary.json names the failure and the time the last row has.
-    let s: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let s = common::summary(&dir);
     assert_eq!(s["status"], "failed");
     assert_eq!(s["component"], "f");
     assert_eq!(s["time_reached"], 0.5);

@@ -4,7 +4,7 @@
 //! how the run ended, and never the files of two runs side by side.
 mod common;
 
-use common::{agvsim, column, read_csv, run, stderr, system};
+use common::{agvsim, column, read_csv, run, stderr, summary, system};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -46,10 +46,6 @@ fn wait_for_rows(out: &Path) {
 fn send(child: &Child, signal: &str) {
     let status = Command::new("kill").args([signal, &child.id().to_string()]).status().unwrap();
     assert!(status.success());
-}
-
-fn summary(out: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
 }
 
 fn interrupted_by(signal: &str, code: i32) {

@@ -10,13 +10,9 @@
 //! its start as the last successful time.
 mod common;
 
-use common::{agvsim, column, fmu, read_csv, run, stderr, system};
+use common::{agvsim, column, fmu, read_csv, run, stderr, summary, system};
 use std::io::{Read, Write};
 use std::path::Path;
-
-fn summary(out: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
-}
 
 /// Foreign `a` (with `parameters`) beside a FirstOrder `f`, stepped at
 /// 0.1 s to 2 s, recorded every `every` steps.

@@ -83,6 +83,11 @@ pub fn run(system: &Path, extra: &[&str]) -> (Output, PathBuf) {
     (agvsim(args.as_slice()), out)
 }
 
+/// The summary.json of a run into `out`.
+pub fn summary(out: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
 /// The header and rows of a results.csv.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut reader = csv::Reader::from_path(path).unwrap();

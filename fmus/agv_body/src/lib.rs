@@ -42,7 +42,11 @@
 //! `wheel_contact.k`, `transmission.n`, `transmission.inertia.J_mot`, …):
 //! gravity, the driving wheels, the castors, the base, the upper volume,
 //! the transmission's ratio and inertias (the rotors' inertia reflected to
-//! the wheel, eq. 4.18), the vertical friction and both contacts. It has
+//! the wheel, eq. 4.18) and its layout (the Boolean
+//! `transmission.coaxial_drive`: false, the default, the angular drive of
+//! ch. 4.3 whose rotors react about the robot's x axis; true, the rotors
+//! lumped on the wheel axles as in the thesis's Adams model), the vertical
+//! friction and both contacts. It has
 //! no transmission friction (the Gearbox unit's), no bearing friction and
 //! no motor data. The defaults are the design robot's.
 //!
@@ -106,6 +110,7 @@ const ROBOT_PARTS: &[&str] = &[
     "upper_volume",
     "transmission.n",
     "transmission.inertia",
+    "transmission.coaxial_drive",
     "vertical_friction",
     "wheel_contact",
     "castor_contact",

@@ -339,9 +339,9 @@ impl<M: CoSimModel> Instance<M> {
         self.require(F, allowed::GET)?;
         for (vr, value) in vrs.iter().zip(values) {
             let v = self.variable(F, *vr)?;
-            match v.access {
-                Access::Boolean(get, _) => *value = get(&self.model) as fmi2Boolean,
-                _ => return Err(Self::wrong_type(F, v, *vr)),
+            match v.read_boolean(&self.model) {
+                Some(b) => *value = b as fmi2Boolean,
+                None => return Err(Self::wrong_type(F, v, *vr)),
             }
         }
         OK
@@ -352,15 +352,13 @@ impl<M: CoSimModel> Instance<M> {
         self.require(F, allowed::SET)?;
         for vr in vrs {
             let v = self.variable(F, *vr)?;
-            if !matches!(v.access, Access::Boolean(..)) {
+            if v.read_boolean(&self.model).is_none() {
                 return Err(Self::wrong_type(F, v, *vr));
             }
             self.check_settable(F, v)?;
         }
         for (vr, value) in vrs.iter().zip(values) {
-            if let Access::Boolean(_, Some(set)) = M::variables()[*vr as usize].access {
-                set(&mut self.model, *value != fmi2False);
-            }
+            M::variables()[*vr as usize].write_boolean(&mut self.model, *value != fmi2False);
         }
         self.parameters_set(vrs);
         OK

@@ -123,6 +123,8 @@ pub enum Access<M> {
     /// variables without a closure per row.
     RealAt(usize, fn(&M, usize) -> f64, Option<fn(&mut M, usize, f64)>),
     Boolean(fn(&M) -> bool, Option<fn(&mut M, bool)>),
+    /// Entry `index` of a shared table of Booleans (see [`Access::RealAt`]).
+    BooleanAt(usize, fn(&M, usize) -> bool, Option<fn(&mut M, usize, bool)>),
     /// An item of the enumeration type, by its value, through
     /// `fmi2GetInteger`/`fmi2SetInteger` (FMI 2.0 ch. 2.2.7).
     Enumeration(&'static Enumeration, fn(&M) -> i32, Option<fn(&mut M, i32)>),
@@ -184,6 +186,18 @@ impl<M> Variable<M> {
         set: fn(&mut M, usize, f64),
     ) -> Self {
         Self::fixed_parameter(name, unit, description, Access::RealAt(index, get, Some(set)))
+    }
+
+    /// A fixed Boolean parameter that is entry `index` of a shared table
+    /// (see [`Access::BooleanAt`]).
+    pub const fn boolean_parameter_at(
+        name: &'static str,
+        description: &'static str,
+        index: usize,
+        get: fn(&M, usize) -> bool,
+        set: fn(&mut M, usize, bool),
+    ) -> Self {
+        Self::fixed_parameter(name, "", description, Access::BooleanAt(index, get, Some(set)))
     }
 
     /// A continuous Real input.
@@ -345,7 +359,7 @@ impl<M> Variable<M> {
     pub fn type_name(&self) -> &'static str {
         match self.access {
             Access::Real(..) | Access::RealAt(..) => "Real",
-            Access::Boolean(..) => "Boolean",
+            Access::Boolean(..) | Access::BooleanAt(..) => "Boolean",
             Access::Enumeration(..) => "Enumeration",
         }
     }
@@ -377,6 +391,28 @@ impl<M> Variable<M> {
         true
     }
 
+    /// The value of a Boolean variable in `m`; `None` for another type.
+    #[inline]
+    pub fn read_boolean(&self, m: &M) -> Option<bool> {
+        match self.access {
+            Access::Boolean(get, _) => Some(get(m)),
+            Access::BooleanAt(index, get, _) => Some(get(m, index)),
+            _ => None,
+        }
+    }
+
+    /// Sets a Boolean variable in `m`; `false` (and nothing set) when it is
+    /// not a settable Boolean.
+    #[inline]
+    pub fn write_boolean(&self, m: &mut M, value: bool) -> bool {
+        match self.access {
+            Access::Boolean(_, Some(set)) => set(m, value),
+            Access::BooleanAt(index, _, Some(set)) => set(m, index, value),
+            _ => return false,
+        }
+        true
+    }
+
     /// Whether a set of this variable changes a parameter (and so calls
     /// [`CoSimModel::on_parameter_change`]).
     pub fn is_parameter(&self) -> bool {
@@ -403,10 +439,7 @@ pub fn get_real<M: CoSimModel>(m: &M, name: &str) -> Result<f64, String> {
 /// Reads the Boolean variable `name` (see [`get_real`]).
 pub fn get_boolean<M: CoSimModel>(m: &M, name: &str) -> Result<bool, String> {
     let v = variable::<M>(name)?;
-    match v.access {
-        Access::Boolean(get, _) => Ok(get(m)),
-        _ => Err(format!("'{name}' is a {}", v.type_name())),
-    }
+    v.read_boolean(m).ok_or_else(|| format!("'{name}' is a {}", v.type_name()))
 }
 
 /// Sets the Real parameter or input `name` (see [`get_real`]) and, for a
@@ -426,9 +459,8 @@ pub fn set_real<M: CoSimModel>(m: &mut M, name: &str, value: f64) -> Result<(), 
 /// Sets the Boolean parameter or input `name` (see [`set_real`]).
 pub fn set_boolean<M: CoSimModel>(m: &mut M, name: &str, value: bool) -> Result<(), String> {
     let v = variable::<M>(name)?;
-    match v.access {
-        Access::Boolean(_, Some(set)) => set(m, value),
-        _ => return Err(format!("'{name}' is not a settable Boolean")),
+    if !v.write_boolean(m, value) {
+        return Err(format!("'{name}' is not a settable Boolean"));
     }
     if v.is_parameter() {
         m.on_parameter_change();
@@ -484,6 +516,7 @@ pub fn check_table<M: CoSimModel>() -> Result<(), String> {
             Access::Real(_, s) => s.is_some(),
             Access::RealAt(_, _, s) => s.is_some(),
             Access::Boolean(_, s) => s.is_some(),
+            Access::BooleanAt(_, _, s) => s.is_some(),
             Access::Enumeration(e, get, s) => {
                 if e.item(get(&default)).is_none() {
                     return Err(format!(
@@ -643,10 +676,10 @@ fn scalar_variable<M>(vr: u32, v: &Variable<M>, default: &M) -> ScalarVariable {
                 ..RealAttributes::default()
             })
         }
-        Access::Boolean(get, _) => {
+        Access::Boolean(..) | Access::BooleanAt(..) => {
             sv.boolean = Some(schema::BooleanVariable {
                 declared_type: None,
-                start: has_start.then(|| get(default)),
+                start: has_start.then(|| v.read_boolean(default)).flatten(),
             })
         }
         Access::Enumeration(e, get, _) => {

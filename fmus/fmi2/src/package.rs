@@ -114,7 +114,9 @@ pub fn documentation_html<M: CoSimModel>() -> String {
             Access::Real(..) | Access::RealAt(..) => {
                 v.read_real(&default).map_or_else(String::new, |x| x.to_string())
             }
-            Access::Boolean(get, _) => get(&default).to_string(),
+            Access::Boolean(..) | Access::BooleanAt(..) => {
+                v.read_boolean(&default).map_or_else(String::new, |b| b.to_string())
+            }
             Access::Enumeration(e, get, _) => {
                 let value = get(&default);
                 format!("{value} ({})", e.item(value).unwrap_or("?"))

@@ -21,7 +21,9 @@
 //! (their mass and where they touch, as AgvBody has them); the whole
 //! `hitch`; the whole `transmission` (ratio, stiction zone, rotor inertias
 //! behind the spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)` of eq.
-//! 4.18, and each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`);
+//! 4.18, each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`, and the
+//! drive's layout `coaxial_drive`, which decides where the rotors' reaction
+//! acts on the base, as in AgvBody);
 //! `vertical_friction.c`; the `bearing` friction of eq. 4.4-4.5, used when
 //! `bearing_friction` is on; the stiffness `k` and exponent `e` of both
 //! contacts (their static penetrations pitch the robot onto its castor);

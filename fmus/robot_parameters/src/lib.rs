@@ -3,17 +3,18 @@
 //! Every unit whose physics depends on the robot holds a whole [`Robot`]
 //! and exposes the quantities it uses as parameters named as in the robot
 //! file ([`agv_models::robot::QUANTITIES`]: `driving_wheel.R`,
-//! `transmission.n`, …). The names, units and descriptions live once, in
-//! that table; this crate turns the rows a unit names into rows of its
-//! variable table, all served by one accessor pair
-//! ([`fmi2::Access::RealAt`]). So a robot file binds by name to every unit,
+//! `transmission.n`, …, Reals; [`agv_models::robot::SWITCHES`]:
+//! `transmission.coaxial_drive`, Booleans). The names, units and
+//! descriptions live once, in those tables; this crate turns the rows a
+//! unit names into rows of its variable table, each table's rows served by
+//! one accessor pair ([`fmi2::Access::RealAt`], [`fmi2::Access::BooleanAt`]). So a robot file binds by name to every unit,
 //! and two units can never call the same quantity by different names.
 //!
 //! A set changes the unit's robot; the unit checks the robot as a whole
 //! ([`Robot::validate`], which names the bad quantity) when it initializes.
 pub use agv_models::robot::Robot;
 
-use agv_models::robot::QUANTITIES;
+use agv_models::robot::{QUANTITIES, SWITCHES};
 use fmi2::Variable;
 
 /// A unit that holds a robot description.
@@ -45,7 +46,8 @@ fn under(name: &str, part: &str) -> bool {
 }
 
 /// The robot quantities under `parts`, in the robot file's order, as fixed
-/// Real parameters of `M`.
+/// Real parameters of `M`, then the switches under `parts` as fixed Boolean
+/// ones.
 ///
 /// # Panics
 ///
@@ -54,29 +56,36 @@ fn under(name: &str, part: &str) -> bool {
 pub fn parameters<M: HoldsRobot>(parts: &[&str]) -> Vec<Variable<M>> {
     for part in parts {
         assert!(
-            QUANTITIES.iter().any(|q| under(q.name, part)),
+            QUANTITIES.iter().any(|q| under(q.name, part))
+                || SWITCHES.iter().any(|q| under(q.name, part)),
             "the robot description has no quantity under '{part}'"
         );
     }
-    QUANTITIES
-        .iter()
-        .enumerate()
-        .filter(|(_, q)| parts.iter().any(|part| under(q.name, part)))
-        .map(|(i, q)| {
-            let v = Variable::parameter_at(
-                q.name,
-                q.unit,
-                q.description,
-                i,
-                |m: &M, i| (QUANTITIES[i].get)(m.robot()),
-                |m: &mut M, i, v| (QUANTITIES[i].set)(m.robot_mut(), v),
-            );
-            match q.min {
-                Some(min) => v.min(min),
-                None => v,
-            }
-        })
-        .collect()
+    let selected = |name: &str| parts.iter().any(|part| under(name, part));
+    let reals = QUANTITIES.iter().enumerate().filter(|(_, q)| selected(q.name)).map(|(i, q)| {
+        let v = Variable::parameter_at(
+            q.name,
+            q.unit,
+            q.description,
+            i,
+            |m: &M, i| (QUANTITIES[i].get)(m.robot()),
+            |m: &mut M, i, v| (QUANTITIES[i].set)(m.robot_mut(), v),
+        );
+        match q.min {
+            Some(min) => v.min(min),
+            None => v,
+        }
+    });
+    let switches = SWITCHES.iter().enumerate().filter(|(_, q)| selected(q.name)).map(|(i, q)| {
+        Variable::boolean_parameter_at(
+            q.name,
+            q.description,
+            i,
+            |m: &M, i| (SWITCHES[i].get)(m.robot()),
+            |m: &mut M, i, v| (SWITCHES[i].set)(m.robot_mut(), v),
+        )
+    });
+    reals.chain(switches).collect()
 }
 
 /// A unit's whole variable table: its own rows, then the robot quantities
@@ -125,6 +134,20 @@ mod tests {
         assert!(radius.write_real(&mut unit, 0.125));
         assert_eq!(unit.robot.driving_wheel.R, 0.125);
         assert_eq!(radius.unit, "m");
+    }
+
+    #[test]
+    fn a_switch_is_a_boolean_parameter_of_the_units_robot() {
+        let table = parameters::<Unit>(&["transmission"]);
+        let last = table.last().unwrap();
+        assert_eq!((last.name, last.type_name()), ("transmission.coaxial_drive", "Boolean"));
+        let mut unit = Unit::default();
+        assert_eq!(last.read_boolean(&unit), Some(false));
+        assert!(last.write_boolean(&mut unit, true));
+        assert!(unit.robot.transmission.coaxial_drive);
+        assert_eq!(last.read_real(&unit), None);
+        let only = parameters::<Unit>(&["transmission.coaxial_drive"]);
+        assert_eq!(only.iter().map(|v| v.name).collect::<Vec<_>>(), ["transmission.coaxial_drive"]);
     }
 
     #[test]

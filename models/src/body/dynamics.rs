@@ -19,7 +19,7 @@ use super::state::{self, State};
 use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::{BodyInputs, BodyParameters};
 use crate::contact::{Contact, VerticalFriction};
-use crate::robot::Robot;
+use crate::robot::{Robot, Wheel};
 
 /// The constants of one body model, gathered once.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -32,9 +32,12 @@ pub(super) struct Model {
     /// Wheel radius `R` and half contact length `s_w/2` \[m\].
     pub(super) R: f64,
     pub(super) half_width: f64,
-    /// Spin inertia `J_tot` (eq. 4.18) and the wheel's own `I_wyy` \[kg·m²\].
+    /// Spin inertia `J_tot` (eq. 4.18) \[kg·m²\].
     pub(super) J_tot: f64,
-    pub(super) I_wyy: f64,
+    /// Each transmission line's angular momentum relative to the chassis
+    /// per unit wheel speed, `k` [kg·m²] in the chassis frame
+    /// ([`Transmission::drive_momentum`](crate::robot::Transmission::drive_momentum)).
+    pub(super) drive_momentum: [Vector3<f64>; 2],
     pub(super) wheel_contact: Contact,
     pub(super) castor_contact: Contact,
     pub(super) vertical: VerticalFriction,
@@ -77,7 +80,8 @@ impl Model {
             R: w.R,
             half_width: 0.5 * w.s_w,
             J_tot: robot.J_tot(),
-            I_wyy: robot.I_wyy(),
+            drive_momentum: [Wheel::Left, Wheel::Right]
+                .map(|w| Vector3::from(robot.transmission.drive_momentum(w))),
             wheel_contact: robot.wheel_contact,
             castor_contact: robot.castor_contact,
             vertical: robot.vertical_friction,
@@ -116,7 +120,8 @@ impl Model {
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros(); // about the mass centre, world axes
 
-        // Driving wheels: contact, spin equation, and what the chassis feels.
+        // Driving wheels: contact and spin equation. The chassis gets the
+        // whole contact load; the lines' momentum change is below.
         let axle: Vector3<f64> = rot.column(1).into_owned();
         let tau = [u.tau_L, u.tau_R];
         let mut spin_acc = [0.0; 2];
@@ -137,9 +142,7 @@ impl Model {
             let M_axle = M_c.dot(&axle);
             spin_acc[i] = (tau[i] + M_axle) / self.J_tot;
             force += load.force;
-            moment += (load.point - s.r).cross(&load.force) + load.torque
-                - axle * (M_axle + tau[i])
-                - m.w.cross(&axle) * (self.I_wyy * s.spin[i]);
+            moment += (load.point - s.r).cross(&load.force) + load.torque;
             load
         });
 
@@ -190,7 +193,14 @@ impl Model {
         // Chassis (Newton–Euler about the mass centre).
         let ch = &self.chassis;
         let v_dot = force / ch.mass + self.gravity;
-        let M_body = rot.transpose() * moment;
+        // Each line's relative momentum k θ' changes at k θ'' + ω × k θ'
+        // (chassis frame), which the chassis supplies: the drive's reaction,
+        // the wheel's and rotor's gyroscopic moments.
+        let drive = |i: usize| {
+            let k = &self.drive_momentum[i];
+            k * spin_acc[i] + s.w.cross(k) * s.spin[i]
+        };
+        let M_body = rot.transpose() * moment - drive(0) - drive(1);
         let w_dot = ch.inertia_inv * (M_body - s.w.cross(&(ch.inertia * s.w)));
         let mut swivel = [0.0; MAX_CASTORS];
         let mut swivel_rate = [0.0; MAX_CASTORS];

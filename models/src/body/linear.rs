@@ -300,7 +300,21 @@ mod tests {
         assert_rel(lin.B[(lin.spin[0], 0)], 1.0 / robot.J_tot(), 1e-6);
         assert_rel(lin.B[(lin.spin[1], 1)], 1.0 / robot.J_tot(), 1e-6);
         assert_eq!((lin.B[(lin.spin[0], 1)], lin.B[(lin.spin[1], 0)]), (0.0, 0.0));
-        // The drive's reaction −τ a on the chassis: ω' = −I⁻¹ e_y per N·m.
+        // The drive's reaction −k θ'' on the chassis, θ'' = τ / J_tot: with
+        // the angular drive ω' = −I⁻¹ [n J_r, I_wyy, 0] / J_tot per N·m on
+        // the left wheel (the rotor's momentum along +x, module doc).
+        let t = &robot.transmission;
+        let J_r = t.inertia.J_mot + t.inertia.J_rid;
+        let k = Vector3::new(t.n * J_r, robot.I_wyy(), 0.0);
+        let reaction = -body.model.chassis.inertia_inv * k / robot.J_tot();
+        for (k, expected) in reaction.iter().enumerate() {
+            assert_close(lin.B[(6 + k, 0)], *expected, 1e-6 * reaction.norm());
+        }
+        // Coaxial: the whole torque about the axle, ω' = −I⁻¹ e_y per N·m.
+        let mut coaxial = robot;
+        coaxial.transmission.coaxial_drive = true;
+        let lin =
+            Body::cruising(&coaxial, BodyParameters::default(), 1.0).unwrap().linearise().unwrap();
         let reaction = -body.model.chassis.inertia_inv * Vector3::y();
         for (k, expected) in reaction.iter().enumerate() {
             assert_close(lin.B[(6 + k, 0)], *expected, 1e-6 * reaction.norm());

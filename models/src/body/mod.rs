@@ -55,14 +55,27 @@
 //!
 //! `M_c` is the ground's moment about the wheel centre, `a` the axle. The
 //! chassis carries the wheel's mass and radial inertia and receives the
-//! contact force, the part of `M_c` normal to the axle, the drive's reaction
-//! `−tau a` (motor stator and gearbox housing are fixed to the base: eq.
-//! 4.23 with the full torque, as the inverse model applies it), and the
-//! wheel's own gyroscopic moment `−I_wyy θ' ω × a` (A.3's `I_wyy ω θ'` in the
-//! roll balance). The reflected rotor inertia has no gyroscopic or pitch
-//! term (DESIGN §5, table A.3), and the spin equation leaves out the
-//! chassis's pitch acceleration (zero but for the contacts' transients). No
-//! bearing friction: the Gearbox unit has the transmission losses.
+//! whole contact load (force and `M_c`); each transmission line's angular
+//! momentum relative to the chassis, `k θ'` with `k` from
+//! [`Transmission::drive_momentum`](crate::robot::Transmission::drive_momentum),
+//! changes at `k θ'' + ω × k θ'`, and the chassis supplies that:
+//!
+//! ```text
+//! M_G += −k θ'' − ω × k θ'        per line, chassis frame
+//! k    = [±n J_r, I_wyy, 0]       angular drive (the default): rotor axis x, mirrored
+//! k    = [0, J_tot, 0]            coaxial_drive: the rotor lumped on the axle (Adams)
+//! ```
+//!
+//! With `k = [0, J_tot, 0]` the pitch part is the full drive torque of eq.
+//! 4.23 (`−τ − M_c·a`), as the Adams model has it; the angular drive's rotor
+//! reacts about x instead (roll, cancelling for equal accelerations). `ω ×
+//! k θ'` holds the wheel's gyroscopic moment (A.3's `I_wyy ω θ'` in the roll
+//! balance) and the rotor's. So the chassis's and lines' total angular
+//! momentum changes only by the external moments (`tests`' conservation
+//! test). The spin equation leaves out the chassis's own angular
+//! acceleration about `a` (and the rotor's about its axis), which is zero
+//! but for the contacts' transients. No bearing friction: the Gearbox unit
+//! has the transmission losses.
 //!
 //! # Wheel–ground contact
 //!
@@ -151,6 +164,8 @@ mod wheel_contact;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_drive;
 #[cfg(test)]
 mod tests_four_castors;
 #[cfg(test)]

@@ -26,7 +26,7 @@ pub(super) fn drive(
 }
 
 /// [`drive`] with the torques of `inverse`.
-fn drive_with(
+pub(super) fn drive_with(
     inverse: &InverseModel,
     body: &mut Body,
     motion: impl Fn(f64) -> Motion,

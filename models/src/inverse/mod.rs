@@ -62,11 +62,19 @@
 //!   alike: at rest the forward model's loads are these to 0.1 N.
 //!   [`Robot::with_point_castors`] gives table A.3's castors back (and the
 //!   forward model gets them too).
-//! - The drives' reaction on the base is the full torque `tau_tiy` (motor
-//!   stator and gearbox housing are fixed to the base), where table A.3
-//!   writes the approximation `-R f_cix` of eq. 4.23, which leaves out the
-//!   wheel's and rotor's inertia torque and the bearing friction. This is
-//!   what the forward model `AgvBody` applies, so the two models agree.
+//! - The drives' reaction on the base follows the drive's layout (see
+//!   [`Transmission`](crate::robot::Transmission)'s module doc): the base
+//!   supplies each line's momentum change `k θ'' + ω × k θ'` and gets the
+//!   wheel's contact moment `-R f_cix` and the bearing torque through the
+//!   wheel's joint. With the angular drive (the default) that puts
+//!   `R f_cix + I_wyy θ''` in the pitch balance and the rotor's `n J_r θ''`
+//!   in the roll balance (with opposite signs left and right); with
+//!   `coaxial_drive` the pitch balance gets the full torque `tau_tiy`, as
+//!   the Adams model (table A.3 writes the approximation `-R f_cix` of eq.
+//!   4.23, which leaves out the inertia torques and the bearing friction).
+//!   `tau_tiy` itself is the drive torque either way (the spin equation
+//!   keeps `J_spin`). The forward model `AgvBody` applies the same law, so
+//!   the two models agree for both layouts.
 //! - The vertical friction torque at each driving wheel's contact is
 //!   `tau_ciz = -c omega f_ciz` (DESIGN section 8): linear in the unknown
 //!   normal force, so it is solved with it, not lagged.
@@ -128,6 +136,12 @@ pub struct InverseModel {
     /// Gear ratio and spin inertia `J_spin = (J_mot + J_rid) n^2 + I_wyy`.
     pub n: f64,
     pub J_spin: f64,
+    /// Each line's angular momentum relative to the base per unit wheel
+    /// speed, `k` [kg m^2] in `R_a` (left, right), from the drive's layout
+    /// ([`Transmission::drive_momentum`](crate::robot::Transmission::drive_momentum)).
+    pub drive_momentum: [[f64; 3]; 2],
+    /// Whether that layout is the coaxial one (for reports).
+    pub coaxial_drive: bool,
     /// Gravity [m/s^2].
     pub g: f64,
     /// Vertical friction torque coefficient `c` [m s/rad] (test 5b).
@@ -175,6 +189,8 @@ impl InverseModel {
             z_L: robot.hitch.z_L,
             n,
             J_spin: robot.J_tot(),
+            drive_momentum: [Wheel::Left, Wheel::Right].map(|w| t.drive_momentum(w)),
+            coaxial_drive: t.coaxial_drive,
             g: robot.g,
             c_v: robot.vertical_friction.c,
             transmission: [t.friction(Wheel::Left), t.friction(Wheel::Right)],

@@ -76,12 +76,23 @@ impl InverseModel {
         let f_ty = [f_cy + wheel_y[0], f_cy + wheel_y[1]];
         // Wheel roll: the gyroscopic moment of the spinning wheel.
         let tau_tx = [R * f_cy + self.I_wyy * w * th_dot[0], R * f_cy + self.I_wyy * w * th_dot[1]];
+        // What the base supplies beyond the wheels' joints for each line's
+        // momentum change k θ'' + ω × k θ' (the rotors'), [roll, pitch]:
+        // the pitch part is the whole line's, the roll part the rotor's (the
+        // wheel's gyroscopic moment is in tau_tx).
+        let [k_l, k_r] = self.drive_momentum;
+        let drive_roll = [(k_l, 0), (k_r, 1)]
+            .map(|(k, i)| -k[0] * th_ddot[i] + w * (k[1] - self.I_wyy) * th_dot[i]);
+        let drive_pitch =
+            [(k_l, 0), (k_r, 1)].map(|(k, i)| -k[1] * th_ddot[i] - w * k[0] * th_dot[i]);
         // Base z: the normal forces on the base carry everything above the wheels.
         let sum_ftz_and_castor = -f_tm[2] - f_tc[2] - self.m_b * g3;
         // Base roll, but for the castor's share: the moments about the
         // base's mass centre that the wheels' normal forces balance.
         let z_Lb = self.z_L - (R - self.h_b);
-        let roll = tau_tx[0] + tau_tx[1] - self.h_b * (f_ty[0] + f_ty[1]) + self.y_m * f_tm[2]
+        let roll = tau_tx[0] + tau_tx[1] + drive_roll[0] + drive_roll[1]
+            - self.h_b * (f_ty[0] + f_ty[1])
+            + self.y_m * f_tm[2]
             - z_Lb * tow.f_tLy
             - self.z_m * f_tm[1]
             + m_tc[0];
@@ -95,10 +106,9 @@ impl InverseModel {
         let mut tau_a = [0.0; 2];
         let mut solution = Solution::default();
         for _ in 0..self.bearing.map_or(1, |_| 50) {
-            // Base pitch: the drives' reaction torques and the moments of
-            // the forces about the base's mass centre give the castor force.
-            let sum_tau_ty =
-                -self.J_spin * (th_ddot[0] + th_ddot[1]) - tau_a[0] - tau_a[1] - R * sum_fcx;
+            // Base pitch: the drives' reactions and the moments of the
+            // forces about the base's mass centre give the castor force.
+            let sum_tau_ty = drive_pitch[0] + drive_pitch[1] - tau_a[0] - tau_a[1] - R * sum_fcx;
             let pitch = sum_tau_ty + d * sum_ftz_and_castor + self.h_b * sum_ftx
                 - self.x_m * f_tm[2]
                 + z_Lb * tow.f_tLx

@@ -37,15 +37,19 @@
 //! `closed_loop` tests):
 //!
 //! ```text
-//!                        eq. 7.18   robot     pitch frozen   f_visc = 0   co-simulation, 0.25 ms
-//! static gain [rad/Vs]   10.526     10.309    10.309         10.526
-//! overshoot              27.07 %    25.64 %   24.48 %        26.96 %      26.25-26.40 %
-//! settling 2 %           0.354 s    0.500 s   0.353 s        0.501 s      0.455-0.500 s
+//!                        eq. 7.18   robot     coaxial   pitch frozen   f_visc = 0   co-simulation, 0.25 ms
+//! static gain [rad/Vs]   10.526     10.309    10.309    10.309         10.526
+//! overshoot              27.07 %    25.31 %   25.64 %   24.48 %        26.61 %      25.80-25.95 %
+//! settling 2 %           0.354 s    0.454 s   0.500 s   0.353 s        0.455 s      0.453-0.454 s
 //! ```
 //!
-//! The slowest poles, −5.3 ± 25.7j 1/s (4.1 Hz, damping 0.20), are the
+//! "robot" is the angular drive (the default robot), "coaxial" the same
+//! robot with `transmission.coaxial_drive` (the rotor lumped on the axle,
+//! the Adams model's layout); the other columns are the angular drive's.
+//! The slowest poles, −5.2 ± 25.7j 1/s (4.1 Hz, damping 0.20), are the
 //! chassis pitching on the castor's contact: the drives' reaction torque
-//! excites it, and the measured spin, relative to the chassis, carries its
+//! excites it (the coaxial drive's, `J_tot θ''` about the axle, more than
+//! the angular drive's `I_wyy θ''`), and the measured spin, relative to the chassis, carries its
 //! pitch rate. It alone lengthens the settling: frozen (pitch and pitch
 //! rate removed from `ξ`), the settling is eq. 7.18's again. The friction
 //! slope lowers the gain and the overshoot by 1.3 points. With the pitch

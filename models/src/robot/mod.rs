@@ -99,7 +99,7 @@ pub use parts::{
     Base, BearingFriction, Castor, CastorSide, DrivingWheel, FrictionLine, Hitch, Supply,
     Transmission, UpperVolume, Wheel,
 };
-pub use quantities::{quantity, Quantity, QUANTITIES};
+pub use quantities::{quantity, switch, Quantity, Switch, QUANTITIES, SWITCHES};
 
 /// Gravitational acceleration `g` [m/s²] (test 1 reproduces with 9.81).
 pub const G: f64 = 9.81;

@@ -244,6 +244,42 @@ pub static QUANTITIES: &[Quantity] = &[
     quantity!(supply.V_max, "V", "largest armature voltage V_max the drive can apply (0: none)"),
 ];
 
+/// A yes/no choice of the robot description, such as the drive's layout:
+/// an FMI Boolean parameter in every unit that has it, as a [`Quantity`] is
+/// a Real one.
+#[derive(Debug, Clone, Copy)]
+pub struct Switch {
+    /// Path in the robot file and FMU parameter name.
+    pub name: &'static str,
+    /// What `true` means, and the source.
+    pub description: &'static str,
+    pub get: fn(&Robot) -> bool,
+    pub set: fn(&mut Robot, bool),
+}
+
+/// A switch row, as [`quantity!`] writes a quantity row.
+macro_rules! switch {
+    ($first:ident $(. $rest:ident)*, $description:literal) => {
+        Switch {
+            name: concat!(stringify!($first) $(, ".", stringify!($rest))*),
+            description: $description,
+            get: |r| r.$first $(. $rest)*,
+            set: |r, v| r.$first $(. $rest)* = v,
+        }
+    };
+}
+
+/// The robot description's switches, in the order of the file.
+pub static SWITCHES: &[Switch] = &[switch!(
+    transmission.coaxial_drive,
+    "true: each rotor lumped on its wheel's axle (the Adams model, ch. 7.4); false: the angular drive of ch. 4.3, rotor axis along x"
+)];
+
+/// The switch named `name`, if the description has one.
+pub fn switch(name: &str) -> Option<&'static Switch> {
+    SWITCHES.iter().find(|q| q.name == name)
+}
+
 /// The quantity named `name`, if the description has one.
 pub fn quantity(name: &str) -> Option<&'static Quantity> {
     QUANTITIES.iter().find(|q| q.name == name)
@@ -261,6 +297,10 @@ mod tests {
                 toml::Value::Table(t) => leaves(t, &path, out),
                 toml::Value::Float(x) => out.push((path, *x)),
                 toml::Value::Integer(n) => out.push((path, *n as f64)),
+                toml::Value::Boolean(b) => assert!(
+                    switch(&path).is_some_and(|s| s.name == path),
+                    "{path} = {b} is no switch"
+                ),
                 other => panic!("{path} = {other} is not a number"),
             }
         }
@@ -299,6 +339,26 @@ mod tests {
                 .collect();
             assert_eq!(changed, [q.name], "{}", q.name);
             assert_eq!((q.get)(&robot), 1234.5);
+        }
+    }
+
+    #[test]
+    fn each_switch_is_a_boolean_of_the_file_and_flips_only_itself() {
+        for q in SWITCHES {
+            let mut robot = Robot::design();
+            let before = robot.to_toml();
+            let value = (q.get)(&robot);
+            (q.set)(&mut robot, !value);
+            assert_eq!((q.get)(&robot), !value);
+            let table: toml::Table = toml::from_str(&robot.to_toml()).unwrap();
+            let mut node = &toml::Value::Table(table);
+            for key in q.name.split('.') {
+                node = &node[key];
+            }
+            assert_eq!(node.as_bool(), Some(!value), "{}", q.name);
+            (q.set)(&mut robot, value);
+            assert_eq!(robot.to_toml(), before);
+            assert!(quantity(q.name).is_none(), "{} is a quantity too", q.name);
         }
     }
 

@@ -225,23 +225,24 @@ fn cruise_step(args: &[&str]) -> [(f64, f64); 3] {
 /// rad/s), taken at the sample instant t = 6 s, on the robot.
 ///
 /// Against the sampled analysis of the robot's drive train linearised about
-/// the cruise (`RobotPlant`: 25.64 %, 0.500 s), at a 0.25 ms step, each motor
-/// and their mean (the analysed output) agree within 10 %: overshoot 26.40
-/// % (left), 26.25 % (right), 26.32 % (mean), 2.4-3.0 % above; settling
-/// 0.455 s, 0.500 s, 0.497 s, 9 % below to 0.1 % above (the 2 % band is
-/// crossed on the last swing of a 4 Hz oscillation, so the left motor's
-/// smaller swing ends it 45 ms earlier).
+/// the cruise (`RobotPlant`: 25.31 %, 0.454 s), at a 0.25 ms step, each motor
+/// and their mean (the analysed output) agree within 10 %: overshoot 25.95
+/// % (left), 25.80 % (right), 25.88 % (mean), 2.0-2.5 % above; settling
+/// 0.453-0.454 s, within 0.3 %. (With `transmission.coaxial_drive`, the
+/// rotors' reaction about the axles, the analysis has 25.64 % and 0.500 s,
+/// and the left motor's smaller last swing of the 4 Hz pitch oscillation
+/// ended its settling 45 ms earlier than the right one's.)
 ///
-/// At the system's own 1 ms step the overshoot is 29.4-29.6 %, 15 % above
+/// At the system's own 1 ms step the overshoot is 28.3-28.6 %, 12 % above
 /// the analysis: the explicit coupling of motor, gearbox and wheel at 1 ms
 /// lags the fast peak between samples by as much on the rigid drive (29.96
 /// % at 1 ms against 27.6 % at 0.25 ms and the analysis's 27.07 %). The
-/// settling, 0.45-0.49 s, does not depend on the step.
+/// settling, 0.45 s, does not depend on the step.
 ///
 /// Against eq. 7.18 (the thesis's rigid drive, 27.07 %, 0.354 s), kept as
 /// the record of the difference: at 1 ms the overshoot is within 10 %, but
-/// the settling is 28-39 % longer. The linearised robot shows why. Its
-/// slowest poles, -5.3 ± 25.7j 1/s (4.1 Hz, damping 0.20), are the
+/// the settling is 28 % longer. The linearised robot shows why. Its
+/// slowest poles, -5.2 ± 25.7j 1/s (4.1 Hz, damping 0.20), are the
 /// chassis pitching on its castor contact (the mode's largest body
 /// coordinate is the pitch rate): each drive's reaction torque excites it,
 /// and the encoder measures the wheel relative to the chassis, so the loop
@@ -249,7 +250,7 @@ fn cruise_step(args: &[&str]) -> [(f64, f64); 3] {
 /// gives back eq. 7.18's settling (0.3535 against 0.3537 s), and so does
 /// removing the reaction torque from the pitch balance (0.354 s); the
 /// gearbox's friction slope `f_visc` lowers the overshoot by 1.3 points
-/// (26.96 % without it) and the static gain by 2 % (1/(K_w + R_a f_visc /
+/// (26.61 % without it) and the static gain by 2 % (1/(K_w + R_a f_visc /
 /// K_m)) without moving the settling.
 #[test]
 fn a_small_reference_step_at_cruise_overshoots_as_the_sampled_analysis() {

@@ -273,3 +273,25 @@ fn an_unknown_profile_or_a_bad_robot_file_is_refused_by_name() {
     assert!(!failed.status.success());
     assert!(stderr(&failed).contains("unknown robot 'protoype'"), "{}", stderr(&failed));
 }
+
+/// The envelope says which drive layout the robot has. The coaxial one
+/// (each rotor's reaction about its wheel's axle, as the Adams model lumps
+/// it) accelerates less from rest: its larger nose-up reaction puts more of
+/// the weight on the rear castor and less on the wheels.
+#[test]
+fn the_envelope_names_the_drive_layout_and_the_coaxial_one_accelerates_less() {
+    let dir = tempfile::tempdir().unwrap();
+    let coaxial = dir.path().join("coaxial.toml");
+    std::fs::write(&coaxial, "[transmission]\ncoaxial_drive = true\n").unwrap();
+    let limit = |robot: &str, out: &str, layout: &str| {
+        let out = dir.path().join(out);
+        let args = ["envelope", "--robot", robot, "--mu", "0.6", "--slope-deg", "0"];
+        let stdout = run_ok(&[&args[..], &["--out", out.to_str().unwrap()]].concat());
+        assert!(stdout.contains(&format!("with the {layout}")), "{stdout}");
+        envelope_csv(&out.join("envelope.csv"))[0]["accel_from_rest"].parse::<f64>().unwrap()
+    };
+    let angular = limit("design", "angular", "angular drive");
+    let coaxial = limit(coaxial.to_str().unwrap(), "coaxial", "coaxial drive");
+    println!("from rest, flat, mu 0.6: angular {angular} m/s^2, coaxial {coaxial} m/s^2");
+    assert!(coaxial < 0.95 * angular, "coaxial {coaxial}, angular {angular}");
+}

@@ -123,19 +123,31 @@ fn the_sampled_step_is_the_loop_simulated_sample_by_sample() {
 
 #[test]
 fn freezing_the_pitch_gives_back_the_rigid_drive_s_settling() {
-    let lin = body();
     let (m, g) = (MotorParameters::default(), gearbox());
     let rigid = sampled_step(Plant::default()).t_s.unwrap();
-    let robot = sampled_step(RobotPlant::from_body(&lin, &m, &g).unwrap()).t_s.unwrap();
-    let at = |name: &str| lin.names.iter().position(|s| s == name).unwrap();
-    let pitch = [at("pitch [rad]"), at("body angular velocity y [rad/s]")];
-    let frozen = sampled_step(RobotPlant::from_body(&freeze(&lin, &pitch), &m, &g).unwrap());
+    let settling = |coaxial: bool| {
+        let mut robot = Robot::design();
+        robot.transmission.coaxial_drive = coaxial;
+        let params = BodyParameters { castor_friction: true, ..BodyParameters::default() };
+        let lin = Body::cruising(&robot, params, 1.0).unwrap().linearise().unwrap();
+        let free = sampled_step(RobotPlant::from_body(&lin, &m, &g).unwrap()).t_s.unwrap();
+        let at = |name: &str| lin.names.iter().position(|s| s == name).unwrap();
+        let pitch = [at("pitch [rad]"), at("body angular velocity y [rad/s]")];
+        let frozen = sampled_step(RobotPlant::from_body(&freeze(&lin, &pitch), &m, &g).unwrap());
+        (free, frozen.t_s.unwrap())
+    };
+    let (angular, angular_frozen) = settling(false);
+    let (coaxial, coaxial_frozen) = settling(true);
     println!(
-        "settling: eq. 7.18 {rigid:.4} s, robot {robot:.4} s, pitch frozen {:.4} s",
-        frozen.t_s.unwrap()
+        "settling: eq. 7.18 {rigid:.4} s, robot {angular:.4} s (coaxial {coaxial:.4} s), pitch frozen {angular_frozen:.4} s ({coaxial_frozen:.4} s)"
     );
-    assert!(robot > 1.3 * rigid, "{robot} s against {rigid} s");
-    assert_rel(frozen.t_s.unwrap(), rigid, 0.01);
+    // The pitch mode lengthens the settling; frozen, it is eq. 7.18's again.
+    assert!(angular > 1.2 * rigid, "{angular} s against {rigid} s");
+    assert_rel(angular_frozen, rigid, 0.01);
+    assert_rel(coaxial_frozen, rigid, 0.01);
+    // The coaxial drive's reaction about the axle (J_tot θ'' against the
+    // angular drive's I_wyy θ'') excites the pitch mode more.
+    assert!(coaxial > angular + 0.02, "coaxial {coaxial} s, angular {angular} s");
 }
 
 #[test]

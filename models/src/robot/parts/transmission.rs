@@ -1,6 +1,34 @@
 //! The two transmission lines, motor – gearbox – wheel (thesis ch. 4.3,
-//! 6.1): one ratio, stiction zone and set of inertias, and the friction line
-//! measured on each (eq. 6.4–6.6, 6.9).
+//! 6.1): one ratio, stiction zone and set of inertias, the friction line
+//! measured on each (eq. 6.4–6.6, 6.9), and the drive's layout.
+//!
+//! # The drive's layout and its reaction on the base
+//!
+//! "Between each driving motor and the corresponding wheel an angular
+//! gearbox is present" (ch. 4.3): the rotor spins about an axis at right
+//! angles to the wheel axle. Table 3.9 puts the motors 18.5 cm ahead of the
+//! reducers; agvsim takes the rotor axis along the robot's x axis
+//! (`coaxial_drive = false`, the default). The rotor and gearbox inertia
+//! `J_r = J_mot + J_rid` spins at `n θ'`, so its angular momentum relative
+//! to the base is `n J_r θ'` along x, and the base feels its rate of change
+//! about x (roll), not about the wheel axle: angular momentum, not the
+//! reflected inertia `n² J_r` of the spin equation, says what the base
+//! feels. The drives are mirror images of each other across the robot's
+//! x–z plane, so the left rotor's momentum points forward (+x) when its
+//! wheel drives forward and the right rotor's backward (−x): equal wheel
+//! accelerations cancel, different ones (a turn starting) roll the base.
+//! (The other handedness flips only that roll's sign. Table 3.9's motors
+//! are also 17.5 cm above the axle, which would fit an axis tilted up to
+//! 45° as well; a tilt would move part of the reaction from roll to yaw.)
+//!
+//! `coaxial_drive = true` lumps each rotor's reflected inertia on its
+//! wheel's axle, spinning with the wheel, as the thesis's Adams model does
+//! (ch. 7.4): the whole `J_tot θ'` is about the axle, and the base's pitch
+//! balance gets the full `R f_cx + J_tot θ''`.
+//!
+//! Either way the wheel's spin equation keeps `J_tot` (eq. 4.18: the energy
+//! is the same), and both models take the layout from one place,
+//! [`Transmission::drive_momentum`].
 
 use serde::{Deserialize, Serialize};
 
@@ -28,6 +56,10 @@ pub struct Transmission {
     pub left: FrictionLine,
     /// Right line's friction (wheel 2).
     pub right: FrictionLine,
+    /// The drive's layout (module doc): `false` the angular drive of ch.
+    /// 4.3, rotor axis along x; `true` each rotor lumped on its wheel's
+    /// axle, as the Adams model (ch. 7.4).
+    pub coaxial_drive: bool,
 }
 
 /// A transmission line's friction at the motor side as ch. 6 fits it: the
@@ -66,6 +98,7 @@ impl Default for Transmission {
             inertia: TransmissionInertia::default(),
             left: FrictionLine::of(law),
             right: FrictionLine::of(law),
+            coaxial_drive: false,
         }
     }
 }
@@ -88,6 +121,23 @@ impl Transmission {
             Wheel::Right => self.right,
         };
         TransmissionFriction { f_visc: line.f_visc, f_coul: line.f_coul, omega_t: self.omega_t }
+    }
+
+    /// The angular momentum of `wheel`'s transmission line relative to the
+    /// base per unit wheel speed, `k` [kg·m²] in the robot frame, so that
+    /// the line holds `k θ'` (module doc): `[±n J_r, J_w, 0]` (+ left, −
+    /// right) for the angular drive, `[0, J_tot, 0]` coaxial. The base feels
+    /// `−k θ'' − ω × k θ'` from it.
+    pub fn drive_momentum(&self, wheel: Wheel) -> [f64; 3] {
+        let TransmissionInertia { J_w, J_mot, J_rid } = self.inertia;
+        if self.coaxial_drive {
+            return [0.0, self.inertia.J_tot(self.n), 0.0];
+        }
+        let mirror = match wheel {
+            Wheel::Left => 1.0,
+            Wheel::Right => -1.0,
+        };
+        [mirror * self.n * (J_mot + J_rid), J_w, 0.0]
     }
 
     /// Checks `n > 0`, both lines' laws, `J_w > 0` and `J_mot`, `J_rid >= 0`

@@ -16,8 +16,8 @@
 //! frequency     crossover, margins, |S| and |T| peaks, Bode data
 //! response      exact time responses and their figures
 //! nichols       the |S| = S_p and |T| = T_p loci
-//! report        continuous and sampled side by side, pass/fail, Markdown table
-//! synthesis     a controller meeting every requirement when sampled, or the Ts that allows one
+//! report        continuous and sampled side by side, pass/fail, margins, Markdown table
+//! synthesis     the controller of widest worst margin when sampled, or the Ts that allows one
 //! state_space   SISO state-space operations (feedback, ZOH, polynomials)
 //! bracket, simplex   the one-dimensional searches and Nelder–Mead they use
 //! ```

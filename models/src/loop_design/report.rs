@@ -1,7 +1,14 @@
 //! A controller's figures, continuous and sampled side by side, each against
-//! its requirement with pass or fail (thesis tables 7.2–7.3 with eq.
-//! 7.22–7.28's bounds), plus the data for the plots: Bode/Nichols points of
-//! both loop functions, the `S_p` and `T_p` loci, step and ramp responses.
+//! its requirement with pass or fail and the margin to it (thesis tables
+//! 7.2–7.3 with eq. 7.22–7.28's bounds), plus the data for the plots:
+//! Bode/Nichols points of both loop functions, the `S_p` and `T_p` loci,
+//! step and ramp responses.
+//!
+//! A figure's margin is its slack relative to the bound, `(b − v)/|b|` under
+//! an upper bound `b` and `(v − b)/|b|` over a lower one: `0` on the bound,
+//! `> 0` met, and comparable across figures, so the worst one says how close
+//! a design is to failing (the synthesis maximises it). Gains and peaks are
+//! read in dB, as the thesis states their bounds.
 //!
 //! The sampled loop is the controller discretised by Tustin at the
 //! specification's `Ts` around the held plant ([`SampledLoop`]). The
@@ -35,24 +42,27 @@ pub enum Bound {
     Positive,
 }
 
-/// Relative slack of [`Bound::passes`]: a figure on its bound up to rounding
+/// Tolerance of [`Bound::passes`]: a figure on its bound up to rounding
 /// passes (eq. 7.30's `K = K_cw` gives `e_ss = ē` exactly).
 const ROUNDING: f64 = 1e-9;
 
 impl Bound {
     /// Whether `value` meets the bound, to a relative 1e-9 (rounding).
     pub fn passes(&self, value: f64) -> bool {
-        self.violation(value) <= ROUNDING
+        self.margin(value) >= -ROUNDING
     }
 
-    /// How far `value` is beyond the bound, relative to it: `> 0` fails, `<=
-    /// 0` passes (`Positive`: `−∞` when met, `1 − value` when not).
-    pub fn violation(&self, value: f64) -> f64 {
+    /// The relative slack of `value` to the bound: `(b − value)/|b|` for
+    /// `AtMost(b)`, `(value − b)/|b|` for `AtLeast(b)` (in the figure's unit,
+    /// so dB for gains). `0` is on the bound, `> 0` met, `< 0` missed by that
+    /// fraction of the bound. `Positive` has no scale: `+∞` when met, `value
+    /// − 1` when not.
+    pub fn margin(&self, value: f64) -> f64 {
         match *self {
-            Bound::AtMost(b) => (value - b) / b.abs(),
-            Bound::AtLeast(b) => (b - value) / b.abs(),
-            Bound::Positive if value > 0.0 => f64::NEG_INFINITY,
-            Bound::Positive => 1.0 - value,
+            Bound::AtMost(b) => (b - value) / b.abs(),
+            Bound::AtLeast(b) => (value - b) / b.abs(),
+            Bound::Positive if value > 0.0 => f64::INFINITY,
+            Bound::Positive => value - 1.0,
         }
     }
 }
@@ -76,6 +86,21 @@ impl Check {
     pub fn passes(&self) -> Option<bool> {
         Some(self.bound?.passes(self.value?))
     }
+
+    /// The relative margin to the requirement ([`Bound::margin`]) of a
+    /// bounded, defined figure; `None` for stability, which has no scale.
+    pub fn margin(&self) -> Option<f64> {
+        match self.bound? {
+            Bound::Positive => None,
+            bound => Some(bound.margin(self.value?)),
+        }
+    }
+}
+
+/// The smallest margin of `checks` and its figure (`None`: no figure has a
+/// margin, as for an unstable loop).
+pub fn worst_margin(checks: &[Check]) -> Option<(f64, &'static str)> {
+    checks.iter().filter_map(|c| Some((c.margin()?, c.name))).min_by(|a, b| a.0.total_cmp(&b.0))
 }
 
 /// The figures of `f` as checks against `requirements` and `spec`. An
@@ -161,6 +186,11 @@ impl<P: PlantModel> LoopReport<P> {
         self.sampled_checks().iter().filter(|c| c.passes() == Some(false)).map(|c| c.name).collect()
     }
 
+    /// The sampled loop's smallest margin and its figure.
+    pub fn sampled_worst_margin(&self) -> Option<(f64, &'static str)> {
+        worst_margin(&self.sampled_checks())
+    }
+
     /// The requirement loci on the Nichols plane: `|S| = S_p`, `|T| = T_p`
     /// (`points` points each).
     pub fn loci(&self, points: usize) -> Result<[Vec<NicholsPoint>; 2], String> {
@@ -168,17 +198,19 @@ impl<P: PlantModel> LoopReport<P> {
         Ok([locus(Locus::Sensitivity, r.S_p, points)?, locus(Locus::Complementary, r.T_p, points)?])
     }
 
-    /// The side-by-side table in Markdown.
+    /// The side-by-side table in Markdown, each figure with its margin
+    /// ([`Check::margin`]), and the worst margin of each loop.
     pub fn table(&self) -> String {
         let mut out = String::new();
         let s = &self.spec;
         let _ = writeln!(
             out,
-            "| figure | requirement | continuous | | sampled, Tustin at Ts = {} s | |",
+            "| figure | requirement | continuous | | margin | sampled, Tustin at Ts = {} s | | margin |",
             s.Ts
         );
-        let _ = writeln!(out, "|---|---|---|---|---|---|");
-        for (c, d) in self.continuous_checks().iter().zip(self.sampled_checks()) {
+        let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+        let (continuous, sampled) = (self.continuous_checks(), self.sampled_checks());
+        for (c, d) in continuous.iter().zip(&sampled) {
             let bound = match c.bound {
                 Some(Bound::AtMost(b)) => format!("<= {} {}", number(b), c.unit),
                 Some(Bound::AtLeast(b)) => format!(">= {} {}", number(b), c.unit),
@@ -193,20 +225,44 @@ impl<P: PlantModel> LoopReport<P> {
                 Some(false) => "FAIL",
                 None => "",
             };
+            let margin = |k: &Check| k.margin().map_or(String::new(), percent);
             let _ = writeln!(
                 out,
-                "| {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} |",
                 c.name,
                 bound,
                 value(c),
                 mark(c),
-                value(&d),
-                mark(&d)
+                margin(c),
+                value(d),
+                mark(d),
+                margin(d)
             );
         }
         let _ = writeln!(out, "\nRamp of {} rad/s^2; error read at {RAMP_CHECK_TIME} s.", s.R0);
+        let worst = |checks: &[Check]| {
+            worst_margin(checks).map_or("none (unstable)".to_string(), |(m, name)| {
+                format!("{} ({name})", percent(m))
+            })
+        };
+        let _ = writeln!(
+            out,
+            "Margin: the slack to the requirement relative to it, (limit - value)/limit for an \
+             upper bound and (value - limit)/limit for a lower one (gains in dB); 0 is on the \
+             bound. Worst margin: continuous {}, sampled {}.",
+            worst(&continuous),
+            worst(&sampled)
+        );
         out
     }
+}
+
+/// A margin as a signed percentage.
+fn percent(m: f64) -> String {
+    if m.is_infinite() {
+        return number(m);
+    }
+    format!("{:+.2} %", 100.0 * m)
 }
 
 /// Four significant digits, `inf` for infinity.

@@ -4,25 +4,48 @@
 //!
 //! # Search
 //!
-//! The objective is the worst normalised violation over the requirement
-//! checks of the sampled loop (`report::checks`): `(value − bound)/|bound|`
-//! for an upper bound, the mirror for a lower one, gains in dB. A controller
-//! meets everything when it is `<= 0`, and minimising it centres the design
-//! among the bounds. A rise time never reached and a response never settled
-//! are graded by how far the response falls short, so the search can climb
-//! out of them; an unstable loop scores above every stable one.
+//! The objective is the worst margin over the requirement checks of the
+//! sampled loop (`report::checks`, [`Bound::margin`]), negated:
+//! `(value − bound)/|bound|` for an upper bound, the mirror for a lower one,
+//! gains in dB. A controller meets everything when it is `<= 0`, and
+//! minimising it centres the design among the bounds. A rise time never
+//! reached and a response never settled are graded by how far the response
+//! falls short, so the search can climb out of them; an unstable loop scores
+//! above every stable one.
 //!
 //! Parameters, in logarithms: `K = K_cw e^{|a|}` (so `K >= K_cw`, eq. 7.22)
-//! and each `z_i`, `p_i` in `[1e-4, 1e4]` rad/s (a pair may come out as a
-//! lead, `p_i > z_i`; with `p_i` at the top of the range it is a PI zero).
-//! The starts are a deterministic grid of 56 around a target crossover
-//! `ω_t ∈ {1.2, 1.6} ω_c` and a gain `K ∈ {1.05, 3} K_cw`: a first pair that
-//! lowers the crossover from `K K_pw` to `ω_t` and sits `{30, 100}` times
-//! below it, alone or with a second pair, a lag or lead of ratio 2 at `{1,
-//! 3} ω_t` or a PI zero at `{3, 8} ω_t`. The best four are refined by
-//! Nelder–Mead (`simplex`), which stops at a margin of 1 % on every
-//! requirement, or when it stalls. The search scores on a coarser frequency
-//! grid (`analysis::screen`); the result is re-analysed in full.
+//! and each `z_i`, `p_i` in [`OMEGA_RANGE`] (a pair may come out as a lead,
+//! `p_i > z_i`; with `p_i` at the top of the range it is a PI zero, and
+//! [`at_search_bound`] names what sits at an edge). The starts are a
+//! deterministic grid of 56 around a target crossover `ω_t ∈ {1.2, 1.6} ω_c`
+//! and a gain `K ∈ {1.05, 3} K_cw`: a first pair that lowers the crossover
+//! from `K K_pw` to `ω_t` and sits `{30, 100}` times below it, alone or with
+//! a second pair, a lag or lead of ratio 2 at `{1, 3} ω_t` or a PI zero at
+//! `{3, 8} ω_t`. The search scores on a coarser frequency grid
+//! (`analysis::screen`); every result is re-analysed in full.
+//!
+//! Two goals, in turn:
+//!
+//! 1. *Feasible*: the warm starts and the best four grid points are refined
+//!    by Nelder–Mead (`simplex`) until one has a margin of 1 % on every
+//!    requirement, or each stalls. This decides whether a `Ts` is feasible
+//!    (and drives the search on `Ts` below), and is cheap because it stops
+//!    early.
+//! 2. *Widest*: at the `Ts` finally chosen, the first feasible design and
+//!    the best four grid points are each refined until they stall, and the
+//!    best is restarted three times with smaller simplices (steps 0.3, 0.1,
+//!    0.03 in the logarithms), as Nelder–Mead stalls on the ridges of a
+//!    maximum. The result replaces the first feasible design if its full
+//!    analysis gives a wider worst margin. It is the max–min design: at the
+//!    largest feasible `Ts` (21 ms for the thesis) the overshoot, the rise
+//!    time and `S_p` end with equal margins, 1.85 % (the first feasible
+//!    design had 1.60 %, on the rise time); at 10 ms, 23 %.
+//!
+//! Everything is deterministic. The widest goal costs up to 5 × 150 + 3 ×
+//! 300 objective evaluations (each a sampled loop, its frequency scan and
+//! its step response) at one `Ts`: the synthesis at the thesis's
+//! specification, which also searches `Ts`, takes 2.8 s instead of 2.1 s
+//! (`cargo bench -p agv-models --bench control`, release, one shared core).
 //!
 //! # When the requirements cannot be met
 //!
@@ -31,7 +54,12 @@
 //! succeeds, then bisected in `ln Ts` between the last failure and the
 //! success, each step warm-started from the designs on both sides. A
 //! crossover above the Nyquist frequency `π/Ts` is ruled out without a
-//! search. Feasibility is assumed to improve as `Ts` shrinks.
+//! search. Feasibility is assumed to improve as `Ts` shrinks. The Ts found
+//! is within a factor `2^{1/16}` (4.4 %) of the largest the search can meet,
+//! so its margins are thin by construction: the widest design there has
+//! 1.85 %. Its second pair is a PI zero with its pole clamped at the top of
+//! the range (`p2 = 1e4` rad/s, which Tustin puts at `z = −0.98`); the
+//! report says so.
 //!
 //! # Why the thesis's `Ts = 50 ms` fails
 //!
@@ -62,13 +90,18 @@ use crate::speed_controller::{Controller, Lag};
 /// Margin on every requirement at which the search stops \[1\].
 const MARGIN: f64 = 0.01;
 /// Range of the lag frequencies [rad/s].
-const OMEGA_RANGE: (f64, f64) = (1e-4, 1e4);
+pub const OMEGA_RANGE: (f64, f64) = (1e-4, 1e4);
 /// Frequency grid of the search [points per decade]; the final report uses
 /// the analysis's 200.
 const SCREEN_PER_DECADE: usize = 50;
 /// Evaluations per Nelder–Mead refinement, and grid points refined.
 const REFINE_EVALS: usize = 150;
 const REFINED: usize = 4;
+/// Restarts of the widest-margin polish: initial steps (in logarithms), the
+/// improvement below which one stalls \[1\], and its evaluations.
+const POLISH_STEPS: [f64; 3] = [0.3, 0.1, 0.03];
+const POLISH_TOL: f64 = 1e-4;
+const POLISH_EVALS: usize = 300;
 /// Halvings of `Ts` and bisection steps of the downward search.
 const HALVINGS: usize = 10;
 const BISECTIONS: usize = 4;
@@ -98,13 +131,47 @@ impl Synthesis {
 /// doc).
 pub fn synthesise(plant: &Plant, spec: &Specification) -> Result<Synthesis, String> {
     let requirements = Requirements::new(spec, plant)?;
-    let (best, failing) = attempt(plant, spec, &requirements, &[], true)?;
+    let (best, failing) = attempt(plant, spec, &requirements, &[], true, Goal::Feasible)?;
     if failing.is_empty() {
+        let best = best.map(|first| widest(plant, &requirements, first)).transpose()?;
         return Ok(Synthesis { best, failing, feasible: None });
     }
     let warm: Vec<Controller> = best.iter().map(|r| r.controller.clone()).collect();
     let feasible = largest_feasible(plant, spec, &requirements, warm)?;
+    let feasible = feasible.map(|first| widest(plant, &requirements, first)).transpose()?;
     Ok(Synthesis { best, failing, feasible })
+}
+
+/// The parameters of `c` at the edge of the search range (module doc), as
+/// `("p2", 1e4)`: named as the controller file names them, `z_i` and `p_i`
+/// from 1.
+pub fn at_search_bound(c: &Controller) -> Vec<(String, f64)> {
+    let at_edge =
+        |w: f64| [OMEGA_RANGE.0, OMEGA_RANGE.1].iter().any(|b| (w / b - 1.0).abs() < 1e-9);
+    let mut out = Vec::new();
+    for (i, lag) in c.lags.iter().enumerate() {
+        for (name, w) in [("z", lag.z), ("p", lag.p)] {
+            if at_edge(w) {
+                out.push((format!("{name}{}", i + 1), w));
+            }
+        }
+    }
+    out
+}
+
+/// The design of widest worst margin at `first.spec.Ts`, from the first
+/// feasible one `first` (module doc).
+fn widest(
+    plant: &Plant,
+    requirements: &Requirements,
+    first: LoopReport,
+) -> Result<LoopReport, String> {
+    let warm = [first.controller.clone()];
+    let controller = search(plant, &first.spec, requirements, &warm, true, Goal::Widest);
+    let report = LoopReport::new(*plant, controller, first.spec)?;
+    // The search scores on a coarser grid: the full analysis has the last word.
+    let worst = |r: &LoopReport| r.sampled_worst_margin().map_or(f64::NEG_INFINITY, |m| m.0);
+    Ok(if worst(&report) >= worst(&first) { report } else { first })
 }
 
 /// One synthesis at `spec.Ts`: the best report found and its failures.
@@ -114,6 +181,7 @@ fn attempt(
     requirements: &Requirements,
     warm: &[Controller],
     grid: bool,
+    goal: Goal,
 ) -> Result<(Option<LoopReport>, Vec<String>), String> {
     let nyquist = std::f64::consts::PI / spec.Ts;
     if requirements.omega_c >= nyquist {
@@ -123,15 +191,15 @@ fn attempt(
         );
         return Ok((None, vec![reason]));
     }
-    let controller = search(plant, spec, requirements, warm, grid || warm.is_empty());
+    let controller = search(plant, spec, requirements, warm, grid || warm.is_empty(), goal);
     let report = LoopReport::new(*plant, controller, *spec)?;
     let mut failed: Vec<(f64, &str)> = report
         .sampled_checks()
         .iter()
         .filter(|c| c.passes() == Some(false))
-        .map(|c| (c.bound.unwrap().violation(c.value.unwrap()), c.name))
+        .map(|c| (c.bound.unwrap().margin(c.value.unwrap()), c.name))
         .collect();
-    failed.sort_by(|a, b| b.0.total_cmp(&a.0));
+    failed.sort_by(|a, b| a.0.total_cmp(&b.0));
     let failing = failed.iter().map(|(_, name)| name.to_string()).collect();
     Ok((Some(report), failing))
 }
@@ -148,7 +216,7 @@ fn largest_feasible(
     // One attempt at `Ts`: the report if it succeeds, and the best controller.
     let try_Ts = |Ts: f64, warm: &[Controller], grid: bool| {
         let spec = Specification { Ts, ..*spec };
-        let (best, failing) = attempt(plant, &spec, requirements, warm, grid)?;
+        let (best, failing) = attempt(plant, &spec, requirements, warm, grid, Goal::Feasible)?;
         let controller = best.as_ref().map(|r| r.controller.clone());
         Ok::<_, String>((if failing.is_empty() { best } else { None }, controller))
     };
@@ -207,7 +275,7 @@ fn objective(plant: &Plant, spec: &Specification, r: &Requirements, c: Controlle
         .filter_map(|check| {
             let (bound, value) = (check.bound?, check.value?);
             if value.is_finite() || !matches!(bound, Bound::AtMost(_)) {
-                return Some(bound.violation(value));
+                return Some(-bound.margin(value));
             }
             // A time never reached: the shortfall of the response, on top of
             // the whole fine phase.
@@ -218,15 +286,26 @@ fn objective(plant: &Plant, spec: &Specification, r: &Requirements, c: Controlle
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
+/// What [`search`] stops at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Goal {
+    /// The first design with [`MARGIN`] on every requirement.
+    Feasible,
+    /// The widest worst margin: every start refined until it stalls, the
+    /// best restarted (module doc).
+    Widest,
+}
+
 /// The starts of the search: `warm` controllers first, then (with `grid`)
 /// the deterministic grid (module doc); Nelder–Mead refines the warm starts
-/// and the best [`REFINED`] grid points until one meets the margin.
+/// and the best [`REFINED`] grid points toward `goal`.
 fn search(
     plant: &Plant,
     spec: &Specification,
     r: &Requirements,
     warm: &[Controller],
     grid: bool,
+    goal: Goal,
 ) -> Controller {
     let K_cw = r.K_cw;
     let f = |x: &[f64]| objective(plant, spec, r, controller(x, K_cw));
@@ -242,13 +321,24 @@ fn search(
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(fx, x)| (x.clone(), *fx))
         .expect("a warm start or the grid");
+    let target = if goal == Goal::Feasible { -MARGIN } else { f64::NEG_INFINITY };
     for (_, x) in &warm {
-        if best.1 <= -MARGIN {
+        if best.1 <= target {
             break;
         }
-        let refined = minimise(f, x, 0.5, -MARGIN, 1e-3, REFINE_EVALS);
+        let refined = minimise(f, x, 0.5, target, 1e-3, REFINE_EVALS);
         if refined.1 < best.1 {
             best = refined;
+        }
+    }
+    if goal == Goal::Widest {
+        // Nelder–Mead stalls on the ridges of a maximum; a fresh, smaller
+        // simplex at the best point gets it moving again.
+        for step in POLISH_STEPS {
+            let refined = minimise(f, &best.0, step, target, POLISH_TOL, POLISH_EVALS);
+            if refined.1 < best.1 {
+                best = refined;
+            }
         }
     }
     controller(&best.0, K_cw)

@@ -1,5 +1,5 @@
 //! The thesis's figures (tables 7.2–7.3), each against an independent
-//! check, and the synthesis re-analysed.
+//! check; the synthesis and the margins in `synthesis`.
 
 // Thesis symbols (Ts, V_a) keep their capitals.
 #![allow(non_snake_case)]
@@ -14,6 +14,8 @@ use super::*;
 use crate::motor::{Motor, MotorParameters, J_T};
 use crate::speed_controller::{Controller, DiscreteController, Discretisation};
 use crate::testing::{assert_close, assert_rel};
+
+mod synthesis;
 
 fn continuous(controller: Controller, form: PlantForm) -> LoopAnalysis {
     let plant = Plant { form, ..Plant::default() };
@@ -150,24 +152,40 @@ fn ramp_error_follows_the_final_value_theorem() {
 
 /// The sampled step response by another route: the controller as the drive
 /// runs it (`DiscreteController`) and the motor circuit of eq. 7.17
-/// (`Motor`, exact RL steps) with `J_t φ'' = K_m i` on fine sub-steps.
+/// (`Motor`, exact RL steps) with `J_t φ'' = K_m i` on fine sub-steps. The
+/// speed at each sample instant.
 fn drive_simulation(controller: &Controller, Ts: f64, samples: usize) -> Vec<f64> {
+    let trace = drive_trace(controller, Ts, samples, DRIVE_SUBSTEPS);
+    trace.iter().step_by(DRIVE_KEEP).take(samples).map(|p| p.1).collect()
+}
+
+/// Sub-steps of a sample in [`drive_trace`], and the points kept of them.
+const DRIVE_SUBSTEPS: usize = 20_000;
+const DRIVE_KEEP: usize = 1000;
+
+/// The speed `(t, φ')` of [`drive_simulation`] at [`DRIVE_KEEP`] points per
+/// sample of `sub` sub-steps (a multiple of it), from `t = 0` to `samples
+/// Ts`.
+fn drive_trace(controller: &Controller, Ts: f64, samples: usize, sub: usize) -> Vec<(f64, f64)> {
     let mut c = DiscreteController::new(controller, Discretisation::Tustin, Ts, 0.0).unwrap();
     let p = MotorParameters::default();
     let mut motor = Motor::new(p);
-    let (mut omega, sub) = (0.0, 20_000);
+    let mut omega = 0.0;
     let h = Ts / sub as f64;
     let mut y = Vec::new();
-    for _ in 0..samples {
-        y.push(omega);
+    for k in 0..samples {
         let V_a = c.sample(1.0 - omega, 0.0);
-        for _ in 0..sub {
+        for j in 0..sub {
+            if j % (sub / DRIVE_KEEP) == 0 {
+                y.push(((k * sub + j) as f64 * h, omega));
+            }
             // Midpoint in the speed: the current step holds it.
             let i0 = motor.i_a();
             motor.step(V_a, omega + h / 2.0 * p.K_m * i0 / J_T, h);
             omega += h * p.K_m * (i0 + motor.i_a()) / 2.0 / J_T;
         }
     }
+    y.push((samples as f64 * Ts, omega));
     y
 }
 
@@ -290,58 +308,6 @@ fn report_table_puts_both_loops_against_the_requirements() {
     };
     assert_rel((1.0 / (1.0 + l(&s_locus[5]))).norm(), r.requirements.S_p, 1e-12);
     assert_rel((l(&t_locus[5]) / (1.0 + l(&t_locus[5]))).norm(), r.requirements.T_p, 1e-12);
-}
-
-/// Re-analyses `c` at `Ts` from scratch and asserts every requirement.
-fn assert_meets(c: &Controller, Ts: f64) {
-    let spec = Specification { Ts, ..Default::default() };
-    let r = LoopReport::new(Plant::default(), c.clone(), spec).unwrap();
-    assert!(r.sampled_failures().is_empty(), "{c:?} at {Ts}:\n{}", r.table());
-    // Independently of the analysis: K against eq. 7.22, the step at the
-    // samples against the drive simulation.
-    assert!(c.K >= r.requirements.K_cw);
-    let expected = drive_simulation(c, Ts, 8);
-    for (p, y) in r.sampled.step.sample_points().zip(expected) {
-        assert_close(p.y, y, 1e-3);
-    }
-}
-
-#[test]
-fn synthesis_meets_every_requirement_where_ts_allows() {
-    let spec = Specification { Ts: 0.01, ..Default::default() };
-    let s = synthesise(&Plant::default(), &spec).unwrap();
-    assert!(s.met(), "{:?}", s.failing);
-    assert!(s.feasible.is_none());
-    assert_meets(&s.best.unwrap().controller, 0.01);
-}
-
-#[test]
-fn synthesis_at_50_ms_reports_the_failures_and_the_largest_ts() {
-    // At the thesis's Ts no controller of this form meets the S peak with the
-    // crossover (synthesis module doc); the largest Ts found is about 21 ms.
-    let s = synthesise(&Plant::default(), &Specification::default()).unwrap();
-    assert!(!s.met());
-    let best = s.best.as_ref().unwrap();
-    assert_eq!(best.sampled_failures().len(), s.failing.len());
-    assert!(s.failing.iter().any(|f| f == "S peak"), "{:?}", s.failing);
-    let feasible = s.feasible.unwrap();
-    assert!((0.0125..0.025).contains(&feasible.spec.Ts), "{}", feasible.spec.Ts);
-    assert_meets(&feasible.controller, feasible.spec.Ts);
-    // Deterministic.
-    let again = synthesise(&Plant::default(), &Specification::default()).unwrap();
-    assert_eq!(again.feasible.unwrap().controller, feasible.controller);
-}
-
-#[test]
-fn synthesis_at_an_absurd_ts_names_the_crossover() {
-    let spec = Specification { Ts: 1.0, ..Default::default() };
-    let s = synthesise(&Plant::default(), &spec).unwrap();
-    assert!(s.best.is_none());
-    assert_eq!(s.failing.len(), 1);
-    assert!(s.failing[0].starts_with("crossover") && s.failing[0].contains("Nyquist"));
-    let feasible = s.feasible.unwrap();
-    assert!(feasible.spec.Ts < 0.025, "{}", feasible.spec.Ts);
-    assert_meets(&feasible.controller, feasible.spec.Ts);
 }
 
 #[test]

@@ -3,18 +3,21 @@
 //! s/p_i)` (eq. 7.29, eq. 7.30 or a controller file) on the motor plant of
 //! eq. 7.18, in continuous time and sampled at `Ts` (Tustin controller,
 //! held plant), against the requirements of eq. 7.22-7.28, or, with
-//! `--synthesize`, searches one that meets them all in the sampled loop
-//! (`agv_models::loop_design::synthesis`). `--plant robot` analyses the loop
-//! around the co-simulated robot instead (`RobotPlant`: AgvBody, the
-//! motors and gearboxes linearised at cruise).
+//! `--synthesize`, searches one that meets them all in the sampled loop with
+//! the widest worst margin (`agv_models::loop_design::synthesis`), and says
+//! which lag frequency, if any, the search range clamps. `--plant robot`
+//! analyses the loop around the co-simulated robot instead (`RobotPlant`:
+//! AgvBody, the motors and gearboxes linearised at cruise).
 //!
-//! It writes into `--out`: `report.md` (also printed), `bode.svg`,
+//! The report's table gives each figure's margin to its requirement, the
+//! slack relative to the limit (`loop_design::report`), and each loop's
+//! worst. It writes into `--out`: `report.md` (also printed), `bode.svg`,
 //! `nichols.svg` (with the `S_p` and `T_p` loci), `step.svg`, `ramp.svg`,
 //! and `controller.toml`, the SpeedController's parameters, which
 //! `--controller` reads back and a system file can copy.
 use agv_models::loop_design::frequency::BodePoint;
 use agv_models::loop_design::report::LoopReport;
-use agv_models::loop_design::synthesis::synthesise;
+use agv_models::loop_design::synthesis::{at_search_bound, synthesise, OMEGA_RANGE};
 use agv_models::loop_design::{Plant, PlantForm, PlantModel, RobotPlant, Specification};
 use agv_models::speed_controller::{Controller, Discretisation, Implementation};
 use std::fmt::Write;
@@ -72,7 +75,7 @@ pub fn run(o: &DesignOptions) -> Result<(), String> {
     let report = if o.synthesize {
         let s = synthesise(&plant, &spec)?;
         if s.met() {
-            let _ = writeln!(text, "Synthesis at Ts = {} s: every requirement met.\n", o.ts);
+            let _ = writeln!(text, "Synthesis at Ts = {} s: every requirement met.", o.ts);
         } else {
             let _ = writeln!(
                 text,
@@ -84,16 +87,18 @@ pub fn run(o: &DesignOptions) -> Result<(), String> {
                 Some(f) => {
                     let _ = writeln!(
                         text,
-                        "Every requirement can be met at Ts = {:.4} s (its controller is reported below; controller.toml has its exact Ts).\n",
+                        "Every requirement can be met at Ts = {:.4} s (its controller is reported below; controller.toml has its exact Ts).",
                         f.spec.Ts
                     );
                 }
                 None => {
-                    let _ = writeln!(text, "No sample period tried meets them all.\n");
+                    let _ = writeln!(text, "No sample period tried meets them all.");
                 }
             }
         }
-        s.feasible.or(s.best).ok_or("the synthesis found no stable controller")?
+        let chosen = s.feasible.or(s.best).ok_or("the synthesis found no stable controller")?;
+        synthesis_notes(&mut text, &chosen);
+        chosen
     } else {
         let (controller, _) = controller(&o.controller)?;
         LoopReport::new(plant, controller, spec)?
@@ -106,6 +111,30 @@ pub fn run(o: &DesignOptions) -> Result<(), String> {
         1e3 * plant.tau_arm
     );
     finish(text, &report, &line, o)
+}
+
+/// What the table does not say of a synthesised design: its worst margin
+/// (the search's objective) and any parameter at the edge of the search.
+fn synthesis_notes(text: &mut String, r: &LoopReport) {
+    if let Some((m, name)) = r.sampled_worst_margin() {
+        let _ = writeln!(
+            text,
+            "The design of widest worst margin found at Ts = {:.4} s: {:+.2} % ({name}).",
+            r.spec.Ts,
+            100.0 * m
+        );
+    }
+    let (lo, hi) = OMEGA_RANGE;
+    for (name, w) in at_search_bound(&r.controller) {
+        // Tustin's image of s = -w.
+        let z = (1.0 - w * r.spec.Ts / 2.0) / (1.0 + w * r.spec.Ts / 2.0);
+        let _ = writeln!(
+            text,
+            "{name} = {w:.6} rad/s sits at the edge of the search range [{lo:e}, {hi:e}] rad/s \
+             (clamped there by the search; sampled by Tustin it lies at z = {z:.4})."
+        );
+    }
+    text.push('\n');
 }
 
 /// The robot plant in one line: its gain and its slowest poles.

@@ -27,6 +27,14 @@ fn row<'a>(report: &'a str, figure: &str) -> &'a str {
     })
 }
 
+/// The sampled margin of a table row (its last cell, a signed percentage)
+/// as a fraction.
+fn margin(row: &str) -> f64 {
+    let cell = row.trim_end_matches('|').rsplit('|').next().unwrap().trim();
+    cell.trim_end_matches('%').trim().parse::<f64>().unwrap_or_else(|e| panic!("{row}: {e}"))
+        / 100.0
+}
+
 #[test]
 fn eq_7_30_is_reported_with_its_plots_and_a_controller_file_that_reads_back() {
     let (out, dir) = design(&[]);
@@ -35,7 +43,11 @@ fn eq_7_30_is_reported_with_its_plots_and_a_controller_file_that_reads_back() {
     assert_eq!(String::from_utf8_lossy(&out.stdout).lines().next(), report.lines().next());
     // Table 7.3's continuous crossover and the sampled loop's lost margins.
     assert!(row(&report, "crossover").contains("| 15.64 rad/s | pass |"), "{report}");
-    assert!(row(&report, "gain margin").ends_with("| 8.164 dB | FAIL |"), "{report}");
+    // The sampled gain margin and its margin, (value - limit)/limit by hand
+    // from the printed figures (four digits).
+    let gain = row(&report, "gain margin");
+    assert!(gain.contains("| >= 15.15 dB |") && gain.contains("| 8.164 dB | FAIL |"), "{gain}");
+    assert!((margin(gain) - (8.164 - 15.15) / 15.15).abs() < 1e-3, "{gain}");
     // Eq. 7.24-7.25: the rise time asks omega_n >= 22.56 rad/s, the
     // settling time only 9.47 rad/s (the thesis prints both).
     assert!(
@@ -66,13 +78,14 @@ fn eq_7_29_sampled_at_50_ms_is_unstable() {
     assert!(out.status.success(), "{}", stderr(&out));
     let report = read(&dir, "report.md");
     let stable = row(&report, "slowest closed-loop decay rate").to_owned();
-    assert!(stable.contains("| pass |") && stable.ends_with("| FAIL |"), "{stable}");
-    // No figure of an unstable loop passes: the sampled column of every
-    // other row is empty, and the verdict says why.
+    assert!(stable.contains("| pass |") && stable.ends_with("| FAIL |  |"), "{stable}");
+    // No figure of an unstable loop passes or has a margin: the sampled
+    // column of every other row is empty, and the verdict says why.
     let rows = report.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| figure"));
     for line in rows.skip(1) {
-        assert!(line.ends_with("| - |  |"), "{line}");
+        assert!(line.ends_with("| - |  |  |"), "{line}");
     }
+    assert!(report.contains("sampled none (unstable)"), "{report}");
     assert!(report.contains("Sampled loop at Ts = 0.05 s: unstable"), "{report}");
 }
 
@@ -86,9 +99,39 @@ fn synthesis_names_what_50_ms_cannot_meet_and_the_period_that_can() {
     assert!(report.contains("Every requirement can be met at Ts = "), "{report}");
     // The controller file is the feasible one, at its own period, and its
     // re-analysis by the command passes every sampled check.
-    let (_, implementation) = Controller::from_toml(&read(&dir, "controller.toml")).unwrap();
+    let (controller, implementation) =
+        Controller::from_toml(&read(&dir, "controller.toml")).unwrap();
     let ts = implementation.Ts.unwrap();
     assert!(ts < 0.05 && ts > 0.005, "{ts}");
+    // The worst margin it states is the smallest of the table's sampled
+    // margins (to the printed digits: several tie at the max-min design),
+    // and positive.
+    let margins: Vec<(f64, &str)> = report
+        .lines()
+        .filter(|l| l.starts_with("| ") && l.trim_end().ends_with("% |"))
+        .map(|l| (margin(l), l.split('|').nth(1).unwrap().trim()))
+        .collect();
+    assert_eq!(margins.len(), 9, "{report}");
+    let worst = margins.iter().map(|m| m.0).fold(f64::INFINITY, f64::min);
+    assert!(worst > 0.0, "{report}");
+    let stated = format!(
+        "The design of widest worst margin found at Ts = {ts:.4} s: {:+.2} % (",
+        100.0 * worst
+    );
+    let tied = margins.iter().filter(|m| m.0 == worst);
+    assert!(
+        tied.into_iter().any(|(_, name)| report.contains(&format!("{stated}{name}).\n"))),
+        "{stated} in\n{report}"
+    );
+    // A lag frequency at the edge of the search range [1e-4, 1e4] rad/s is
+    // named, and only then.
+    for (i, lag) in controller.lags.iter().enumerate() {
+        for (p, w) in [("z", lag.z), ("p", lag.p)] {
+            let edge = [1e-4, 1e4].iter().any(|b: &f64| (w / b - 1.0).abs() < 1e-9);
+            let note = format!("{p}{} = {w:.6} rad/s sits at the edge of the search range", i + 1);
+            assert_eq!(report.contains(&note), edge, "{note} in\n{report}");
+        }
+    }
     let file = dir.path().join("d").join("controller.toml");
     let (again, dir2) = design(&["--controller", file.to_str().unwrap(), "--ts", &format!("{ts}")]);
     assert!(again.status.success(), "{}", stderr(&again));
@@ -103,7 +146,8 @@ fn the_robot_plant_shows_its_pitch_mode_and_longer_settling() {
     assert!(report.contains("slowest poles -5.33 +- 25.67j 1/s"), "{report}");
     // Settles in about 0.50 s, against eq. 7.18's 0.354 s.
     let settling = row(&report, "settling time");
-    assert!(settling.ends_with("| 0.4992 s | pass |"), "{settling}");
+    // Its margin by hand: (0.5 - 0.4992)/0.5 = 0.16 %.
+    assert!(settling.ends_with("| 0.4992 s | pass | +0.16 % |"), "{settling}");
     let (refused, _dir) = design(&["--plant", "robot", "--synthesize"]);
     assert!(!refused.status.success());
     assert!(stderr(&refused).contains("--synthesize searches on the circuit or factored plant"));

@@ -4,6 +4,7 @@
 //! must carry them, write what it promises, and read its own output back.
 mod common;
 
+use agv_models::loop_design::RobotPlant;
 use agv_models::speed_controller::Controller;
 use common::{agvsim, stderr};
 
@@ -143,11 +144,23 @@ fn the_robot_plant_shows_its_pitch_mode_and_longer_settling() {
     let (out, dir) = design(&["--plant", "robot"]);
     assert!(out.status.success(), "{}", stderr(&out));
     let report = read(&dir, "report.md");
-    assert!(report.contains("slowest poles -5.33 +- 25.67j 1/s"), "{report}");
-    // Settles in about 0.50 s, against eq. 7.18's 0.354 s.
+    // The poles the library finds for the same plant (its own tests check
+    // them against the body's modes), as the report prints them.
+    let plant = RobotPlant::closed_loop_cruise().unwrap();
+    let poles = plant.poles();
+    let slowest = poles.iter().min_by(|a, b| a.norm().total_cmp(&b.norm())).unwrap();
+    let printed = format!("slowest poles {:.2} +- {:.2}j 1/s", slowest.re, slowest.im.abs());
+    assert!(report.contains(&printed), "{printed}: {report}");
+    // Settles in about 0.45 s (the angular drive's; 0.50 s coaxial), against
+    // eq. 7.18's 0.354 s and the requirement's 0.5 s; its margin by hand.
     let settling = row(&report, "settling time");
-    // Its margin by hand: (0.5 - 0.4992)/0.5 = 0.16 %.
-    assert!(settling.ends_with("| 0.4992 s | pass | +0.16 % |"), "{settling}");
+    let cells: Vec<&str> = settling.split('|').map(str::trim).collect();
+    let [value, verdict, margin] = cells[cells.len() - 4..cells.len() - 1] else { unreachable!() };
+    let t_s: f64 = value.trim_end_matches(" s").parse().unwrap();
+    assert!((0.44..0.47).contains(&t_s) && verdict == "pass", "{settling}");
+    let margin: f64 = margin.trim_end_matches(" %").parse().unwrap();
+    // To the printed digits (the value has four).
+    assert!((margin - 100.0 * (0.5 - t_s) / 0.5).abs() < 0.015, "{settling}");
     let (refused, _dir) = design(&["--plant", "robot", "--synthesize"]);
     assert!(!refused.status.success());
     assert!(stderr(&refused).contains("--synthesize searches on the circuit or factored plant"));

@@ -128,6 +128,20 @@ fn test_4_ends_on_the_nominal_pose() {
     assert_agrees("test 4", &[], TEST_4.0, TEST_4.1);
 }
 
+/// Both models apply the same drive law for either layout, so test 4
+/// agrees as well with the rotors lumped on the axles (the Adams model's
+/// layout), a Boolean robot quantity set on both units.
+#[test]
+fn test_4_ends_on_the_nominal_pose_with_the_coaxial_drive_too() {
+    let args = [
+        "--set",
+        "inv.transmission.coaxial_drive=true",
+        "--set",
+        "body.transmission.coaxial_drive=true",
+    ];
+    assert_agrees("test 4, coaxial", &args, TEST_4.0, TEST_4.1);
+}
+
 /// Tests 6a-6d change one figure of test 4's turn: its bounds hold, but
 /// for 6a's position. 6a is the longest turn (31 s at 0.05 rad/s, 44.6 m
 /// in all): a yaw moment the models do not share would make it drift, and

@@ -26,6 +26,18 @@
 //! castor's on each castor of its pair (the symmetric pair the thesis
 //! merges), so `Fz_FL + Fz_FR = Fz_front` in both layouts.
 //!
+//! # The upper volume's springs
+//!
+//! The Boolean parameter `upper_volume_springs` (off by default: rigid, the
+//! thesis's ch. 3-5 model) puts the upper volume on the three springs of
+//! ch. 4.1 item 4 ([`agv_models::body::UpperVolumeSprings`]): `k_x`, `k_y`,
+//! `k_z` \[N/m\] along the chassis axes (default 5e5 N/m each, the 57.9 kg
+//! upper volume at 14.8 Hz on a fixed base) with dampers of ratio
+//! `zeta_spring` (default 0.2). They are the unit's own, not robot
+//! quantities: the inverse model has no springs. The outputs `delta_x`,
+//! `delta_y`, `delta_z` \[m\] are the upper volume's deflection from its
+//! rigid place (chassis frame; zero when rigid).
+//!
 //! # Initialization and errors
 //!
 //! The body is built in `fmi2ExitInitializationMode`
@@ -214,6 +226,24 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             "normal force on the rear-right castor (merged: half the rear)",
             |m| m.body.Fz_castors()[3],
         ),
+        V::output(
+            "delta_x",
+            "m",
+            "upper volume's deflection on its springs along the chassis x axis (0 when rigid)",
+            |m| m.body.delta()[0],
+        ),
+        V::output(
+            "delta_y",
+            "m",
+            "upper volume's deflection on its springs along the chassis y axis (0 when rigid)",
+            |m| m.body.delta()[1],
+        ),
+        V::output(
+            "delta_z",
+            "m",
+            "upper volume's deflection on its springs along the chassis z axis (0 when rigid)",
+            |m| m.body.delta()[2],
+        ),
         // ---- the ground ----
         fmi2::field!(
             V::parameter,
@@ -253,6 +283,45 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             params.castor_y
         )
         .min(0.0),
+        // ---- the upper volume's springs (ch. 4.1 item 4) ----
+        V::boolean_parameter(
+            "upper_volume_springs",
+            "the upper volume on three springs k_x, k_y, k_z (ch. 4.1 item 4); off: rigid",
+            |m| m.params.springs.enabled,
+            |m, on| m.params.springs.enabled = on,
+        ),
+        fmi2::field!(
+            V::parameter,
+            "k_x",
+            "N/m",
+            "upper volume's spring stiffness along the chassis x axis",
+            params.springs.k_x
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "k_y",
+            "N/m",
+            "upper volume's spring stiffness along the chassis y axis",
+            params.springs.k_y
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "k_z",
+            "N/m",
+            "upper volume's spring stiffness along the chassis z axis",
+            params.springs.k_z
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "zeta_spring",
+            "",
+            "damping ratio of the upper volume's springs: c_i = 2 zeta sqrt(k_i M_m)",
+            params.springs.zeta
+        )
+        .min(0.0),
         // ---- the initial pose ----
         fmi2::field!(V::parameter, "x0", "m", "initial position x of the logic centre", start.x),
         fmi2::field!(V::parameter, "y0", "m", "initial position y of the logic centre", start.y),
@@ -289,6 +358,7 @@ impl CoSimModel for AgvBodyFmu {
                     contact normal force: impact function of eq. 3.1 (k, e, c_max, d of table 3.11)\n\
                     contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
                     castors: merged front and rear at +-L1 with trail b_c, lifted castor.lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
+                    upper_volume_springs: M_m a_m = M_m g - R (K delta + C delta'), the chassis gets the reaction at the upper volume's mass centre (ch. 4.1 item 4)\n\
                     integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
     };
 
@@ -496,6 +566,9 @@ mod tests {
             ("upper_volume.M_m", -1.0),
             ("x0", f64::NAN),
             ("castor_y", 0.0),
+            ("k_x", 0.0),
+            ("k_z", f64::INFINITY),
+            ("zeta_spring", -0.1),
         ];
         for (name, value) in bad {
             let mut m = AgvBodyFmu::default();
@@ -556,5 +629,50 @@ mod tests {
                 "{swivel:?}"
             );
         }
+    }
+
+    /// The springs through the unit: off, the deflections read 0 and the
+    /// body is the rigid one bit for bit; on, the upper volume sits
+    /// `M_m g / k_z` low at rest, the loads those of the rigid body, and
+    /// a clone and a serde round trip step as the original.
+    #[test]
+    fn the_upper_volume_springs_are_an_option() {
+        let settled = |springs: bool, k_z: f64| {
+            let mut m = AgvBodyFmu::default();
+            fmi2::model::set_boolean(&mut m, "upper_volume_springs", springs).unwrap();
+            set(&mut m, "k_z", k_z);
+            m.initialize().unwrap();
+            steps(&mut m, 500, 1e-3);
+            m
+        };
+        let rigid = settled(false, 2e5);
+        let plain = settled(false, 5e5);
+        assert_eq!(outputs(&rigid), outputs(&plain), "k_z means nothing when rigid");
+        for name in ["delta_x", "delta_y", "delta_z"] {
+            assert_eq!(get(&rigid, name), 0.0);
+        }
+        let mut m = settled(true, 2e5);
+        assert!(get_bool(&m, "upper_volume_springs"));
+        assert_eq!((get(&m, "k_x"), get(&m, "zeta_spring")), (5e5, 0.2));
+        let expected = -57.9 * 9.81 / 2e5;
+        let dz = get(&m, "delta_z");
+        assert!((dz / expected - 1.0).abs() < 1e-3, "{dz} vs {expected}");
+        for name in ["Fz_L", "Fz_R", "Fz_front"] {
+            let (on, off) = (get(&m, name), get(&rigid, name));
+            assert!((on - off).abs() < 0.1, "{name}: {on} vs {off}");
+        }
+        set(&mut m, "tau_L", 3.0);
+        set(&mut m, "tau_R", 3.0);
+        steps(&mut m, 20, 1e-3);
+        let mut clone = m.clone();
+        let mut restored: AgvBodyFmu =
+            postcard::from_bytes(&postcard::to_stdvec(&m).unwrap()).unwrap();
+        for x in [&mut m, &mut clone, &mut restored] {
+            steps(x, 50, 1e-3);
+        }
+        assert_eq!(outputs(&m), outputs(&clone));
+        assert_eq!(outputs(&m), outputs(&restored));
+        // Accelerating forward, the upper volume lags.
+        assert!(get(&m, "delta_x") < 0.0, "{}", get(&m, "delta_x"));
     }
 }

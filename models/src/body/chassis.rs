@@ -67,6 +67,9 @@ pub struct Part {
     pub I: Vector3<f64>,
 }
 
+/// Index of the upper volume in [`Chassis::parts`].
+pub const UPPER_VOLUME: usize = 1;
+
 impl Chassis {
     /// The parts of the module doc's table, for `robot` with the castors of
     /// `castors` and an upper volume of height `H` \[m\].

@@ -3,9 +3,10 @@
 //! the `body` module doc, the contacts of `wheel_contact` and `castor`).
 //!
 //! It is generic over the length `S` of the state vector, which fixes the
-//! number of castors (`State::castors`): each layout's right-hand side is
-//! compiled for its own castor count, with its loops over the castors
-//! unrolled and no allocation.
+//! number of castors and whether the upper volume is on its springs
+//! (`State::layout`): each layout's right-hand side is compiled for its own
+//! castor count, with its loops over the castors unrolled, the rigid ones
+//! without a trace of the springs, and no allocation.
 
 // Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
 #![allow(non_snake_case)]
@@ -13,9 +14,10 @@
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 use ode_solvers::System;
 
-use super::castor::{trailing_heading, CastorGeometry, CastorLayout, MAX_CASTORS};
-use super::chassis::{Chassis, ChassisMotion};
-use super::state::{self, State};
+use super::castor::{trailing_heading, CastorGeometry, MAX_CASTORS};
+use super::chassis::{Chassis, ChassisMotion, UPPER_VOLUME};
+use super::state::{with_len, State};
+use super::upper_volume::Springs;
 use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::{BodyInputs, BodyParameters};
 use crate::contact::{Contact, VerticalFriction};
@@ -40,6 +42,9 @@ pub(super) struct Model {
     pub(super) vertical: VerticalFriction,
     /// Gravity \[m/s²\] in the world (plane) frame.
     pub(super) gravity: Vector3<f64>,
+    /// The upper volume on its springs, if they are on; then `chassis`
+    /// has its inertia but not its mass (`upper_volume` module).
+    pub(super) springs: Option<Springs>,
 }
 
 /// One evaluation of the model: the rates and what the outputs need.
@@ -67,7 +72,13 @@ impl Model {
             ));
         }
         let castors = CastorGeometry::new(robot, params.castor_layout, params.castor_y);
-        let parts = Chassis::parts(robot, &castors, params.upper_volume_height);
+        let mut parts = Chassis::parts(robot, &castors, params.upper_volume_height);
+        let springs = params.springs.enabled.then(|| {
+            let upper = &mut parts[UPPER_VOLUME];
+            let springs = Springs::new(&params.springs, upper.m, upper.r);
+            upper.m = 0.0;
+            springs
+        });
         let w = &robot.driving_wheel;
         Ok(Self {
             params,
@@ -82,6 +93,7 @@ impl Model {
             castor_contact: robot.castor_contact,
             vertical: robot.vertical_friction,
             gravity: Vector3::from(params.slope.gravity(robot.g, 0.0)),
+            springs,
         })
     }
 
@@ -91,23 +103,30 @@ impl Model {
         UnitQuaternion::from_quaternion(s.q).to_rotation_matrix().into_inner()
     }
 
+    /// Whether the upper volume is on its springs (the state has theirs).
+    #[inline]
+    pub(super) fn has_springs(&self) -> bool {
+        self.springs.is_some()
+    }
+
+    /// Total mass \[kg\]: the chassis's and the upper volume's on its springs.
+    pub(super) fn mass(&self) -> f64 {
+        self.chassis.mass + self.springs.map_or(0.0, |s| s.mass)
+    }
+
     /// [`Self::evaluate`] at the named state `s`, on its layout's vector.
     pub(super) fn evaluate_state(&self, s: &State, u: &BodyInputs) -> Eval {
-        match self.castors.layout {
-            CastorLayout::Merged => {
-                self.evaluate(&s.to_vector::<{ state::len(CastorLayout::Merged.count()) }>(), u)
-            }
-            CastorLayout::Four => {
-                self.evaluate(&s.to_vector::<{ state::len(CastorLayout::Four.count()) }>(), u)
-            }
-        }
+        with_len!(self.castors.layout, self.has_springs(), S => {
+            self.evaluate(&s.to_vector::<S>(), u)
+        })
     }
 
     /// Forces, torques and rates at state `y` under inputs `u`: the
     /// right-hand side. No allocation.
     pub(super) fn evaluate<const S: usize>(&self, y: &SVector<f64, S>, u: &BodyInputs) -> Eval {
-        let castors = State::castors::<S>();
+        let (castors, with_springs) = State::layout::<S>();
         debug_assert_eq!(castors, self.castors.count(), "state vector of another layout");
+        debug_assert_eq!(with_springs, self.has_springs(), "state vector of another layout");
         let s = State::from_vector(y);
         let rot = Self::rotation(&s);
         let m = ChassisMotion { rot, r: s.r, v: s.v, w: rot * s.w, centre: self.chassis.centre };
@@ -187,11 +206,39 @@ impl Model {
             *h = castor(j);
         }
 
-        // Chassis (Newton–Euler about the mass centre).
+        // The upper volume on its springs: −F_s on the chassis at its mass
+        // centre (`upper_volume` module). `with_springs` is the layout's
+        // constant: the rigid layouts compile without this.
         let ch = &self.chassis;
+        let upper = match (with_springs, &self.springs) {
+            (true, Some(springs)) => {
+                let r = springs.reaction(&rot, &ch.centre, &s.delta, &s.delta_rate);
+                force -= r.force;
+                moment -= (rot * r.rho).cross(&r.force);
+                Some((springs, r))
+            }
+            _ => None,
+        };
+
+        // Chassis (Newton–Euler about the mass centre).
         let v_dot = force / ch.mass + self.gravity;
         let M_body = rot.transpose() * moment;
         let w_dot = ch.inertia_inv * (M_body - s.w.cross(&(ch.inertia * s.w)));
+        let (delta, delta_rate) = match upper {
+            Some((springs, r)) => {
+                let g_less_a_G = self.gravity - v_dot;
+                let acc = springs.deflection_acceleration(
+                    &r,
+                    &rot,
+                    &g_less_a_G,
+                    &s.w,
+                    &w_dot,
+                    &s.delta_rate,
+                );
+                (s.delta_rate, acc)
+            }
+            None => (Vector3::zeros(), Vector3::zeros()),
+        };
         let mut swivel = [0.0; MAX_CASTORS];
         let mut swivel_rate = [0.0; MAX_CASTORS];
         if friction {
@@ -208,6 +255,8 @@ impl Model {
             spin: spin_acc,
             swivel,
             swivel_rate,
+            delta,
+            delta_rate,
         };
         Eval { rates, wheels, castor_F_n, depth, heading, mount_speed }
     }

@@ -89,9 +89,13 @@ impl Body {
 
     /// The state at rest with the logic centre at `start` (x, y) and height
     /// `h` \[m\], heading `start.psi`, roll and pitch \[rad\], castors trailing.
+    /// With the springs, the upper volume rests at its static deflection.
     fn rest_state(model: &Model, start: Pose, h: f64, roll: f64, pitch: f64) -> State {
         let q = UnitQuaternion::from_euler_angles(roll, pitch, start.psi);
         let r_O = Vector3::new(start.x, start.y, h);
+        let rot = q.to_rotation_matrix().into_inner();
+        let delta =
+            model.springs.map_or(Vector3::zeros(), |s| s.static_deflection(&rot, &model.gravity));
         State {
             r: r_O + q * model.chassis.centre,
             q: q.into_inner(),
@@ -100,6 +104,8 @@ impl Body {
             spin: [0.0; 2],
             swivel: [0.0; MAX_CASTORS],
             swivel_rate: [0.0; MAX_CASTORS],
+            delta,
+            delta_rate: Vector3::zeros(),
         }
     }
 

@@ -48,7 +48,8 @@ use ode_solvers::{Dopri5, OutputType};
 use serde::{Deserialize, Serialize};
 
 use super::dynamics::Rhs;
-use super::{state, Body, CastorLayout, State};
+use super::state::{self, with_len};
+use super::{Body, State};
 
 /// Most internal steps in one communication step before it is an error.
 const MAX_STEPS: u32 = 100_000;
@@ -113,14 +114,9 @@ impl Body {
             return Err(format!("step size h = {h} s at t = {} s must be > 0", self.t));
         }
         let t_end = self.t + h;
-        let (state, stats, h_next) = match self.model.castors.layout {
-            CastorLayout::Merged => {
-                self.integrate::<{ state::len(CastorLayout::Merged.count()) }>(inputs, t_end, h)?
-            }
-            CastorLayout::Four => {
-                self.integrate::<{ state::len(CastorLayout::Four.count()) }>(inputs, t_end, h)?
-            }
-        };
+        let (state, stats, h_next) = with_len!(self.model.castors.layout, self.model.has_springs(), S => {
+            self.integrate::<S>(inputs, t_end, h)?
+        });
         let saved = (self.state, self.t, self.out, self.h_next);
         self.state = state;
         self.t = t_end;
@@ -179,11 +175,11 @@ impl Body {
     /// The error for a failed integration from the current state: the
     /// integrator's reason and the first non-finite rate there, if any.
     fn diagnose(&self, inputs: &BodyInputs, reason: &str) -> String {
-        let castors = self.model.castors;
-        let n = state::len(castors.count());
+        let (castors, springs) = (self.model.castors, self.model.has_springs());
+        let n = state::len(castors.count(), springs);
         let mut rates = [0.0; state::MAX_LEN];
         let e = self.model.evaluate_state(&self.state, inputs);
-        e.rates.write(&mut rates[..n], castors.count());
+        e.rates.write(&mut rates[..n], castors.count(), springs);
         let culprit = match rates[..n].iter().position(|v| !v.is_finite()) {
             Some(i) => {
                 format!("; the rate of the {} is {}", state::name(castors.layout, i), rates[i])

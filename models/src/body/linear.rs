@@ -19,7 +19,7 @@
 //! not see on flat ground. The linearisation uses
 //!
 //! ```text
-//! ξ = [z_G, φ (roll), θ (pitch), v_h (3), ω (3), θ1', θ2', β (castors), β' (castors)]
+//! ξ = [z_G, φ (roll), θ (pitch), v_h (3), ω (3), θ1', θ2', β (castors), β' (castors), δ (3), δ' (3)]
 //! ```
 //!
 //! with `q = R_z(ψ) R_y(θ) R_x(φ)` (nalgebra's Euler angles: `θ > 0` nose
@@ -37,8 +37,9 @@
 //! ground is invariant under planar motion), so they are neutral, integrating
 //! states that nothing else sees. Without castor friction the swivel angles
 //! are not dynamic (the castors trail their mounts kinematically) and are
-//! left out too. What remains is stable once the drive train's friction
-//! holds the speed.
+//! left out too. With the upper volume on its springs its deflection and
+//! rate (chassis frame, as in the state) come last. What remains is stable
+//! once the drive train's friction holds the speed.
 //!
 //! # Finite differences
 //!
@@ -158,6 +159,8 @@ struct Frame {
     layout: CastorLayout,
     /// Whether the swivel angles and rates are states (castor friction on).
     swivel: bool,
+    /// Whether the upper volume's deflection and rate are states.
+    springs: bool,
 }
 
 impl Frame {
@@ -171,6 +174,7 @@ impl Frame {
             psi,
             layout: body.model.castors.layout,
             swivel: body.model.params.castor_friction,
+            springs: body.model.has_springs(),
         }
     }
 
@@ -191,6 +195,9 @@ impl Frame {
         xi.extend_from_slice(&s.spin);
         xi.extend_from_slice(&s.swivel[..k]);
         xi.extend_from_slice(&s.swivel_rate[..k]);
+        if self.springs {
+            xi.extend(s.delta.iter().chain(&s.delta_rate));
+        }
         DVector::from_vec(xi)
     }
 
@@ -205,6 +212,11 @@ impl Frame {
         s.spin = [xi[SPIN], xi[SPIN + 1]];
         s.swivel[..k].copy_from_slice(&xi.as_slice()[SPIN + 2..SPIN + 2 + k]);
         s.swivel_rate[..k].copy_from_slice(&xi.as_slice()[SPIN + 2 + k..SPIN + 2 + 2 * k]);
+        if self.springs {
+            let at = SPIN + 2 + 2 * k;
+            s.delta = Vector3::new(xi[at], xi[at + 1], xi[at + 2]);
+            s.delta_rate = Vector3::new(xi[at + 3], xi[at + 4], xi[at + 5]);
+        }
         s
     }
 
@@ -232,6 +244,9 @@ impl Frame {
         xi.extend_from_slice(&d.spin);
         xi.extend_from_slice(&d.swivel[..k]);
         xi.extend_from_slice(&d.swivel_rate[..k]);
+        if self.springs {
+            xi.extend(d.delta.iter().chain(&d.delta_rate));
+        }
         DVector::from_vec(xi)
     }
 
@@ -252,9 +267,11 @@ impl Frame {
         .map(String::from)
         .to_vec();
         // The swivel angles, then their rates, named as in the full state.
-        let (k, first) = (self.swivels(), super::state::len(0));
-        let swivel = (0..k).chain(self.layout.count()..self.layout.count() + k);
-        names.extend(swivel.map(|j| super::state::name(self.layout, first + j)));
+        let (k, first) = (self.swivels(), super::state::len(0, false));
+        let n = self.layout.count();
+        let swivel = (0..k).chain(n..n + k);
+        let springs = if self.springs { 2 * n..2 * n + 6 } else { 0..0 };
+        names.extend(swivel.chain(springs).map(|j| super::state::name(self.layout, first + j)));
         names
     }
 }
@@ -324,6 +341,43 @@ mod tests {
         (d[lin.spin[0]], d[lin.spin[1]]) = (1.0, 1.0);
         let roll = chassis(&d);
         assert!(roll < 1e-6 * skid, "rolling {roll}, skidding {skid}");
+    }
+
+    /// With the upper volume on its springs, its deflection and rate come
+    /// last. The contacts do not feel a deflection at once, only the
+    /// springs do, and the upper volume's weight `M_m g` (which they
+    /// carry) acts at the displaced point: `∂δ''/∂δ_j = −W K e_j + ρ × I⁻¹
+    /// (e_j × M_m g)`, with the chassis's mass and inertia (`W` of
+    /// `tests_springs`'s free fall). The weight's term is 3e-4 of the
+    /// springs'.
+    #[test]
+    fn the_springs_add_their_deflection_and_its_rate() {
+        let springs = super::super::UpperVolumeSprings { enabled: true, ..Default::default() };
+        let params = BodyParameters { springs, ..BodyParameters::default() };
+        let body = Body::cruising(&Robot::design(), params, 1.0).unwrap();
+        let lin = body.linearise().unwrap();
+        let n = lin.A.nrows();
+        assert_eq!(n, SPIN + 2 + 6);
+        assert_eq!(lin.names[n - 6], "upper volume deflection x [m]");
+        assert_eq!(lin.names[n - 1], "upper volume deflection rate z [m/s]");
+        let (chassis, k) = (body.model.chassis, Vector3::new(5e5, 5e5, 5e5));
+        // ρ at the cruise's deflection (δ_z = −1.1 mm moves it by 1 %).
+        let rho = body.model.springs.unwrap().rest + body.state.delta - chassis.centre;
+        let cross = rho.cross_matrix();
+        let W = Matrix3::identity() * (1.0 / 57.9 + 1.0 / chassis.mass)
+            - cross * chassis.inertia_inv * cross;
+        let rot = super::super::dynamics::Model::rotation(&body.state);
+        let weight = rot.transpose() * body.model.gravity * 57.9;
+        for j in 0..3 {
+            // δ' is the rate of δ.
+            assert_close(lin.A[(n - 6 + j, n - 3 + j)], 1.0, 1e-6);
+            let e_j = Vector3::ith(j, 1.0);
+            let pendulum = rho.cross(&(chassis.inertia_inv * e_j.cross(&weight)));
+            let expected = -W.column(j) * k[j] + pendulum;
+            for i in 0..3 {
+                assert_close(lin.A[(n - 3 + i, n - 6 + j)], expected[i], 1e-6 * k[j] * W[(2, 2)]);
+            }
+        }
     }
 
     #[test]

@@ -10,15 +10,19 @@
 //! driving wheels  2   spin θ1', θ2' (L, R) on revolute joints along the chassis y axis
 //! castors       2 / 4 swivel β about vertical joints (friction on; else kinematic):
 //!                     front, rear (merged, the default) or FL, FR, RL, RR (four)
+//! upper volume    0 / 3 rigid in the chassis (the default), or on three springs:
+//!                     translation δ relative to the chassis, rotation locked
 //! ```
 //!
-//! The state ([`State`], 19 numbers with the merged castors, 23 with four)
-//! is the chassis mass-centre position `r_G` and velocity `v_G` in the world
-//! frame, the unit quaternion of its attitude, its angular velocity `ω` in
-//! the chassis frame, the two spin rates, and the castors' swivel angles and
-//! rates. The integrator works on a vector of exactly the layout's length
-//! (the right-hand side is generic over it, `dynamics`), so the merged
-//! layout's results do not depend on the other layout's existence.
+//! The state ([`State`], 19 numbers with the merged castors, 23 with four,
+//! 6 more with the springs) is the chassis mass-centre position `r_G` and
+//! velocity `v_G` in the world frame, the unit quaternion of its attitude,
+//! its angular velocity `ω` in the chassis frame, the two spin rates, the
+//! castors' swivel angles and rates, and the upper volume's deflection and
+//! its rate. The integrator works on a vector of exactly the layout's
+//! length (the right-hand side is generic over it, `dynamics`), so the
+//! rigid merged layout's results do not depend on the other layouts'
+//! existence: bit for bit those it gave before the springs were added.
 //!
 //! # Frames and signs
 //!
@@ -94,6 +98,19 @@
 //! default) a castor carries only its normal force and trails the motion of
 //! its mount kinematically.
 //!
+//! # The upper volume's springs (ch. 4.1 item 4)
+//!
+//! See `upper_volume`. [`BodyParameters::springs`] (off by default) puts
+//! the upper volume on three translational springs `k_x`, `k_y`, `k_z` with
+//! dampers: its mass leaves the chassis (which keeps its rotational
+//! inertia) and moves by `δ` against the springs. The defaults (5e5 N/m,
+//! `ζ = 0.2`) put it 1.14 mm low at rest (`M_m g / k_z`) and 0.12 mm back
+//! under 1 m/s²; test 4 ends 35 µm from the rigid body's end. With the same
+//! stiffness on every axis the weight's repartition does not change in a
+//! steady acceleration (the deflection lies along the apparent gravity);
+//! a softer `k_x` moves load from the castor to the wheels, by the lever
+//! rule (`tests_springs`).
+//!
 //! # What the contacts' compliance shows
 //!
 //! The contacts are the thesis's Adams law (eq. 3.1, table 3.11): a driving
@@ -120,8 +137,8 @@
 //!
 //! The revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
 //! resistance, a towed cart (DESIGN §5 lists one among AgvBody's
-//! parameters), and the upper volume's springs of ch. 4.1 item 4 (rigid
-//! here).
+//! parameters), and, with the springs on, the upper volume's rocking: its
+//! springs are translational and its rotation is locked to the chassis's.
 //!
 //! # Validation
 //!
@@ -133,7 +150,7 @@
 //! The parameters beyond the robot set are in `parameters.rs`, the rest
 //! state in `initialisation.rs`, the step and its errors in
 //! `integration.rs`, the outputs in `outputs.rs`; the physics in `chassis`,
-//! `wheel_contact`, `castor` and `dynamics`.
+//! `wheel_contact`, `castor`, `upper_volume` and `dynamics`.
 
 // Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
 #![allow(non_snake_case)]
@@ -147,6 +164,7 @@ pub mod linear;
 mod outputs;
 mod parameters;
 mod state;
+mod upper_volume;
 mod wheel_contact;
 
 #[cfg(test)]
@@ -155,11 +173,13 @@ mod tests;
 mod tests_four_castors;
 #[cfg(test)]
 mod tests_ringing;
+#[cfg(test)]
+mod tests_springs;
 
 pub use castor::CastorLayout;
 pub use integration::{BodyInputs, BodyStats};
 pub use linear::Linearisation;
-pub use parameters::BodyParameters;
+pub use parameters::{BodyParameters, UpperVolumeSprings};
 pub use state::State;
 
 use serde::{Deserialize, Serialize};

@@ -59,10 +59,10 @@ impl Body {
     /// castors' headings, checks the state, and computes the outputs.
     pub(super) fn refresh(&mut self, inputs: &BodyInputs) -> Result<(), String> {
         let t = self.t;
-        let castors = self.model.castors;
-        let n = state::len(castors.count());
+        let (castors, springs) = (self.model.castors, self.model.has_springs());
+        let n = state::len(castors.count(), springs);
         let mut y = [0.0; state::MAX_LEN];
-        self.state.write(&mut y[..n], castors.count());
+        self.state.write(&mut y[..n], castors.count(), springs);
         if let Some(i) = y[..n].iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "state {} = {} at t = {t} s is not finite",
@@ -159,9 +159,17 @@ impl Body {
         self.stats
     }
 
-    /// Total mass of the chassis \[kg\] (everything: `Robot::M_with_castors`).
+    /// Total mass \[kg\] (everything: `Robot::M_with_castors`, with the
+    /// upper volume on its springs too).
     pub fn mass(&self) -> f64 {
-        self.model.chassis.mass
+        self.model.mass()
+    }
+
+    /// Deflection `[δ_x, δ_y, δ_z]` \[m\] of the upper volume's mass centre
+    /// from its rigid place, chassis frame (`upper_volume` module); zero
+    /// when rigid.
+    pub fn delta(&self) -> [f64; 3] {
+        self.state.delta.into()
     }
 
     /// Gravity \[m/s²\] in the world (plane) frame.

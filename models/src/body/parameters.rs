@@ -1,5 +1,6 @@
 //! What the forward model needs beyond the robot set: the ground's slope, the
-//! castor layout and friction, and the integrator's tolerances and limits.
+//! castor layout and friction, the upper volume's springs, and the
+//! integrator's tolerances and limits.
 
 use serde::{Deserialize, Serialize};
 
@@ -20,6 +21,9 @@ pub struct BodyParameters {
     pub castor_y: f64,
     /// Castor friction (lateral, self-aligning) on. Ch. 5 has it off.
     pub castor_friction: bool,
+    /// The springs between the upper volume and the base (ch. 4.1 item 4;
+    /// off by default: rigid).
+    pub springs: UpperVolumeSprings,
     /// Height `H` \[m\] of the column that approximates the upper volume's
     /// roll and pitch inertia (`chassis` module): table 3.8's `L_BS`.
     pub upper_volume_height: f64,
@@ -46,6 +50,7 @@ impl Default for BodyParameters {
             castor_layout: CastorLayout::Merged,
             castor_y: 0.19,
             castor_friction: false,
+            springs: UpperVolumeSprings::default(),
             upper_volume_height: 0.372,
             align_speed: 1e-3,
             rtol: 1e-6,
@@ -57,11 +62,12 @@ impl Default for BodyParameters {
 }
 
 impl BodyParameters {
-    /// Checks the slope, positive castor spacing, height, speed,
-    /// tolerances and limits (tip angle in (0, π/2]); the error names the
-    /// parameter.
+    /// Checks the slope, positive castor spacing, the springs, height,
+    /// speed, tolerances and limits (tip angle in (0, π/2]); the error
+    /// names the parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.slope.validate()?;
+        self.springs.validate()?;
         crate::positive("castor_y", self.castor_y)?;
         crate::positive("upper_volume_height", self.upper_volume_height)?;
         crate::positive("align_speed", self.align_speed)?;
@@ -74,5 +80,44 @@ impl BodyParameters {
             self.tip_angle,
             "in (0, pi/2]",
         )
+    }
+}
+
+/// The three translational springs `k_x`, `k_y`, `k_z` between the upper
+/// volume and the base, with their dampers (`upper_volume` module). The
+/// inverse model has none: these are the forward model's, not the robot
+/// set's.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct UpperVolumeSprings {
+    /// The upper volume on its springs; off, it is part of the rigid
+    /// chassis (the thesis's ch. 3-5 model).
+    pub enabled: bool,
+    /// Stiffness \[N/m\] along the chassis x, y and z axes.
+    pub k_x: f64,
+    pub k_y: f64,
+    pub k_z: f64,
+    /// Damping ratio `ζ` \[1\] of each axis on the upper volume's mass:
+    /// `c_i = 2 ζ √(k_i M_m)`.
+    pub zeta: f64,
+}
+
+impl Default for UpperVolumeSprings {
+    /// Off; when on, 5e5 N/m on each axis (the 57.9 kg upper volume at
+    /// 14.8 Hz, 1.14 mm static deflection) and `ζ = 0.2` (`upper_volume`
+    /// module).
+    fn default() -> Self {
+        Self { enabled: false, k_x: 5e5, k_y: 5e5, k_z: 5e5, zeta: 0.2 }
+    }
+}
+
+impl UpperVolumeSprings {
+    /// Stiffnesses finite and > 0, damping ratio finite and >= 0, by the
+    /// AgvBody unit's names (`k_x`, …, `zeta_spring`).
+    pub fn validate(&self) -> Result<(), String> {
+        crate::positive("k_x", self.k_x)?;
+        crate::positive("k_y", self.k_y)?;
+        crate::positive("k_z", self.k_z)?;
+        crate::non_negative("zeta_spring", self.zeta)
     }
 }

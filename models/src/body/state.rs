@@ -1,12 +1,16 @@
 //! The state of [`super::Body`]: the named [`State`], its layout as the
 //! flat vector the integrator works on, and the names of its components.
 //!
-//! The vector's length depends on the castor layout: 15 numbers for the
-//! chassis and the driving wheels, then the swivel angles and the swivel
-//! rates of the castors, 19 for the merged pair and 23 for four castors
-//! ([`len`]). The integrator works on an `SVector` of exactly that length,
-//! so the merged layout integrates the same 19 numbers whatever the other
-//! layout needs; the named state carries room for the most castors.
+//! The vector's length depends on the castor layout and on the upper
+//! volume's springs: 15 numbers for the chassis and the driving wheels,
+//! then the swivel angles and the swivel rates of the castors, 19 for the
+//! merged pair and 23 for four castors, then, with the springs, the upper
+//! volume's deflection and its rate (6 more: 25 and 29; [`len`]). The
+//! integrator works on an `SVector` of exactly that length, so the rigid
+//! merged layout integrates the same 19 numbers whatever the others need;
+//! the named state carries room for the most castors and the springs.
+//! Castor layouts have 2 or 4 castors, so the four lengths differ and each
+//! names its layout ([`State::layout`]).
 
 use nalgebra::{Quaternion, SVector, Vector3};
 use serde::{Deserialize, Serialize};
@@ -16,13 +20,46 @@ use super::castor::{CastorLayout, MAX_CASTORS};
 /// State variables before the castors': `r_G`, `q`, `v_G`, `ω`, two spins.
 const CHASSIS_AND_WHEELS: usize = 15;
 
-/// Length of the state vector with `castors` castors.
-pub const fn len(castors: usize) -> usize {
-    CHASSIS_AND_WHEELS + 2 * castors
+/// State variables of the upper volume's springs: deflection and its rate.
+const SPRINGS: usize = 6;
+
+/// Length of the state vector with `castors` castors, with or without the
+/// upper volume's `springs`.
+pub const fn len(castors: usize, springs: bool) -> usize {
+    CHASSIS_AND_WHEELS + 2 * castors + if springs { SPRINGS } else { 0 }
 }
 
-/// The longest state vector (four castors).
-pub const MAX_LEN: usize = len(MAX_CASTORS);
+/// The longest state vector (four castors and the springs).
+pub const MAX_LEN: usize = len(MAX_CASTORS, true);
+
+/// Runs `$body` with the const `$S` set to the state vector's length of
+/// `$layout` (a `CastorLayout`) with or without `$springs`: the one place
+/// that turns the runtime layout into the compiled one.
+macro_rules! with_len {
+    ($layout:expr, $springs:expr, $S:ident => $body:expr) => {{
+        use $crate::body::state::len;
+        use $crate::body::CastorLayout::{Four, Merged};
+        match ($layout, $springs) {
+            (Merged, false) => {
+                const $S: usize = len(Merged.count(), false);
+                $body
+            }
+            (Four, false) => {
+                const $S: usize = len(Four.count(), false);
+                $body
+            }
+            (Merged, true) => {
+                const $S: usize = len(Merged.count(), true);
+                $body
+            }
+            (Four, true) => {
+                const $S: usize = len(Four.count(), true);
+                $body
+            }
+        }
+    }};
+}
+pub(super) use with_len;
 
 /// Name and unit of each component before the castors', for messages.
 const NAMES: [&str; CHASSIS_AND_WHEELS] = [
@@ -43,13 +80,25 @@ const NAMES: [&str; CHASSIS_AND_WHEELS] = [
     "right wheel spin rate omega_R [rad/s]",
 ];
 
-/// Name and unit of component `i` of the state vector of `layout`.
+/// Name and unit of each spring component, for messages.
+const SPRING_NAMES: [&str; SPRINGS] = [
+    "upper volume deflection x [m]",
+    "upper volume deflection y [m]",
+    "upper volume deflection z [m]",
+    "upper volume deflection rate x [m/s]",
+    "upper volume deflection rate y [m/s]",
+    "upper volume deflection rate z [m/s]",
+];
+
+/// Name and unit of component `i` of the state vector of `layout` (with
+/// the springs, if `i` is beyond the castors').
 pub fn name(layout: CastorLayout, i: usize) -> String {
     let n = layout.count();
     match i.checked_sub(CHASSIS_AND_WHEELS) {
         None => NAMES[i].to_string(),
         Some(j) if j < n => format!("{} swivel angle [rad]", layout.name(j)),
-        Some(j) => format!("{} swivel rate [rad/s]", layout.name(j - n)),
+        Some(j) if j < 2 * n => format!("{} swivel rate [rad/s]", layout.name(j - n)),
+        Some(j) => SPRING_NAMES[j - 2 * n].to_string(),
     }
 }
 
@@ -59,7 +108,7 @@ pub fn name(layout: CastorLayout, i: usize) -> String {
 /// the angular velocity in the chassis frame; spin and swivel rates are
 /// relative to the chassis. The castors' entries are indexed as in the
 /// `castor` module (merged: front, rear; four: FL, FR, RL, RR); those beyond
-/// the layout's count are zero.
+/// the layout's count are zero, as are the springs' without them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct State {
     /// Chassis mass-centre position `r_G` \[m\], world.
@@ -79,30 +128,52 @@ pub struct State {
     pub swivel: [f64; MAX_CASTORS],
     /// Swivel rates `β'` \[rad/s\].
     pub swivel_rate: [f64; MAX_CASTORS],
+    /// Deflection `δ` \[m\] of the upper volume's mass centre from its
+    /// rigid place, chassis frame (`upper_volume` module).
+    pub delta: Vector3<f64>,
+    /// Its rate `δ'` \[m/s\] relative to the chassis, chassis frame.
+    pub delta_rate: Vector3<f64>,
 }
 
 impl State {
-    /// Number of castors in a state vector of length `S` (checked at
-    /// compile time).
+    /// Number of castors and whether the springs are there in a state
+    /// vector of length `S` (checked at compile time): without the springs
+    /// up to [`MAX_CASTORS`], beyond that the springs' six and 2 or 4
+    /// castors (module doc).
     #[inline]
-    pub const fn castors<const S: usize>() -> usize {
+    pub const fn layout<const S: usize>() -> (usize, bool) {
         const {
             assert!(S >= CHASSIS_AND_WHEELS, "shorter than the chassis and wheels");
-            let castors = (S - CHASSIS_AND_WHEELS) / 2;
-            assert!(len(castors) == S && castors <= MAX_CASTORS, "no castor layout");
+            let (castors, springs) = Self::decode(S);
+            assert!(len(castors, springs) == S && castors <= MAX_CASTORS, "no castor layout");
         }
-        (S - CHASSIS_AND_WHEELS) / 2
+        Self::decode(S)
+    }
+
+    const fn decode(s: usize) -> (usize, bool) {
+        let rest = s - CHASSIS_AND_WHEELS;
+        if rest / 2 <= MAX_CASTORS {
+            (rest / 2, false)
+        } else {
+            ((rest - SPRINGS) / 2, true)
+        }
     }
 
     /// Reads the named state from the flat vector `y` of `castors` castors
-    /// (`y.len() == len(castors)`).
+    /// and the `springs`' states (`y.len() == len(castors, springs)`).
     #[inline]
-    pub fn from_slice(y: &[f64], castors: usize) -> Self {
+    pub fn from_slice(y: &[f64], castors: usize, springs: bool) -> Self {
         let c = CHASSIS_AND_WHEELS;
         let mut swivel = [0.0; MAX_CASTORS];
         let mut swivel_rate = [0.0; MAX_CASTORS];
         swivel[..castors].copy_from_slice(&y[c..c + castors]);
         swivel_rate[..castors].copy_from_slice(&y[c + castors..c + 2 * castors]);
+        let (mut delta, mut delta_rate) = (Vector3::zeros(), Vector3::zeros());
+        if springs {
+            let d = c + 2 * castors;
+            delta = Vector3::new(y[d], y[d + 1], y[d + 2]);
+            delta_rate = Vector3::new(y[d + 3], y[d + 4], y[d + 5]);
+        }
         Self {
             r: Vector3::new(y[0], y[1], y[2]),
             q: Quaternion::new(y[3], y[4], y[5], y[6]),
@@ -111,13 +182,15 @@ impl State {
             spin: [y[13], y[14]],
             swivel,
             swivel_rate,
+            delta,
+            delta_rate,
         }
     }
 
-    /// Writes the flat vector of `castors` castors into `y`
-    /// (`y.len() == len(castors)`).
+    /// Writes the flat vector of `castors` castors and the `springs`'
+    /// states into `y` (`y.len() == len(castors, springs)`).
     #[inline]
-    pub fn write(&self, y: &mut [f64], castors: usize) {
+    pub fn write(&self, y: &mut [f64], castors: usize, springs: bool) {
         let (q, c) = (&self.q, CHASSIS_AND_WHEELS);
         y[..c].copy_from_slice(&[
             self.r.x,
@@ -138,19 +211,26 @@ impl State {
         ]);
         y[c..c + castors].copy_from_slice(&self.swivel[..castors]);
         y[c + castors..c + 2 * castors].copy_from_slice(&self.swivel_rate[..castors]);
+        if springs {
+            let (d, e) = (&self.delta, &self.delta_rate);
+            let at = c + 2 * castors;
+            y[at..at + SPRINGS].copy_from_slice(&[d.x, d.y, d.z, e.x, e.y, e.z]);
+        }
     }
 
     /// Reads the named state from the integrator's vector.
     #[inline]
     pub fn from_vector<const S: usize>(y: &SVector<f64, S>) -> Self {
-        Self::from_slice(y.as_slice(), Self::castors::<S>())
+        let (castors, springs) = Self::layout::<S>();
+        Self::from_slice(y.as_slice(), castors, springs)
     }
 
     /// Writes the integrator's vector.
     #[inline]
     pub fn to_vector<const S: usize>(&self) -> SVector<f64, S> {
         let mut y = SVector::<f64, S>::zeros();
-        self.write(y.as_mut_slice(), Self::castors::<S>());
+        let (castors, springs) = Self::layout::<S>();
+        self.write(y.as_mut_slice(), castors, springs);
         y
     }
 }
@@ -180,7 +260,7 @@ mod tests {
 
     #[test]
     fn four_castors_put_their_angles_then_their_rates_after_the_wheels() {
-        assert_eq!((len(2), len(4), MAX_LEN), (19, 23, 23));
+        assert_eq!((len(2, false), len(4, false)), (19, 23));
         const S: usize = 23;
         let y = SVector::<f64, S>::from_fn(|i, _| i as f64);
         let s = State::from_vector(&y);
@@ -191,5 +271,34 @@ mod tests {
         assert_eq!(name(four, 18), "rear-right castor swivel angle [rad]");
         assert_eq!(name(four, 19), "front-left castor swivel rate [rad/s]");
         assert_eq!(name(four, 22), "rear-right castor swivel rate [rad/s]");
+    }
+}
+
+#[cfg(test)]
+mod spring_tests {
+    use super::*;
+
+    #[test]
+    fn the_springs_states_follow_the_castors_and_name_their_layout() {
+        assert_eq!((len(2, true), len(4, true), MAX_LEN), (25, 29, 29));
+        assert_eq!(State::layout::<19>(), (2, false));
+        assert_eq!(State::layout::<23>(), (4, false));
+        assert_eq!(State::layout::<25>(), (2, true));
+        assert_eq!(State::layout::<29>(), (4, true));
+        const S: usize = 29;
+        let y = SVector::<f64, S>::from_fn(|i, _| i as f64);
+        let s = State::from_vector(&y);
+        assert_eq!(s.swivel_rate, [19.0, 20.0, 21.0, 22.0]);
+        assert_eq!(s.delta, Vector3::new(23.0, 24.0, 25.0));
+        assert_eq!(s.delta_rate, Vector3::new(26.0, 27.0, 28.0));
+        assert_eq!(s.to_vector::<S>(), y);
+        // Without the springs their states are zero and not written.
+        let rigid = State::from_vector(&SVector::<f64, 19>::from_fn(|i, _| i as f64));
+        assert_eq!((rigid.delta, rigid.delta_rate), (Vector3::zeros(), Vector3::zeros()));
+        let merged = CastorLayout::Merged;
+        assert_eq!(name(merged, 18), "rear castor swivel rate [rad/s]");
+        assert_eq!(name(merged, 19), "upper volume deflection x [m]");
+        assert_eq!(name(merged, 24), "upper volume deflection rate z [m/s]");
+        assert_eq!(name(CastorLayout::Four, 25), "upper volume deflection z [m]");
     }
 }

@@ -4,11 +4,12 @@
 //! whole run under 0.5 s. The same with the real robot's four castors
 //! (`castor_layout = four`, 23 states instead of 19), and with castor
 //! friction on (the closed loop's setting: the swivels' stiction is the
-//! stiffest mode). Prints the internal
+//! stiffest mode), and with the upper volume on its springs (25 states).
+//! Prints the internal
 //! steps and right-hand-side evaluations of one run of each.
 #![allow(non_snake_case)]
 
-use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout};
+use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout, UpperVolumeSprings};
 use agv_models::environment::{Slope, Tow};
 use agv_models::inverse::InverseModel;
 use agv_models::kinematics::Pose;
@@ -44,10 +45,13 @@ fn test_4(c: &mut Criterion) {
     let torques = recorded_torques();
     let four = BodyParameters { castor_layout: CastorLayout::Four, ..Default::default() };
     let friction = BodyParameters { castor_friction: true, ..Default::default() };
+    let springs = UpperVolumeSprings { enabled: true, ..Default::default() };
+    let springs = BodyParameters { springs, ..Default::default() };
     let cases = [
         ("test 4 (24.49 s simulated)", BodyParameters::default()),
         ("test 4, four castors (24.49 s simulated)", four),
         ("test 4, castor friction (24.49 s simulated)", friction),
+        ("test 4, upper volume springs (24.49 s simulated)", springs),
     ];
     for (name, params) in cases {
         let stats = run(&torques, params).stats();

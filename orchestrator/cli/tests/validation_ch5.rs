@@ -128,6 +128,20 @@ fn test_4_ends_on_the_nominal_pose() {
     assert_agrees("test 4", &[], TEST_4.0, TEST_4.1);
 }
 
+/// Test 4 with the upper volume on its springs (AgvBody's
+/// `upper_volume_springs`, the default 5e5 N/m and damping ratio 0.2): the
+/// inverse model has no springs, so they are one more term the models do
+/// not share. Stiff, they move the end by tens of micrometres (the body
+/// module's `test_4_on_the_springs_ends_within_the_ch5_bounds`: 35 µm),
+/// so test 4's bounds hold unchanged.
+#[test]
+fn test_4_with_the_upper_volume_springs_ends_on_the_nominal_pose() {
+    let springs = ["--set", "body.upper_volume_springs=true"];
+    let end = assert_agrees("test 4, upper volume springs", &springs, TEST_4.0, TEST_4.1);
+    let rigid = scenario("test 4", &[]);
+    assert!(moved(&end, &rigid) < 1e-3, "{}", moved(&end, &rigid));
+}
+
 /// Tests 6a-6d change one figure of test 4's turn: its bounds hold, but
 /// for 6a's position. 6a is the longest turn (31 s at 0.05 rad/s, 44.6 m
 /// in all): a yaw moment the models do not share would make it drift, and

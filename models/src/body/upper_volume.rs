@@ -182,14 +182,15 @@ mod tests {
     #[test]
     fn a_deflection_held_in_a_spinning_chassis_needs_the_centripetal_force() {
         // The chassis spins at w about z, not accelerating otherwise; the
-        // upper volume held at ρ on a circle: a_m = −w² ρ_h, so δ'' = 0
-        // when the spring force is M a_m (gravity carried too).
+        // upper volume held at ρ on a circle: a_m = w × (w × ρ) = −w² ρ_h,
+        // so δ'' = 0 when the springs give M (a_m − g).
         let s = springs();
         let w = Vector3::new(0.0, 0.0, 2.0);
         let rot = Matrix3::identity();
         let g = Vector3::new(0.0, 0.0, -9.81);
         let rho = s.rest; // chassis mass centre at the origin, δ = 0
-        let needed = (-w.cross(&w.cross(&rho)) - g) * s.mass;
+        let needed = (w.cross(&w.cross(&rho)) - g) * s.mass;
+        assert_eq!(w.cross(&w.cross(&rho)), Vector3::new(-0.4, 0.0, 0.0));
         let r = Reaction { rho, force: needed };
         let zero = Vector3::zeros();
         let acc = s.deflection_acceleration(&r, &rot, &g, &w, &zero, &zero);

@@ -414,9 +414,9 @@ mod tests {
             }
         }
         // g; the driving wheel's 6; the castor's 10; the base's 6; the upper
-        // volume's 5; the ratio and 3 inertias; the vertical friction; two
-        // contacts of 8.
-        assert_eq!(count, 1 + 6 + 10 + 6 + 5 + 4 + 1 + 2 * 8);
+        // volume's 5; the ratio and 3 inertias; the vertical friction's 3;
+        // two contacts of 8.
+        assert_eq!(count, 1 + 6 + 10 + 6 + 5 + 4 + 3 + 2 * 8);
         m.initialize().unwrap();
         steps(&mut m, 1000, 1e-3);
 

@@ -22,7 +22,8 @@
 //! `hitch`; the whole `transmission` (ratio, stiction zone, rotor inertias
 //! behind the spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)` of eq.
 //! 4.18, and each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`);
-//! `vertical_friction.c`; the `bearing` friction of eq. 4.4-4.5, used when
+//! the whole `vertical_friction` (test 5b's slope `c`, test 5a's Coulomb
+//! `mu_coulomb` on `R_contact`); the `bearing` friction of eq. 4.4-4.5, used when
 //! `bearing_friction` is on; the stiffness `k` and exponent `e` of both
 //! contacts (their static penetrations pitch the robot onto its castor);
 //! and the safety check's friction coefficient, the driving wheel's
@@ -321,7 +322,7 @@ impl CoSimModel for InverseDynamicsFmu {
                     base x, y: sums of the wheels' traction and lateral forces; lateral force shared equally (f_c1y = f_c2y)\n\
                     base pitch: castor force f_t3z (front castor if it comes out >= 0, else rear), touching b_c behind its swivel at +-L1, trailing the motion\n\
                     castors: mass m_c each at its trailing wheel centre; rest pitch theta = (lift - delta_w + delta_c) / x_c onto the castor (eq. 3.1 at rest)\n\
-                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -c omega Fz)\n\
+                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -(c omega + mu_coulomb R_contact tanh(omega / 0.01)) Fz)\n\
                     wheel spin (eq. 4.22): tau_i = J_spin theta_ddot_i + R f_cix + tau_ai,  J_spin = J_w + n^2 (J_mot + J_rid) (eq. 4.18)\n\
                     tau_mi = tau_i / n + tau_f(n theta_dot_i)   (eq. 6.6 friction at the motor side)\n\
                     bearing friction tau_ai (eq. 4.4-4.5), if on: fixed point inside the solve\n\
@@ -583,8 +584,9 @@ mod tests {
         }
         // g; the wheel's 4; the castor's 5; the base's 4; the upper
         // volume's 5; the hitch's 3; the transmission's 9; the bearing's 6;
-        // c; the wheel contact's k, e, mu_s; the castor contact's k, e.
-        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 1 + 3 + 2);
+        // the vertical friction's 3; the wheel contact's k, e, mu_s; the
+        // castor contact's k, e.
+        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 3 + 3 + 2);
         m.initialize().unwrap();
         let proto_model = InverseModel::new(&proto);
         assert_eq!(m.model, proto_model);

@@ -53,7 +53,7 @@
 //! v_p   = v(p) + θ' a × (p − c)                   chassis motion and spin
 //! slip  = [v_p · t_1, v_p · t_2]
 //! F_t   = mu_scale Contact::friction_force(slip, F_n)     (ch. 3.1.2)
-//! T_z   = mu_scale VerticalFriction::torque(ω·n, F_n)   about n (test 5b)
+//! T_z   = mu_scale VerticalFriction::torque(ω·n, F_n)   about n (tests 5a-5b)
 //! ```
 //!
 //! `p` lies on the undeformed rim, at radius `R` from the axle, so rolling
@@ -62,7 +62,8 @@
 //! Friction acts at `p` with the total normal force: spreading it over the
 //! two edges would add a spin torque of the width (`2 · ½ F_n 1.5 μ_s/v_s ·
 //! (s/2)² ω`, six times test 5b's `c F_n ω`), while the patch's spin
-//! resistance is the thesis's lumped `T_z`. `mu_scale` scales every friction
+//! resistance is the thesis's lumped `T_z`, the inverse model's law (test
+//! 5b's linear arm, test 5a's Coulomb one as an option). `mu_scale` scales every friction
 //! of the patch (a drop of grip lowers `μ` of both; the thesis reads `c` as
 //! `μ R_contact`).
 
@@ -194,6 +195,9 @@ pub fn driving_wheel(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::environment::Tow;
+    use crate::inverse::InverseModel;
+    use crate::kinematics::Motion;
     use crate::robot::Robot;
     use crate::testing::{assert_close, assert_rel};
 
@@ -284,5 +288,27 @@ mod tests {
         let load = driving_wheel(&rim, &c, &vf, 1.0, 0.0, &w, |_| Vector3::zeros());
         assert_rel(load.torque.z, -vf.c * 0.35 * load.F_n, 1e-12);
         assert_eq!((load.torque.x, load.torque.y), (0.0, 0.0));
+    }
+
+    #[test]
+    fn the_forward_and_the_inverse_model_feel_the_same_vertical_friction() {
+        // Both arms on (test 5b's slope, test 5a's Coulomb coefficient), in
+        // a turn that speeds up: the inverse model's normal force on the
+        // left wheel, pressed into the forward model's rim at its yaw rate.
+        let mut robot = Robot::design();
+        robot.vertical_friction.mu_coulomb = robot.wheel_contact.mu_d;
+        let (c, vf) = (robot.wheel_contact, robot.vertical_friction);
+        let inverse = InverseModel::new(&robot);
+        let turn = Motion { v: 0.8, v_dot: 0.2, omega: 0.3, omega_dot: -0.5 };
+        let f = inverse.solve(&turn, [0.0, 0.0, -robot.g], &Tow::default()).forces;
+        // The wheel's yaw balance, I_wxx omega_dot = tau_c1z - tau_t1z.
+        let tau_c1z = f.tau_t1[2] + inverse.I_wxx * turn.omega_dot;
+        let rim = level(R - c.static_penetration(f.f_c1[2]));
+        let w = Vector3::new(0.0, 0.0, turn.omega);
+        let load = driving_wheel(&rim, &c, &vf, 1.0, 0.0, &w, |_| Vector3::zeros());
+        assert_rel(load.F_n, f.f_c1[2], 1e-9);
+        assert_rel(load.torque.z, tau_c1z, 1e-9);
+        // By hand: (0.009 · 0.3 + 0.1 · 0.02 · tanh 30) f_c1z.
+        assert_rel(load.torque.z, -(0.0027 + 0.002) * f.f_c1[2], 1e-9);
     }
 }

@@ -1,9 +1,35 @@
-//! Vertical friction torque at a driving wheel's contact (test 5b, DESIGN
-//! §8), and the spinning-wheel tests of ch. 3.3 that support its slope.
+//! Vertical friction torque at a driving wheel's contact (tests 5a and 5b,
+//! DESIGN §8), and the spinning-wheel tests of ch. 3.3 that support its slope.
 //!
-//! At a driving wheel's patch the thesis's models use `μ_v = c ω` and the
-//! torque `T_z = −μ_v f_cz = −c ω f_cz` about `n`, opposing the wheel's yaw
-//! rate `ω` relative to the ground ([`VerticalFriction::torque`]).
+//! At a driving wheel's patch the thesis's models use a friction arm `μ_v`
+//! and the torque `T_z = −μ_v f_cz` about `n`, opposing the wheel's yaw rate
+//! `ω` relative to the ground ([`VerticalFriction::torque`]). The thesis
+//! tried two arms, and both are here, added:
+//!
+//! ```text
+//! μ_v = c ω + μ_C R_contact s(ω),     s(ω) = tanh(ω / ω_C),  ω_C = 0.01 rad/s
+//! ```
+//!
+//! - Test 5b's linear arm `c ω` (`c = 0.009 m·s/rad`, the default): the one
+//!   that matched Adams.
+//! - Test 5a's Coulomb arm `μ_C R_contact`: a constant friction coefficient
+//!   (the contact's dynamic `μ_d = 0.1`, since Adams's stiction transition is
+//!   at a very low `ω`) on the radius `R_contact = 0.02 m` of a circular
+//!   patch, the same reading `c = μ R_contact` test 5b gives its slope. Off
+//!   by default (`μ_C = 0`); test 5a is `c = 0`, `μ_C = 0.1`.
+//!
+//! The arm depends on `ω` alone, so the torque stays linear in the normal
+//! force and the inverse model solves it with `f_cz` in closed form.
+//!
+//! The sign is smoothed so the forward model's right-hand side stays
+//! continuous (a jump at `ω = 0` would stall its step-size control) and the
+//! robot at rest feels no torque. [`OMEGA_COULOMB`] = 0.01 rad/s is a fifth
+//! of the slowest turn of the thesis's profiles (test 6a's 0.05 rad/s, where
+//! `tanh 5` is 0.9999), so at the turning rates of ch. 5 the torque is test
+//! 5a's constant `μ_d R_contact f_cz` within 1e-4; its slope at rest, `μ_C
+//! R_contact f_cz / ω_C ≈ 60 N·m·s/rad` per wheel, damps the yaw (about 4.3
+//! kg·m²) at about 30 1/s, far below the contact modes the forward model's
+//! step already resolves (about 2100 1/s, `body::integration`).
 //!
 //! # Ch. 3.3's spinning wheel
 //!
@@ -37,39 +63,60 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Vertical friction torque at a driving wheel's contact (thesis ch. 5, test
-/// 5b; DESIGN §8): `μ_v = c ω`, torque `μ_v f_cz`, opposing the yaw rate `ω`.
+/// Yaw rate `ω_C` [rad/s] of the Coulomb arm's smoothed sign `tanh(ω/ω_C)`
+/// (module doc).
+pub const OMEGA_COULOMB: f64 = 0.01;
+
+/// Vertical friction torque at a driving wheel's contact (thesis ch. 5,
+/// tests 5a and 5b; DESIGN §8): the arm `μ_v = c ω + μ_C R_contact
+/// tanh(ω/ω_C)`, torque `μ_v f_cz`, opposing the yaw rate `ω`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct VerticalFriction {
-    /// Slope `c` [m·s/rad], tuned against Adams. The thesis reads it as `c =
-    /// μ R_contact` with a circular footprint `R_contact = 0.02 m` and `μ =
-    /// 0.45`.
+    /// Slope `c` [m·s/rad] of the linear arm (test 5b), tuned against Adams.
+    /// The thesis reads it as `c = μ R_contact` with `μ = 0.45`.
     pub c: f64,
+    /// Coulomb coefficient `μ_C` \[1\] of the constant arm (test 5a: the
+    /// contact's `μ_d = 0.1`); 0, the default, turns it off.
+    pub mu_coulomb: f64,
+    /// Radius `R_contact` \[m\] of the circular contact patch, the Coulomb
+    /// arm's lever (test 5b: 0.02 m).
+    pub R_contact: f64,
 }
 
 impl Default for VerticalFriction {
-    /// Test 5b: `c = 0.009 m·s/rad`.
+    /// Test 5b: `c = 0.009 m·s/rad`, no Coulomb arm, `R_contact = 0.02 m`.
     fn default() -> Self {
-        Self { c: 0.009 }
+        Self { c: 0.009, mu_coulomb: 0.0, R_contact: 0.02 }
     }
 }
 
 impl VerticalFriction {
-    /// Checks `c` finite and `>= 0`.
+    /// Test 5a's law: the Coulomb arm `μ_d R_contact` alone (`c = 0`),
+    /// with the driving wheels' dynamic coefficient `mu_d` (0.1).
+    pub fn test_5a(mu_d: f64) -> Self {
+        Self { c: 0.0, mu_coulomb: mu_d, ..Self::default() }
+    }
+
+    /// Checks `c`, `mu_coulomb`, `R_contact` finite and `>= 0`; the error
+    /// names the first bad field.
     pub fn validate(&self) -> Result<(), String> {
-        crate::non_negative("c", self.c)
+        crate::non_negative("c", self.c)?;
+        crate::non_negative("mu_coulomb", self.mu_coulomb)?;
+        crate::non_negative("R_contact", self.R_contact)
     }
 
-    /// Friction arm `μ_v = c ω` \[m\] at yaw rate `omega` [rad/s].
+    /// Friction arm `μ_v = c ω + μ_C R_contact tanh(ω/ω_C)` \[m\] at yaw
+    /// rate `omega` [rad/s].
+    #[inline]
     pub fn mu_v(&self, omega: f64) -> f64 {
-        self.c * omega
+        self.c * omega + self.mu_coulomb * self.R_contact * (omega / OMEGA_COULOMB).tanh()
     }
 
-    /// Vertical friction torque `T_z = −c ω f_cz` [N·m] on a driving wheel
-    /// about the ground normal (test 5b, DESIGN §8), for its yaw rate
-    /// `omega` [rad/s] relative to the ground and its normal force `f_cz`
-    /// \[N\]: it opposes the rotation.
+    /// Vertical friction torque `T_z = −μ_v(ω) f_cz` [N·m] on a driving
+    /// wheel about the ground normal (tests 5a-5b, DESIGN §8), for its yaw
+    /// rate `omega` [rad/s] relative to the ground and its normal force
+    /// `f_cz` \[N\]: it opposes the rotation.
     #[inline]
     pub fn torque(&self, omega: f64, f_cz: f64) -> f64 {
         -self.mu_v(omega) * f_cz
@@ -79,7 +126,7 @@ impl VerticalFriction {
 #[cfg(test)]
 mod tests {
     use crate::contact::tests::{cm_contact, DEG, M_3_2, R_3_2};
-    use crate::contact::Contact;
+    use crate::contact::{Contact, VerticalFriction};
     use crate::robot::{Robot, G};
     use crate::testing::{assert_close, assert_rel};
 
@@ -94,6 +141,44 @@ mod tests {
             assert_eq!(f.torque(-omega, 300.0), -T);
         }
         assert_eq!(f.torque(0.3, 0.0), 0.0);
+    }
+
+    #[test]
+    fn coulomb_arm_by_hand() {
+        let both = VerticalFriction { c: 0.009, mu_coulomb: 0.1, R_contact: 0.02 };
+        // At 0.35 rad/s on 296.26 N: tanh(35) = 1 to double precision, so
+        // (0.009 · 0.35 + 0.1 · 0.02) · 296.26 = 0.0051500 · 296.26.
+        assert_close(both.torque(0.35, 296.26), -0.00515 * 296.26, 1e-12);
+        // At the transition speed ω_C = 0.01 rad/s: tanh 1 = 0.76159 41559 6.
+        let coulomb = VerticalFriction::test_5a(0.1);
+        assert_close(coulomb.torque(0.01, 300.0), -0.1 * 0.02 * 0.7615941559557649 * 300.0, 1e-15);
+        // At test 6a's 0.05 rad/s, within 1e-4 of the constant 0.6 N·m.
+        let T = coulomb.torque(0.05, 300.0);
+        assert!((T + 0.6).abs() < 1e-4 * 0.6 && T > -0.6, "{T}");
+        // At rest nothing; odd in ω; continuous through 0 with slope μ R f/ω_C.
+        assert_eq!(coulomb.torque(0.0, 300.0), 0.0);
+        for omega in [-0.3, -1e-3, 1e-6, 0.02, 1.0] {
+            assert_eq!(coulomb.torque(-omega, 300.0), -coulomb.torque(omega, 300.0));
+            assert!(coulomb.torque(omega, 300.0) * omega < 0.0, "at {omega} rad/s");
+        }
+        assert_close(coulomb.torque(1e-7, 300.0) / 1e-7, -0.1 * 0.02 * 300.0 / 0.01, 1e-6);
+        // Linear in the normal force at any ω (the inverse model's solve).
+        for omega in [0.003, 0.2] {
+            let f = |f_cz| both.torque(omega, f_cz);
+            assert_close(f(250.0) + f(50.0), f(300.0), 1e-15);
+        }
+    }
+
+    #[test]
+    fn negative_coefficients_are_refused_by_name() {
+        let bad = |edit: fn(&mut VerticalFriction)| {
+            let mut f = VerticalFriction::default();
+            edit(&mut f);
+            f.validate().unwrap_err()
+        };
+        assert!(bad(|f| f.mu_coulomb = -0.1).starts_with("mu_coulomb "));
+        assert!(bad(|f| f.R_contact = f64::NAN).starts_with("R_contact "));
+        assert_eq!(VerticalFriction::test_5a(0.1).validate(), Ok(()));
     }
 
     // --- Ch. 3.3 ---------------------------------------------------------

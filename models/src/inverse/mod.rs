@@ -68,8 +68,11 @@
 //!   wheel's and rotor's inertia torque and the bearing friction. This is
 //!   what the forward model `AgvBody` applies, so the two models agree.
 //! - The vertical friction torque at each driving wheel's contact is
-//!   `tau_ciz = -c omega f_ciz` (DESIGN section 8): linear in the unknown
-//!   normal force, so it is solved with it, not lagged.
+//!   `tau_ciz = -mu_v(omega) f_ciz` with the forward model's arm `mu_v = c
+//!   omega + mu_C R_contact tanh(omega/omega_C)` ([`VerticalFriction`]: test
+//!   5b's linear law, DESIGN section 8, and test 5a's Coulomb one as an
+//!   option): linear in the unknown normal force, so it is solved with it,
+//!   not lagged.
 //! - The bearing friction of eq. 4.4-4.5 depends on the joint forces it
 //!   changes; it is resolved by fixed-point iteration inside the solve
 //!   (the thesis lagged it one sample). It is off by default: in the
@@ -87,7 +90,7 @@ mod solve;
 mod tests;
 
 use crate::gearbox::TransmissionFriction;
-use crate::robot::{BearingFriction, Robot, Wheel};
+use crate::robot::{BearingFriction, Robot, VerticalFriction, Wheel};
 use serde::{Deserialize, Serialize};
 
 pub use castors::Castors;
@@ -130,8 +133,9 @@ pub struct InverseModel {
     pub J_spin: f64,
     /// Gravity [m/s^2].
     pub g: f64,
-    /// Vertical friction torque coefficient `c` [m s/rad] (test 5b).
-    pub c_v: f64,
+    /// Vertical friction torque at the driving wheels' contacts (tests
+    /// 5a-5b).
+    pub vertical_friction: VerticalFriction,
     /// Motor + gearbox friction at the motor side (eq. 6.6) of the left and
     /// right drive, for `tau_m`.
     pub transmission: [TransmissionFriction; 2],
@@ -176,7 +180,7 @@ impl InverseModel {
             n,
             J_spin: robot.J_tot(),
             g: robot.g,
-            c_v: robot.vertical_friction.c,
+            vertical_friction: robot.vertical_friction,
             transmission: [t.friction(Wheel::Left), t.friction(Wheel::Right)],
             bearing: None,
             mu_s: robot.wheel_contact.mu_s,
@@ -185,10 +189,10 @@ impl InverseModel {
         }
     }
 
-    /// Checks the constants: masses, inertias, `c_v`, the torque limit and
+    /// Checks the constants: masses, inertias, the torque limit and
     /// the castors' trail and lift `>= 0`; `R`, `b1`, `L1`, `n`, `g`, `mu_s`
-    /// `> 0`; the margin in
-    /// [0, 1); the friction lines valid. The error names the constant.
+    /// `> 0`; the margin in [0, 1); the friction lines and the vertical
+    /// friction valid. The error names the constant.
     pub fn validate(&self) -> Result<(), String> {
         for (name, value) in [
             ("M_m", self.M_m),
@@ -199,7 +203,6 @@ impl InverseModel {
             ("I_wxx", self.I_wxx),
             ("I_wyy", self.I_wyy),
             ("J_spin", self.J_spin),
-            ("c_v", self.c_v),
             ("tau_m_max", self.tau_m_max),
             ("m_c", self.castors.m_c),
             ("b_c", self.castors.b_c),
@@ -231,6 +234,7 @@ impl InverseModel {
             crate::require(value.is_finite(), name, value, "finite")?;
         }
         crate::require((0.0..1.0).contains(&self.margin), "margin", self.margin, "in [0, 1)")?;
+        self.vertical_friction.validate().map_err(|e| format!("vertical_friction.{e}"))?;
         for friction in &self.transmission {
             friction.validate()?;
         }

@@ -129,8 +129,8 @@ impl InverseModel {
             let f_cz = [f_tz[0] - self.m_w * g3, f_tz[1] - self.m_w * g3];
             // Wheel yaw: vertical friction torque at the contact, opposing omega.
             let tau_tz = [
-                -self.c_v * w * f_cz[0] - self.I_wxx * w_dot,
-                -self.c_v * w * f_cz[1] - self.I_wxx * w_dot,
+                self.vertical_friction.torque(w, f_cz[0]) - self.I_wxx * w_dot,
+                self.vertical_friction.torque(w, f_cz[1]) - self.I_wxx * w_dot,
             ];
             // Base yaw gives the difference of the traction forces.
             let yaw = tau_tz[0] + tau_tz[1] + tow.tau_tLz + tau_tmz - d * (f_ty[0] + f_ty[1])

@@ -155,6 +155,8 @@ fn the_yaw_moments_balance_for_the_whole_robot_in_any_motion() {
     m.castors.lift = 0.0;
     m.castors.wheel_contact.k *= 1e12;
     m.castors.castor_contact.k *= 1e12;
+    // Both arms of the vertical friction (test 5b's linear, test 5a's Coulomb).
+    m.vertical_friction.mu_coulomb = 0.1;
     let tow = Tow { f_tLx: -40.0, f_tLy: 7.0, tau_tLz: 3.0 };
     let g = Slope { angle: 0.05, fall_direction: 2.0 }.gravity(9.81, 0.7);
     let (v, v_dot, w, w_dot) = (0.8, 0.6, 0.4, -0.9);
@@ -178,12 +180,45 @@ fn the_yaw_moments_balance_for_the_whole_robot_in_any_motion() {
         masses.into_iter().map(angular).sum::<f64>() + (m.I_bzz + m.I_mzz + 2.0 * m.I_wxx) * w_dot;
     let gravity: f64 = masses.into_iter().map(|(mass, x, y)| mass * (x * g[1] - y * g[0])).sum();
     let (x_h, y_h) = (m.d + m.x_L, m.y_L);
-    let vertical_friction = -m.c_v * w * (f.f_c1[2] + f.f_c2[2]);
+    let vf = m.vertical_friction;
+    let arm = vf.c * w + vf.mu_coulomb * vf.R_contact * (w / 0.01).tanh();
+    let vertical_friction = -arm * (f.f_c1[2] + f.f_c2[2]);
     let moments = m.b1 * (f.f_c2[0] - f.f_c1[0]) + vertical_friction + x_h * tow.f_tLy
         - y_h * tow.f_tLx
         + tow.tau_tLz
         + gravity;
     assert!((moments - change).abs() < 1e-9, "{moments} vs {change}");
+}
+
+/// Test 5a's law (`c = 0`, the Coulomb arm with `mu_d = 0.1` on `R_contact
+/// = 0.02 m`) in a steady turn of a robot with every mass on the axle line
+/// (no `x_m`, `y_m`, point castors, stiff contacts): nothing loads the
+/// castor, the wheels carry the whole weight `M g` = 639.81 N (DESIGN
+/// section 8), and the only yaw moments are the traction forces' and the
+/// vertical friction's, the constant `mu_d R_contact f_cz` at each wheel.
+#[test]
+fn test_5a_coulomb_friction_is_constant_in_a_turn() {
+    let robot = Robot::design().with_point_castors();
+    let mut m = InverseModel::new(&robot);
+    (m.x_m, m.y_m) = (0.0, 0.0);
+    m.castors.wheel_contact.k *= 1e12;
+    m.castors.castor_contact.k *= 1e12;
+    m.vertical_friction = VerticalFriction::test_5a(robot.wheel_contact.mu_d);
+    assert_eq!((m.vertical_friction.c, m.vertical_friction.mu_coulomb), (0.0, 0.1));
+    let weight = 65.22 * 9.81;
+    for (v, omega) in [(1.0, 0.35), (0.5, 0.25), (0.2, -0.3)] {
+        let f = m.solve(&motion(v, 0.0, omega, 0.0), FLAT, &Tow::default()).forces;
+        assert!(f.f_t3z.abs() < 1e-9, "{}", f.f_t3z);
+        assert!((f.f_c1[2] + f.f_c2[2] - weight).abs() < 1e-9);
+        // Each wheel's yaw (I_wxx omega_dot = 0): tau_tiz = tau_ciz.
+        for (tau, f_cz) in [(f.tau_t1[2], f.f_c1[2]), (f.tau_t2[2], f.f_c2[2])] {
+            let constant = -omega.signum() * 0.1 * 0.02 * f_cz;
+            assert!((tau - constant).abs() < 1e-12, "{tau} vs {constant} at {omega} rad/s");
+        }
+        // The base's yaw: the traction forces hold 0.002 m · 639.81 N.
+        let held = m.b1 * (f.f_c2[0] - f.f_c1[0]);
+        assert!((held - omega.signum() * 0.002 * weight).abs() < 1e-9, "{held}");
+    }
 }
 
 #[test]

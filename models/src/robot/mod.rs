@@ -129,7 +129,7 @@ pub struct Robot {
     pub transmission: Transmission,
     /// Wheel-bearing friction of the design model (eq. 4.4–4.5).
     pub bearing: BearingFriction,
-    /// Vertical friction torque at the driving wheels' contacts (test 5b).
+    /// Vertical friction torque at the driving wheels' contacts (tests 5a-5b).
     pub vertical_friction: VerticalFriction,
     /// Driving wheel–ground contact (table 3.11).
     pub wheel_contact: Contact,

@@ -184,11 +184,21 @@ pub static QUANTITIES: &[Quantity] = &[
     quantity!(bearing.mu_s, "", "bearing static coefficient mu_s (eq. 4.5)"),
     quantity!(bearing.v_t, "rad/s", "bearing friction's tanh velocity scale v_t (eq. 4.5)"),
     quantity!(bearing.v_sp, "rad/s", "wheel speed v_sp of the bearing's stiction peak (eq. 4.5)"),
-    // ---- vertical friction at the driving wheels (test 5b) ----
+    // ---- vertical friction at the driving wheels (tests 5a, 5b) ----
     quantity!(
         vertical_friction.c,
         "m.s/rad",
-        "slope c of the vertical friction arm mu_v = c omega (test 5b)"
+        "slope c of the vertical friction arm mu_v = c omega + mu_C R_contact s(omega) (test 5b)"
+    ),
+    quantity!(
+        vertical_friction.mu_coulomb,
+        "",
+        "Coulomb coefficient mu_C of the vertical friction arm (test 5a: mu_d = 0.1; 0: off)"
+    ),
+    quantity!(
+        vertical_friction.R_contact,
+        "m",
+        "radius R_contact of the circular contact patch, the Coulomb arm's lever (test 5b)"
     ),
     // ---- contacts (table 3.11) ----
     quantity!(

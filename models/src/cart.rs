@@ -27,7 +27,8 @@ impl Cart {
     /// What the cart hitched at `hitch` applies to the robot for `motion`
     /// with gravity `g_r` in the robot frame: eq. 4.25 solved for the
     /// robot's force and torque on the cart `(f_Lx, f_Ly, tau_Lz)`, and
-    /// eq. 4.26 `f_tL = -f_L`.
+    /// eq. 4.26 `f_tL = -f_L`. The hitch's height does not enter: the
+    /// robot's balances take its moment ([`Hitch::z_L_above_ground`]).
     pub fn tow(&self, m: &Motion, g_r: [f64; 3], hitch: &Hitch) -> Tow {
         let (x, y) = (hitch.x_L + self.x_mL, hitch.y_L + self.y_mL);
         let w2 = m.omega * m.omega;
@@ -56,7 +57,7 @@ mod tests {
     #[test]
     fn a_cart_resists_acceleration_with_its_inertia() {
         let cart = Cart { m_L: 200.0, ..Cart::default() };
-        let hitch = Hitch { x_L: -0.3, y_L: 0.0, z_L: 0.4 };
+        let hitch = Hitch { x_L: -0.3, ..Hitch::default() };
         let go = Motion { v: 0.5, v_dot: 0.4, omega: 0.0, omega_dot: 0.0 };
         let tow = cart.tow(&go, FLAT, &hitch);
         assert_eq!((tow.f_tLx, tow.f_tLy, tow.tau_tLz), (-80.0, 0.0, 0.0));
@@ -70,7 +71,7 @@ mod tests {
         // Mass centre 1 m behind the logic centre; turning left at 0.5 rad/s
         // at 0.5 m/s: acceleration v omega (left) - x omega^2 (forward).
         let cart = Cart { m_L: 100.0, I_Lzz: 30.0, x_mL: -0.7, y_mL: 0.0 };
-        let hitch = Hitch { x_L: -0.3, y_L: 0.0, z_L: 0.0 };
+        let hitch = Hitch { x_L: -0.3, z_L: 0.0, ..Hitch::default() };
         let turn = Motion { v: 0.5, v_dot: 0.0, omega: 0.5, omega_dot: 0.0 };
         let tow = cart.tow(&turn, FLAT, &hitch);
         assert!((tow.f_tLx + 100.0 * 0.25).abs() < 1e-12, "{}", tow.f_tLx);

@@ -77,10 +77,14 @@
 //!   changes; it is resolved by fixed-point iteration inside the solve
 //!   (the thesis lagged it one sample). It is off by default: in the
 //!   co-simulation the Gearbox unit carries the transmission losses.
-//! - The hitch height `z_L` is measured from the ground (the thesis measures
-//!   it from the base's mass centre, `R - h_b` = 47 mm higher): then `z_L`
-//!   is the arm of the tow force about the wheels' contact line, and a tow
-//!   at `z_L = 0` changes the traction forces but not the normal forces.
+//! - The model's hitch height `z_L` is measured from the ground: then it is
+//!   the arm of the tow force about the wheels' contact line, and a tow at
+//!   `z_L = 0` changes the traction forces but not the normal forces. The
+//!   thesis measures it from the base's mass centre (table A.4's `t_L^b`,
+//!   `R - h_b` = 47 mm above the ground); a robot file says which with
+//!   `hitch.z_L_from_base`, and [`InverseModel::new`] takes the height above
+//!   the ground from [`Hitch::z_L_above_ground`](crate::robot::Hitch), so
+//!   table A.6's 0.4 m from the base is 0.447 m here.
 #![allow(non_snake_case)]
 
 mod castors;
@@ -88,6 +92,8 @@ mod solution;
 mod solve;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_hitch;
 
 use crate::gearbox::TransmissionFriction;
 use crate::robot::{BearingFriction, Robot, VerticalFriction, Wheel};
@@ -124,7 +130,8 @@ pub struct InverseModel {
     /// [`Castors`]).
     pub castors: Castors,
     /// Hitch: ahead of and left of the base's mass centre, and its height
-    /// above the ground (see the module doc) \[m\].
+    /// above the ground whichever way the robot file measures it (see the
+    /// module doc) \[m\].
     pub x_L: f64,
     pub y_L: f64,
     pub z_L: f64,
@@ -176,7 +183,7 @@ impl InverseModel {
             castors: Castors::new(robot),
             x_L: robot.hitch.x_L,
             y_L: robot.hitch.y_L,
-            z_L: robot.hitch.z_L,
+            z_L: robot.hitch.z_L_above_ground(w.R, b.h_b),
             n,
             J_spin: robot.J_tot(),
             g: robot.g,

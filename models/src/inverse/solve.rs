@@ -27,7 +27,7 @@ impl InverseModel {
         cart: Option<&Cart>,
     ) -> (Solution, Tow) {
         let g = slope.gravity(self.g, psi);
-        let hitch = Hitch { x_L: self.x_L, y_L: self.y_L, z_L: self.z_L };
+        let hitch = Hitch { x_L: self.x_L, y_L: self.y_L, z_L: self.z_L, z_L_from_base: false };
         let tow = cart.map_or(Tow::default(), |c| c.tow(motion, g, &hitch));
         (self.solve(motion, g, &tow), tow)
     }

@@ -25,7 +25,8 @@
 //! R_1  left wheel centre at [0, +b1, 0] in R_a;  R_2  right wheel at [0, −b1, 0].
 //! R_3  castor joint, at x = −L1 from the base mass centre (see below).
 //! R_L  tow point (rod tip): x_L, y_L from R_b (A.4's t_L^b), but z_L above
-//!      the ground, not above R_b (see [`Hitch::z_L`]).
+//!      the ground, not above R_b, unless hitch.z_L_from_base says it is
+//!      A.4's (see [`Hitch::z_L`], [`Hitch::z_L_above_ground`]).
 //! ```
 //!
 //! "Forward" is +x: table 3.10's mass centre `x_m0 = +1.23 cm` is "in the

@@ -5,12 +5,13 @@
 //! left and right; the table the smaller of the two.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use crate::options::{load_robot, CartGeometry, ModelOptions};
+use crate::options::{hitch_line, load_robot, CartGeometry, ModelOptions};
 use crate::plot::{self, Chart, Series};
 use agv_models::envelope::{
     boundary, limits, Boundary, Limit, Limits, Orientation, Problem, Status, CAP,
 };
 use agv_models::environment::Slope;
+use agv_models::robot::Robot;
 use agvsim_engine::observer::write_number;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -159,7 +160,7 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
         draw_region(&o.out.join(&file), region, o.cruise)?;
         files.push(file);
     }
-    print_table(o, &robot_label(&o.model), &rows);
+    print_table(o, &robot_label(&o.model, &robot), &rows);
     println!(
         "{} load cases x 3 headings, {solves} solves: searched in {:.1} ms, {:.1} ms in all; \
          envelope.csv and {} SVGs (envelope_cart*_slope*_mu*.svg) in {}",
@@ -172,8 +173,8 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
     Ok(())
 }
 
-fn robot_label(m: &ModelOptions) -> String {
-    let mut label = format!("robot {}, margin {}", m.robot, m.margin);
+fn robot_label(m: &ModelOptions, robot: &Robot) -> String {
+    let mut label = format!("robot {} ({}), margin {}", m.robot, hitch_line(robot), m.margin);
     if m.tau_m_max > 0.0 {
         label += &format!(", |tau_m| <= {} N m", m.tau_m_max);
     }

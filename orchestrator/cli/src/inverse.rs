@@ -4,7 +4,9 @@
 //! verdict at every sample, into `inverse.csv` and five SVG plots.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use crate::options::{check, load_profile, slope, CartGeometry, ModelOptions};
+use crate::options::{
+    check, hitch_line, load_profile, load_robot, slope, CartGeometry, ModelOptions,
+};
 use crate::plot::{self, Chart, Series};
 use agv_models::environment::Tow;
 use agv_models::inverse::Solution;
@@ -158,7 +160,8 @@ impl Extreme {
 /// `agvsim inverse`: see the module doc.
 pub fn run(o: &InverseOptions) -> Result<(), String> {
     let profile = load_profile(&o.profile)?;
-    let model = o.model.build(o.mu)?;
+    let robot = load_robot(&o.model.robot)?;
+    let model = o.model.model(&robot, o.mu)?;
     let cart = match o.cart_mass {
         Some(mass) => Some(o.cart.cart(mass)?),
         None if !o.cart.is_default() => {
@@ -204,6 +207,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
         None => "safe at every sample".to_owned(),
         Some(t) => format!("UNSAFE from t = {t:.3} s"),
     };
+    println!("robot {}: {}", o.model.robot, hitch_line(&robot));
     println!(
         "{}: {duration:.3} s, {} samples; worst friction use left {:.4} at {:.3} s, right {:.4} at \
          {:.3} s (limit {}); min normal force {:.2} N ({}) at {:.3} s; peak |tau_m| {:.4} N m ({}) \

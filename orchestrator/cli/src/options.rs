@@ -94,12 +94,13 @@ pub struct ModelOptions {
     pub bearing_friction: bool,
 }
 
-impl ModelOptions {
-    /// The inverse model of the chosen robot with friction coefficient `mu`.
-    pub fn build(&self, mu: f64) -> Result<InverseModel, String> {
-        self.model(&load_robot(&self.robot)?, mu)
-    }
+/// The robot's hitch height for a report, with the convention it is
+/// measured in (`hitch.z_L_from_base`).
+pub fn hitch_line(robot: &Robot) -> String {
+    format!("hitch {}", robot.hitch.describe_z_L(robot.driving_wheel.R, robot.base.h_b))
+}
 
+impl ModelOptions {
     /// The inverse model of `robot` with these settings and friction
     /// coefficient `mu`.
     pub fn model(&self, robot: &Robot, mu: f64) -> Result<InverseModel, String> {

@@ -273,3 +273,48 @@ fn an_unknown_profile_or_a_bad_robot_file_is_refused_by_name() {
     assert!(!failed.status.success());
     assert!(stderr(&failed).contains("unknown robot 'protoype'"), "{}", stderr(&failed));
 }
+
+#[test]
+fn envelope_and_inverse_say_how_the_hitch_is_measured_and_use_it() {
+    // The envelope's 300 kg cart on level ground, mu 0.6: table A.6's z_L
+    // = 0.4 m from the ground (the default) and from the base's mass
+    // centre (table A.4), which is the ground's 0.447 m.
+    let dir = tempfile::tempdir().unwrap();
+    let accel = |robot: &str, toml: &str| {
+        let file = dir.path().join(format!("{robot}.toml"));
+        std::fs::write(&file, toml).unwrap();
+        let out = dir.path().join(robot);
+        let (file, out) = (file.to_str().unwrap(), out.to_str().unwrap());
+        let args = ["--robot", file, "--cart-mass", "300", "--slope-deg", "0", "--mu", "0.6"];
+        let stdout = run_ok(&[&["envelope"], &args[..], &["--out", out]].concat());
+        let rows = envelope_csv(&Path::new(out).join("envelope.csv"));
+        let a: f64 = rows[0]["accel_from_rest"].parse().unwrap();
+        (stdout, a)
+    };
+    let (ground_out, ground) = accel("ground", "");
+    assert!(ground_out.contains("hitch z_L = 0.4 m above the ground"), "{ground_out}");
+    let (thesis_out, thesis) = accel("thesis", "[hitch]\nz_L_from_base = true\n");
+    assert!(
+        thesis_out.contains(
+            "hitch z_L = 0.4 m above the base's mass centre (table A.4), 0.447 m above the ground"
+        ),
+        "{thesis_out}"
+    );
+    let (_, higher) = accel("higher", "[hitch]\nz_L = 0.447\n");
+    // The search's tolerance is 1e-4: the same limit, 47 mm higher.
+    assert!((thesis - higher).abs() <= 1e-4, "{thesis} vs {higher}");
+    assert!(ground - thesis > 0.01, "{ground} vs {thesis}");
+
+    let file = dir.path().join("thesis.toml");
+    let out = dir.path().join("inverse");
+    let stdout = run_ok(&[
+        "inverse",
+        "--profile",
+        "test4",
+        "--robot",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(stdout.contains("above the base's mass centre (table A.4)"), "{stdout}");
+}

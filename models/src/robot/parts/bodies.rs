@@ -120,17 +120,30 @@ pub struct Hitch {
     pub x_L: f64,
     /// Leftward position `y_L` \[m\]; not given: 0.
     pub y_L: f64,
-    /// Height `z_L` \[m\] of the rod tip above the ground (table A.6's value).
-    /// The thesis measures it from the base mass centre, `R - h_b` = 47 mm
-    /// higher; from the ground, `z_L` is the arm of the tow force about the
-    /// wheels' contact line, so a tow at `z_L = 0` moves no load (ch. 4.5).
+    /// Height `z_L` \[m\] of the rod tip (table A.6: 0.4 m), above the
+    /// ground unless [`Self::z_L_from_base`]. From the ground, `z_L` is the
+    /// arm of the tow force about the wheels' contact line, so a tow at `z_L
+    /// = 0` moves no load (ch. 4.5). Every model reads it through
+    /// [`Self::z_L_above_ground`].
     pub z_L: f64,
+    /// `z_L` is measured from the base's mass centre, as table A.4's `t_L^b
+    /// = [x_L, y_L, z_L]` does (the thesis's convention), not from the
+    /// ground (the default): then the rod tip is `R − h_b` = 47 mm higher
+    /// above the ground than `z_L`.
+    ///
+    /// Read from a robot file and written only when true: the description's
+    /// table of quantities ([`QUANTITIES`](crate::robot::QUANTITIES)) holds
+    /// numbers, so this choice is no FMU parameter, and the units measure
+    /// `z_L` from the ground.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub z_L_from_base: bool,
 }
 
 impl Default for Hitch {
-    /// Table A.6 (`z_L`), the rod on the logic centre.
+    /// Table A.6 (`z_L`), measured from the ground, the rod on the logic
+    /// centre.
     fn default() -> Self {
-        Self { x_L: 0.0, y_L: 0.0, z_L: 0.4 }
+        Self { x_L: 0.0, y_L: 0.0, z_L: 0.4, z_L_from_base: false }
     }
 }
 
@@ -140,6 +153,33 @@ impl Hitch {
         finite("x_L", self.x_L)?;
         finite("y_L", self.y_L)?;
         finite("z_L", self.z_L)
+    }
+
+    /// The rod tip's height \[m\] above the ground, on a robot whose wheel
+    /// radius is `R` and whose base mass centre is `h_b` below the axle (so
+    /// `R − h_b` above the ground): `z_L`, or `z_L + R − h_b` when `z_L` is
+    /// measured from the base ([`Self::z_L_from_base`]).
+    pub fn z_L_above_ground(&self, R: f64, h_b: f64) -> f64 {
+        if self.z_L_from_base {
+            self.z_L + (R - h_b)
+        } else {
+            self.z_L
+        }
+    }
+
+    /// The height for a report, e.g. `z_L = 0.4 m above the base's mass
+    /// centre (table A.4), 0.447 m above the ground`, for the robot of
+    /// [`Self::z_L_above_ground`].
+    pub fn describe_z_L(&self, R: f64, h_b: f64) -> String {
+        if self.z_L_from_base {
+            format!(
+                "z_L = {} m above the base's mass centre (table A.4), {} m above the ground",
+                self.z_L,
+                self.z_L_above_ground(R, h_b)
+            )
+        } else {
+            format!("z_L = {} m above the ground", self.z_L)
+        }
     }
 }
 

@@ -83,7 +83,7 @@
 //!   thesis measures it from the base's mass centre (table A.4's `t_L^b`,
 //!   `R - h_b` = 47 mm above the ground); a robot file says which with
 //!   `hitch.z_L_from_base`, and [`InverseModel::new`] takes the height above
-//!   the ground from [`Hitch::z_L_above_ground`](crate::robot::Hitch), so
+//!   the ground from [`Hitch::z_L_above_ground`](crate::robot::Hitch::z_L_above_ground), so
 //!   table A.6's 0.4 m from the base is 0.447 m here.
 #![allow(non_snake_case)]
 

@@ -21,9 +21,11 @@
 //! (their mass and where they touch, as AgvBody has them); the whole
 //! `hitch`; the whole `transmission` (ratio, stiction zone, rotor inertias
 //! behind the spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)` of eq.
-//! 4.18, and each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`);
-//! the whole `vertical_friction` (test 5b's slope `c`, test 5a's Coulomb
-//! `mu_coulomb` on `R_contact`); the `bearing` friction of eq. 4.4-4.5, used when
+//! 4.18, each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`, and the
+//! drive's layout `coaxial_drive`, which decides where the rotors' reaction
+//! acts on the base, as in AgvBody); the whole `vertical_friction` (test
+//! 5b's slope `c`, test 5a's Coulomb `mu_coulomb` on `R_contact`); the
+//! `bearing` friction of eq. 4.4-4.5, used when
 //! `bearing_friction` is on; the stiffness `k` and exponent `e` of both
 //! contacts (their static penetrations pitch the robot onto its castor);
 //! and the safety check's friction coefficient, the driving wheel's
@@ -516,6 +518,26 @@ mod tests {
         let traction = |m: &InverseDynamicsFmu| get(m, "Fx_L") + get(m, "Fx_R");
         assert!((traction(&towing) - traction(&alone) - 80.0).abs() < 1e-9);
         assert!((get(&towing, "Fz_L") - get(&alone, "Fz_L")).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_hitch_height_convention_is_a_parameter() {
+        // z_L = 0.4 m from the base's mass centre (table A.4) is the
+        // ground's 0.4 + R - h_b = 0.447 m: the same loads as the library's.
+        let mut m = InverseDynamicsFmu::default();
+        fmi2::model::set_boolean(&mut m, "hitch.z_L_from_base", true).unwrap();
+        for (name, value) in [("m_L", 300.0), ("v_dot", 0.4)] {
+            set(&mut m, name, value);
+        }
+        m.initialize().unwrap();
+        assert!(get_bool(&m, "hitch.z_L_from_base"));
+        let ground = InverseModel { z_L: 0.4 + 0.1 - 0.053, ..library() };
+        assert_eq!(m.model.z_L, ground.z_L);
+        let cart = Cart { m_L: 300.0, ..Cart::default() };
+        let go = Motion { v_dot: 0.4, ..Motion::default() };
+        let s = ground.solve_towing(&go, &Slope::default(), 0.0, Some(&cart)).0;
+        assert!((get(&m, "Fz_castor") - s.forces.f_t3z).abs() < 1e-9);
+        assert!((get(&m, "Fz_L") - s.forces.f_c1[2]).abs() < 1e-9);
     }
 
     #[test]

@@ -192,13 +192,15 @@ fn the_yaw_moments_balance_for_the_whole_robot_in_any_motion() {
 
 /// Test 5a's law (`c = 0`, the Coulomb arm with `mu_d = 0.1` on `R_contact
 /// = 0.02 m`) in a steady turn of a robot with every mass on the axle line
-/// (no `x_m`, `y_m`, point castors, stiff contacts): nothing loads the
+/// (no `x_m`, `y_m`, point castors, stiff contacts, the rotors on the axles
+/// so their gyroscopic moment rolls and does not pitch): nothing loads the
 /// castor, the wheels carry the whole weight `M g` = 639.81 N (DESIGN
 /// section 8), and the only yaw moments are the traction forces' and the
 /// vertical friction's, the constant `mu_d R_contact f_cz` at each wheel.
 #[test]
 fn test_5a_coulomb_friction_is_constant_in_a_turn() {
-    let robot = Robot::design().with_point_castors();
+    let mut robot = Robot::design().with_point_castors();
+    robot.transmission.coaxial_drive = true;
     let mut m = InverseModel::new(&robot);
     (m.x_m, m.y_m) = (0.0, 0.0);
     m.castors.wheel_contact.k *= 1e12;

@@ -14,11 +14,13 @@ use crate::robot::Hitch;
 /// centre at the hitch), here with an inertia so the turn loads it too.
 const CART: Cart = Cart { m_L: 300.0, I_Lzz: 20.0, x_mL: 0.0, y_mL: 0.0 };
 
-/// Table A.3's robot (point castors) on contacts so stiff that it stands
-/// level, with table A.6's `z_L = 0.4 m` measured from the base's mass
-/// centre (`from_base`) or from the ground.
+/// Table A.3's robot (point castors, the rotors on the axles as A.3's spin
+/// equations have them) on contacts so stiff that it stands level, with
+/// table A.6's `z_L = 0.4 m` measured from the base's mass centre
+/// (`from_base`) or from the ground.
 fn table_a3_robot(from_base: bool) -> Robot {
     let mut r = Robot::design().with_point_castors();
+    r.transmission.coaxial_drive = true;
     r.wheel_contact.k *= 1e12;
     r.castor_contact.k *= 1e12;
     r.hitch.z_L = 0.4;
@@ -53,6 +55,9 @@ fn a_robot_file_says_which_convention_it_uses() {
     let thesis = Robot::from_toml("[hitch]\nz_L_from_base = true\n").unwrap();
     assert!(thesis.hitch.z_L_from_base && !Robot::design().hitch.z_L_from_base);
     assert!(thesis.to_toml().contains("z_L_from_base = true"));
+    assert!(Robot::design().to_toml().contains("z_L_from_base = false"));
+    let switch = crate::robot::switch("hitch.z_L_from_base").unwrap();
+    assert!((switch.get)(&thesis) && !(switch.get)(&Robot::design()));
     assert_eq!(Robot::from_toml(&thesis.to_toml()), Ok(thesis));
     let err = Robot::from_toml("[hitch]\nz_L_from_base = 1\n").unwrap_err();
     assert!(err.contains("line 2") && err.contains("expected a boolean"), "{err}");
@@ -67,12 +72,15 @@ fn z_L_from_the_base_is_table_a4s_and_balances_table_a3_literally() {
     assert_eq!(ground.hitch.z_L_above_ground(0.1, 0.053), 0.4);
     assert!((InverseModel::new(&thesis).z_L - 0.447).abs() < 1e-15);
     let flat = Slope::default();
-    // Speeding up in a left turn: the cart pulls back and outward.
-    let turn = Motion { v: 0.6, v_dot: 0.3, omega: 0.3, omega_dot: 0.2 };
+    // Speeding up and starting a left turn (no yaw rate, so no rotor's
+    // gyroscopic moment): the cart, its mass centre 0.8 m behind the
+    // hitch, pulls back and swings right.
+    let turn = Motion { v: 0.6, v_dot: 0.3, omega: 0.0, omega_dot: 0.2 };
+    let cart = Cart { x_mL: -0.8, ..CART };
     for robot in [thesis, ground] {
         let m = InverseModel::new(&robot);
-        let (s, tow) = m.solve_towing(&turn, &flat, 0.0, Some(&CART));
-        assert!(tow.f_tLx < -50.0 && tow.f_tLy < -10.0, "{tow:?}");
+        let (s, tow) = m.solve_towing(&turn, &flat, 0.0, Some(&cart));
+        assert!(tow.f_tLx < -50.0 && tow.f_tLy > 10.0, "{tow:?}");
         // The drives' reaction: A.3's -R f_cix and the spin inertia's.
         let f = &s.forces;
         let th_ddot = [turn.v_dot - m.b1 * turn.omega_dot, turn.v_dot + m.b1 * turn.omega_dot]

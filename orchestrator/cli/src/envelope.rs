@@ -174,7 +174,12 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
 }
 
 fn robot_label(m: &ModelOptions, robot: &Robot) -> String {
-    let mut label = format!("robot {} ({}), margin {}", m.robot, hitch_line(robot), m.margin);
+    let drive = match robot.transmission.coaxial_drive {
+        false => "angular drive (rotors along x)",
+        true => "coaxial drive (rotors on the axles)",
+    };
+    let mut label =
+        format!("robot {} with the {drive} ({}), margin {}", m.robot, hitch_line(robot), m.margin);
     if m.tau_m_max > 0.0 {
         label += &format!(", |tau_m| <= {} N m", m.tau_m_max);
     }

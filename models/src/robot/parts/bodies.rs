@@ -130,12 +130,6 @@ pub struct Hitch {
     /// = [x_L, y_L, z_L]` does (the thesis's convention), not from the
     /// ground (the default): then the rod tip is `R − h_b` = 47 mm higher
     /// above the ground than `z_L`.
-    ///
-    /// Read from a robot file and written only when true: the description's
-    /// table of quantities ([`QUANTITIES`](crate::robot::QUANTITIES)) holds
-    /// numbers, so this choice is no FMU parameter, and the units measure
-    /// `z_L` from the ground.
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub z_L_from_base: bool,
 }
 

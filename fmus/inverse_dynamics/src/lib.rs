@@ -23,8 +23,9 @@
 //! behind the spin inertia `J_spin = J_w + n^2 (J_mot + J_rid)` of eq.
 //! 4.18, each line's friction of eq. 6.6 for `tau_mL`, `tau_mR`, and the
 //! drive's layout `coaxial_drive`, which decides where the rotors' reaction
-//! acts on the base, as in AgvBody);
-//! `vertical_friction.c`; the `bearing` friction of eq. 4.4-4.5, used when
+//! acts on the base, as in AgvBody); the whole `vertical_friction` (test
+//! 5b's slope `c`, test 5a's Coulomb `mu_coulomb` on `R_contact`); the
+//! `bearing` friction of eq. 4.4-4.5, used when
 //! `bearing_friction` is on; the stiffness `k` and exponent `e` of both
 //! contacts (their static penetrations pitch the robot onto its castor);
 //! and the safety check's friction coefficient, the driving wheel's
@@ -323,7 +324,7 @@ impl CoSimModel for InverseDynamicsFmu {
                     base x, y: sums of the wheels' traction and lateral forces; lateral force shared equally (f_c1y = f_c2y)\n\
                     base pitch: castor force f_t3z (front castor if it comes out >= 0, else rear), touching b_c behind its swivel at +-L1, trailing the motion\n\
                     castors: mass m_c each at its trailing wheel centre; rest pitch theta = (lift - delta_w + delta_c) / x_c onto the castor (eq. 3.1 at rest)\n\
-                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -c omega Fz)\n\
+                    base z and roll: Fz_L, Fz_R; base yaw: the split of the traction forces (vertical friction -(c omega + mu_coulomb R_contact tanh(omega / 0.01)) Fz)\n\
                     wheel spin (eq. 4.22): tau_i = J_spin theta_ddot_i + R f_cix + tau_ai,  J_spin = J_w + n^2 (J_mot + J_rid) (eq. 4.18)\n\
                     tau_mi = tau_i / n + tau_f(n theta_dot_i)   (eq. 6.6 friction at the motor side)\n\
                     bearing friction tau_ai (eq. 4.4-4.5), if on: fixed point inside the solve\n\
@@ -520,6 +521,26 @@ mod tests {
     }
 
     #[test]
+    fn the_hitch_height_convention_is_a_parameter() {
+        // z_L = 0.4 m from the base's mass centre (table A.4) is the
+        // ground's 0.4 + R - h_b = 0.447 m: the same loads as the library's.
+        let mut m = InverseDynamicsFmu::default();
+        fmi2::model::set_boolean(&mut m, "hitch.z_L_from_base", true).unwrap();
+        for (name, value) in [("m_L", 300.0), ("v_dot", 0.4)] {
+            set(&mut m, name, value);
+        }
+        m.initialize().unwrap();
+        assert!(get_bool(&m, "hitch.z_L_from_base"));
+        let ground = InverseModel { z_L: 0.4 + 0.1 - 0.053, ..library() };
+        assert_eq!(m.model.z_L, ground.z_L);
+        let cart = Cart { m_L: 300.0, ..Cart::default() };
+        let go = Motion { v_dot: 0.4, ..Motion::default() };
+        let s = ground.solve_towing(&go, &Slope::default(), 0.0, Some(&cart)).0;
+        assert!((get(&m, "Fz_castor") - s.forces.f_t3z).abs() < 1e-9);
+        assert!((get(&m, "Fz_L") - s.forces.f_c1[2]).abs() < 1e-9);
+    }
+
+    #[test]
     fn a_lifted_wheel_reads_the_clamped_use() {
         // A tight fast turn throws the load off the inner (left) wheel.
         let mut m = with(&[]);
@@ -585,8 +606,9 @@ mod tests {
         }
         // g; the wheel's 4; the castor's 5; the base's 4; the upper
         // volume's 5; the hitch's 3; the transmission's 9; the bearing's 6;
-        // c; the wheel contact's k, e, mu_s; the castor contact's k, e.
-        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 1 + 3 + 2);
+        // the vertical friction's 3; the wheel contact's k, e, mu_s; the
+        // castor contact's k, e.
+        assert_eq!(count, 1 + 4 + 5 + 4 + 5 + 3 + 9 + 6 + 3 + 3 + 2);
         m.initialize().unwrap();
         let proto_model = InverseModel::new(&proto);
         assert_eq!(m.model, proto_model);

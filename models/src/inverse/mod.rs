@@ -76,16 +76,23 @@
 //!   keeps `J_spin`). The forward model `AgvBody` applies the same law, so
 //!   the two models agree for both layouts.
 //! - The vertical friction torque at each driving wheel's contact is
-//!   `tau_ciz = -c omega f_ciz` (DESIGN section 8): linear in the unknown
-//!   normal force, so it is solved with it, not lagged.
+//!   `tau_ciz = -mu_v(omega) f_ciz` with the forward model's arm `mu_v = c
+//!   omega + mu_C R_contact tanh(omega/omega_C)` ([`VerticalFriction`]: test
+//!   5b's linear law, DESIGN section 8, and test 5a's Coulomb one as an
+//!   option): linear in the unknown normal force, so it is solved with it,
+//!   not lagged.
 //! - The bearing friction of eq. 4.4-4.5 depends on the joint forces it
 //!   changes; it is resolved by fixed-point iteration inside the solve
 //!   (the thesis lagged it one sample). It is off by default: in the
 //!   co-simulation the Gearbox unit carries the transmission losses.
-//! - The hitch height `z_L` is measured from the ground (the thesis measures
-//!   it from the base's mass centre, `R - h_b` = 47 mm higher): then `z_L`
-//!   is the arm of the tow force about the wheels' contact line, and a tow
-//!   at `z_L = 0` changes the traction forces but not the normal forces.
+//! - The model's hitch height `z_L` is measured from the ground: then it is
+//!   the arm of the tow force about the wheels' contact line, and a tow at
+//!   `z_L = 0` changes the traction forces but not the normal forces. The
+//!   thesis measures it from the base's mass centre (table A.4's `t_L^b`,
+//!   `R - h_b` = 47 mm above the ground); a robot file says which with
+//!   `hitch.z_L_from_base`, and [`InverseModel::new`] takes the height above
+//!   the ground from [`Hitch::z_L_above_ground`](crate::robot::Hitch::z_L_above_ground), so
+//!   table A.6's 0.4 m from the base is 0.447 m here.
 #![allow(non_snake_case)]
 
 mod castors;
@@ -93,9 +100,11 @@ mod solution;
 mod solve;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_hitch;
 
 use crate::gearbox::TransmissionFriction;
-use crate::robot::{BearingFriction, Robot, Wheel};
+use crate::robot::{BearingFriction, Robot, VerticalFriction, Wheel};
 use serde::{Deserialize, Serialize};
 
 pub use castors::Castors;
@@ -129,7 +138,8 @@ pub struct InverseModel {
     /// [`Castors`]).
     pub castors: Castors,
     /// Hitch: ahead of and left of the base's mass centre, and its height
-    /// above the ground (see the module doc) \[m\].
+    /// above the ground whichever way the robot file measures it (see the
+    /// module doc) \[m\].
     pub x_L: f64,
     pub y_L: f64,
     pub z_L: f64,
@@ -144,8 +154,9 @@ pub struct InverseModel {
     pub coaxial_drive: bool,
     /// Gravity [m/s^2].
     pub g: f64,
-    /// Vertical friction torque coefficient `c` [m s/rad] (test 5b).
-    pub c_v: f64,
+    /// Vertical friction torque at the driving wheels' contacts (tests
+    /// 5a-5b).
+    pub vertical_friction: VerticalFriction,
     /// Motor + gearbox friction at the motor side (eq. 6.6) of the left and
     /// right drive, for `tau_m`.
     pub transmission: [TransmissionFriction; 2],
@@ -186,13 +197,13 @@ impl InverseModel {
             castors: Castors::new(robot),
             x_L: robot.hitch.x_L,
             y_L: robot.hitch.y_L,
-            z_L: robot.hitch.z_L,
+            z_L: robot.hitch.z_L_above_ground(w.R, b.h_b),
             n,
             J_spin: robot.J_tot(),
             drive_momentum: [Wheel::Left, Wheel::Right].map(|w| t.drive_momentum(w)),
             coaxial_drive: t.coaxial_drive,
             g: robot.g,
-            c_v: robot.vertical_friction.c,
+            vertical_friction: robot.vertical_friction,
             transmission: [t.friction(Wheel::Left), t.friction(Wheel::Right)],
             bearing: None,
             mu_s: robot.wheel_contact.mu_s,
@@ -201,10 +212,10 @@ impl InverseModel {
         }
     }
 
-    /// Checks the constants: masses, inertias, `c_v`, the torque limit and
+    /// Checks the constants: masses, inertias, the torque limit and
     /// the castors' trail and lift `>= 0`; `R`, `b1`, `L1`, `n`, `g`, `mu_s`
-    /// `> 0`; the margin in
-    /// [0, 1); the friction lines valid. The error names the constant.
+    /// `> 0`; the margin in [0, 1); the friction lines and the vertical
+    /// friction valid. The error names the constant.
     pub fn validate(&self) -> Result<(), String> {
         for (name, value) in [
             ("M_m", self.M_m),
@@ -215,7 +226,6 @@ impl InverseModel {
             ("I_wxx", self.I_wxx),
             ("I_wyy", self.I_wyy),
             ("J_spin", self.J_spin),
-            ("c_v", self.c_v),
             ("tau_m_max", self.tau_m_max),
             ("m_c", self.castors.m_c),
             ("b_c", self.castors.b_c),
@@ -247,6 +257,7 @@ impl InverseModel {
             crate::require(value.is_finite(), name, value, "finite")?;
         }
         crate::require((0.0..1.0).contains(&self.margin), "margin", self.margin, "in [0, 1)")?;
+        self.vertical_friction.validate().map_err(|e| format!("vertical_friction.{e}"))?;
         for friction in &self.transmission {
             friction.validate()?;
         }

@@ -134,7 +134,11 @@ pub static QUANTITIES: &[Quantity] = &[
     // ---- the tow point (table A.6) ----
     quantity!(signed hitch.x_L, "m", "tow point ahead of the base mass centre, x_L (A.4)"),
     quantity!(signed hitch.y_L, "m", "tow point left of the base mass centre, y_L (A.4)"),
-    quantity!(signed hitch.z_L, "m", "tow point's height above the ground, z_L (table A.6)"),
+    quantity!(
+        signed hitch.z_L,
+        "m",
+        "tow point's height z_L above the ground, or the base mass centre with hitch.z_L_from_base (table A.6)"
+    ),
     // ---- the transmission lines (ch. 4.3, eq. 6.6) ----
     quantity!(transmission.n, "", "gear ratio n of both lines (eq. 4.17)"),
     quantity!(
@@ -184,11 +188,21 @@ pub static QUANTITIES: &[Quantity] = &[
     quantity!(bearing.mu_s, "", "bearing static coefficient mu_s (eq. 4.5)"),
     quantity!(bearing.v_t, "rad/s", "bearing friction's tanh velocity scale v_t (eq. 4.5)"),
     quantity!(bearing.v_sp, "rad/s", "wheel speed v_sp of the bearing's stiction peak (eq. 4.5)"),
-    // ---- vertical friction at the driving wheels (test 5b) ----
+    // ---- vertical friction at the driving wheels (tests 5a, 5b) ----
     quantity!(
         vertical_friction.c,
         "m.s/rad",
-        "slope c of the vertical friction arm mu_v = c omega (test 5b)"
+        "slope c of the vertical friction arm mu_v = c omega + mu_C R_contact s(omega) (test 5b)"
+    ),
+    quantity!(
+        vertical_friction.mu_coulomb,
+        "",
+        "Coulomb coefficient mu_C of the vertical friction arm (test 5a: mu_d = 0.1; 0: off)"
+    ),
+    quantity!(
+        vertical_friction.R_contact,
+        "m",
+        "radius R_contact of the circular contact patch, the Coulomb arm's lever (test 5b)"
     ),
     // ---- contacts (table 3.11) ----
     quantity!(
@@ -270,10 +284,16 @@ macro_rules! switch {
 }
 
 /// The robot description's switches, in the order of the file.
-pub static SWITCHES: &[Switch] = &[switch!(
-    transmission.coaxial_drive,
-    "true: each rotor lumped on its wheel's axle (the Adams model, ch. 7.4); false: the angular drive of ch. 4.3, rotor axis along x"
-)];
+pub static SWITCHES: &[Switch] = &[
+    switch!(
+        hitch.z_L_from_base,
+        "true: z_L is measured from the base mass centre (table A.4's t_L^b, R - h_b above the ground); false: from the ground"
+    ),
+    switch!(
+        transmission.coaxial_drive,
+        "true: each rotor lumped on its wheel's axle (the Adams model, ch. 7.4); false: the angular drive of ch. 4.3, rotor axis along x"
+    ),
+];
 
 /// The switch named `name`, if the description has one.
 pub fn switch(name: &str) -> Option<&'static Switch> {

@@ -5,7 +5,7 @@
 //! left and right; the table the smaller of the two.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use crate::options::{load_robot, CartGeometry, ModelOptions};
+use crate::options::{hitch_line, load_robot, CartGeometry, ModelOptions};
 use crate::plot::{self, Chart, Series};
 use agv_models::envelope::{
     boundary, limits, Boundary, Limit, Limits, Orientation, Problem, Status, CAP,
@@ -178,7 +178,8 @@ fn robot_label(m: &ModelOptions, robot: &Robot) -> String {
         false => "angular drive (rotors along x)",
         true => "coaxial drive (rotors on the axles)",
     };
-    let mut label = format!("robot {} with the {drive}, margin {}", m.robot, m.margin);
+    let mut label =
+        format!("robot {} with the {drive} ({}), margin {}", m.robot, hitch_line(robot), m.margin);
     if m.tau_m_max > 0.0 {
         label += &format!(", |tau_m| <= {} N m", m.tau_m_max);
     }

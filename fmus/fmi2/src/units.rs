@@ -19,6 +19,8 @@ pub const SI_UNITS: &[(&str, BaseUnit)] = &[
     ("m/s2", si(0, 1, -2, 0, 0)),
     ("rad/s", si(0, 0, -1, 0, 1)),
     ("rad/s2", si(0, 0, -2, 0, 1)),
+    ("m/s3", si(0, 1, -3, 0, 0)),
+    ("rad/s3", si(0, 0, -3, 0, 1)),
     ("N", si(1, 1, -2, 0, 0)),
     ("N.m", si(1, 2, -2, 0, 0)),
     ("N.m.s/rad", si(1, 2, -1, 0, -1)),
@@ -65,6 +67,9 @@ mod tests {
         assert_eq!(exps("V.s/rad"), sub(exps("V"), exps("rad/s")));
         assert_eq!(exps("V/rad"), sub(exps("V"), exps("rad")));
         assert_eq!(exps("N.m"), add(exps("N"), exps("m")));
+        // Jerks: accelerations per second.
+        assert_eq!(exps("m/s3"), sub(exps("m/s2"), exps("s")));
+        assert_eq!(exps("rad/s3"), sub(exps("rad/s2"), exps("s")));
     }
 
     #[test]

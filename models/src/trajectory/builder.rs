@@ -5,9 +5,12 @@ use super::profile::{Phase, Profile};
 use crate::kinematics::Pose;
 
 /// Duration of the constant-`ω` part of a turn by `angle` at peak yaw rate
-/// `omega` with ramps at `alpha`: `|angle/omega| − |omega|/alpha` \[s\].
-pub(super) fn turn_hold(angle: f64, omega: f64, alpha: f64) -> f64 {
-    (angle / omega).abs() - omega.abs() / alpha
+/// `omega` with ramps at `alpha`, jerk-limited by `jerk` when `> 0`:
+/// `|angle/omega| − T` \[s\], `T` the [`ramp_duration`] of `|omega|`
+/// (`|omega|/alpha` without a jerk limit). A ramp's acceleration is symmetric
+/// in time, so each ramp turns `|omega| T/2`.
+pub(super) fn turn_hold(angle: f64, omega: f64, alpha: f64, jerk: f64) -> f64 {
+    (angle / omega).abs() - ramp_duration(omega.abs(), alpha, jerk)
 }
 
 /// Appends phases while tracking the nominal `v` and `ω` they reach.
@@ -39,21 +42,22 @@ impl Builder {
         self.v = to;
     }
 
-    /// Ramps `ω` to `to` at `alpha_max`.
-    fn ramp_omega(&mut self, to: f64, alpha_max: f64) {
-        for (duration, omega_dot, _) in ramp(to - self.omega, alpha_max, 0.0) {
-            self.push(Phase { duration, omega_dot, ..Default::default() });
+    /// Ramps `ω` to `to` at `alpha_max`, jerk-limited by `j_max` when `> 0`.
+    fn ramp_omega(&mut self, to: f64, alpha_max: f64, j_max: f64) {
+        for (duration, omega_dot, omega_jerk) in ramp(to - self.omega, alpha_max, j_max) {
+            self.push(Phase { duration, omega_dot, omega_jerk, ..Default::default() });
         }
         self.omega = to;
     }
 
     /// A turn by `angle` \[rad\] from `ω = 0`: ramp to `omega` (same sign),
-    /// hold, ramp back to 0, all at `alpha_max`, at the current `v`.
-    pub(super) fn corner(&mut self, angle: f64, omega: f64, alpha_max: f64) {
-        self.ramp_omega(omega, alpha_max);
+    /// hold, ramp back to 0, all at `alpha_max` and jerk-limited by `j_max`
+    /// when `> 0`, at the current `v`.
+    pub(super) fn corner(&mut self, angle: f64, omega: f64, alpha_max: f64, j_max: f64) {
+        self.ramp_omega(omega, alpha_max, j_max);
         // Rounding may leave −1 ulp where the ramps fill the whole angle.
-        self.hold(turn_hold(angle, omega, alpha_max).max(0.0));
-        self.ramp_omega(0.0, alpha_max);
+        self.hold(turn_hold(angle, omega, alpha_max, j_max).max(0.0));
+        self.ramp_omega(0.0, alpha_max, j_max);
     }
 
     /// A straight of `length` \[m\] from the current `v` to `to`, peaking at
@@ -71,6 +75,13 @@ impl Builder {
     pub(super) fn finish(self) -> Result<Profile, String> {
         Profile::new(Pose::default(), self.phases)
     }
+}
+
+/// Duration of a [`ramp`] by `delta` \[s\]: `|delta|/a_max`, plus
+/// `a_max/j_max` with a jerk limit, or `2 sqrt(|delta|/j_max)` when the
+/// acceleration peaks below `a_max` (the pieces' sum, as the profile runs them).
+pub(super) fn ramp_duration(delta: f64, a_max: f64, j_max: f64) -> f64 {
+    ramp(delta, a_max, j_max).iter().map(|piece| piece.0).sum()
 }
 
 /// Pieces `(duration, acceleration at start, jerk)` of a change of speed by

@@ -5,14 +5,18 @@
 //! cruise `t_cruise`; `ω` ramps to `±ω_max` at `alpha_max`; a constant turn;
 //! `ω` ramps back; cruise `t_cruise`; `v` ramps to 0; rest `t_rest`: a
 //! [`TurnTest`]. Tests 2 and 3 fit the family only with a zero turn, which
-//! `TurnTest` refuses (it requires `|turn_angle| >= ω_max²/alpha_max`, what
-//! the two `ω` ramps alone turn): with `turn_angle = 0`
+//! `TurnTest` refuses (it requires `|turn_angle|` at least what the two `ω`
+//! ramps alone turn, `ω_max²/alpha_max` without a jerk limit): with
+//! `turn_angle = 0`
 //! [`nine_phase_profile`] builds the straight run of [`StraightTest`]
 //! instead, whose single cruise lasts `2 t_cruise` (the two cruise phases
 //! merge), so test 2's and 3's 6 s cruise is `t_cruise = 3`. With
 //! `turn_angle = 0` and `v_max = 0` the robot rests for `2 (t_rest +
-//! t_cruise)` (test 1). A nonzero turn smaller than `ω_max²/alpha_max` is
-//! refused.
+//! t_cruise)` (test 1). A nonzero turn smaller than the ramps' is refused.
+//!
+//! `j_max` and `j_omega_max` > 0 make the `v` and `ω` ramps jerk-limited,
+//! the third-degree ramps of ch. 8.2 (the straight run's `v` ramps too); 0
+//! keeps the thesis's trapezoids.
 
 use serde::{Deserialize, Serialize};
 
@@ -27,13 +31,12 @@ pub fn nine_phase_profile(test: &TurnTest) -> Result<Profile, String> {
     }
     // TurnTest's checks of every other parameter: it checks the turn last,
     // and the ramps' own angle always passes.
-    let ramps = test.omega_max * test.omega_max / test.alpha_max;
-    TurnTest { turn_angle: ramps, ..*test }.validate()?;
+    TurnTest { turn_angle: test.ramps_turn(), ..*test }.validate()?;
     if test.v_max > 0.0 {
         StraightTest {
             v_max: test.v_max,
             a_max: test.a_max,
-            j_max: 0.0,
+            j_max: test.j_max,
             t_rest: test.t_rest,
             t_cruise: 2.0 * test.t_cruise,
         }

@@ -1,7 +1,7 @@
 //! Helpers the trajectory tests share: the scenarios, and references
 //! independent of the module's evaluation.
 
-use super::{Lap, Profile};
+use super::{Lap, Profile, TurnTest};
 use crate::kinematics::Motion;
 use crate::kinematics::Pose;
 use crate::testing::assert_close;
@@ -24,10 +24,17 @@ pub fn scenarios() -> Vec<(&'static str, Profile)> {
         ("test6d", Profile::test6d()),
         ("test7", Profile::test7()),
         ("jerk_limited", Profile::jerk_limited()),
+        ("jerk_limited_turn", jerk_limited_turn(0.7)),
+        ("jerk_limited_turn_triangular", jerk_limited_turn(0.2)),
         ("lap", Profile::lap()),
         ("stadium", stadium()),
         ("slow_corners", slow_corners()),
     ]
+}
+
+/// Test 4 with `|v''| <= 0.25 m/s³` and `|ω''| <= j_omega`.
+pub fn jerk_limited_turn(j_omega: f64) -> Profile {
+    TurnTest { j_max: 0.25, j_omega_max: j_omega, ..TurnTest::TEST4 }.profile().unwrap()
 }
 
 pub fn stadium() -> Profile {

@@ -115,7 +115,7 @@ impl Lap {
         b.hold(self.t_rest);
         b.straight(self.length / 2.0, v_c, self.v_max, self.a_max);
         for k in 0..corners {
-            b.corner(angle, omega_c, self.alpha_max);
+            b.corner(angle, omega_c, self.alpha_max, 0.0);
             if k + 1 == corners {
                 b.straight(self.length / 2.0, 0.0, self.v_max, self.a_max);
             } else if corners == 4 && k % 2 == 0 {

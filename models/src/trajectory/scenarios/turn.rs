@@ -9,12 +9,18 @@
 //!   whole test (24.5 s) fits the 0–25 s axis of fig. 5.4b. Tests 6a–6d keep
 //!   the 90° turn ("the other three parameters are equal to test 4"), and so
 //!   does the spin of test 7.
+//! - The thesis's turns are trapezoidal (`j_max = j_omega_max = 0`). The
+//!   jerk limits give the third-degree ramps of ch. 8.2 to this turn as well
+//!   ([`StraightTest`](super::StraightTest)'s ramp for `v`, the same shape for
+//!   `ω`), with the angle still exact: each `ω` ramp is symmetric in time and
+//!   turns `ω_max T/2`, `T` its duration, so phase 5 lasts `|turn_angle|/ω_max
+//!   − T`.
 
 use std::f64::consts::FRAC_PI_2;
 
 use serde::{Deserialize, Serialize};
 
-use crate::trajectory::builder::{turn_hold, Builder};
+use crate::trajectory::builder::{ramp_duration, turn_hold, Builder};
 use crate::trajectory::profile::Profile;
 
 /// The nine-phase turn of ch. 5 test 4 (table 5.1) and its variants 6a–6d
@@ -32,6 +38,9 @@ use crate::trajectory::profile::Profile;
 ///
 /// The turn is given by its angle; phase 5 lasts [`Self::t_turn`]. With
 /// `v_max = 0` phases 2, 3, 7 and 8 are rest or vanish: a spin in place.
+/// With `j_max > 0` (`j_omega_max > 0`) the `v` (`ω`) ramps are
+/// jerk-limited, three constant-jerk phases each (two when the acceleration
+/// peaks below its limit), and the accelerations are continuous.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TurnTest {
@@ -43,6 +52,10 @@ pub struct TurnTest {
     pub omega_max: f64,
     /// Yaw acceleration and deceleration `|ω'|` [rad/s²].
     pub alpha_max: f64,
+    /// Longitudinal jerk limit `|v''|` [m/s³]; `0.0` means trapezoidal.
+    pub j_max: f64,
+    /// Yaw jerk limit `|ω''|` [rad/s³]; `0.0` means trapezoidal.
+    pub j_omega_max: f64,
     /// Total turn \[rad\], the integral of `ω`; negative turns right.
     pub turn_angle: f64,
     /// Duration of phases 1 and 9 \[s\].
@@ -66,6 +79,8 @@ impl TurnTest {
         a_max: 0.25,
         omega_max: 0.35,
         alpha_max: 0.35,
+        j_max: 0.0,
+        j_omega_max: 0.0,
         turn_angle: FRAC_PI_2,
         t_rest: 1.0,
         t_cruise: 4.5,
@@ -82,29 +97,40 @@ impl TurnTest {
     /// `alpha_max = 0.35 rad/s²`, 90° (chosen), no cruise.
     pub const TEST7: Self = Self { v_max: 0.0, t_cruise: 0.0, ..Self::TEST4 };
 
-    /// Duration of the constant turn (phase 5), `|turn_angle|/ω_max −
-    /// ω_max/alpha_max` \[s\]: the two `ω` ramps turn by `ω_max²/alpha_max`.
+    /// Duration of the constant turn (phase 5), `|turn_angle|/ω_max − T`
+    /// \[s\], `T` the duration of an `ω` ramp (`ω_max/alpha_max` without a
+    /// jerk limit): the two ramps turn by [`Self::ramps_turn`].
     pub fn t_turn(&self) -> f64 {
-        turn_hold(self.turn_angle, self.omega_max, self.alpha_max)
+        turn_hold(self.turn_angle, self.omega_max, self.alpha_max, self.j_omega_max)
+    }
+
+    /// What the two `ω` ramps alone turn, `ω_max T` \[rad\]: `ω_max²/alpha_max`
+    /// without a jerk limit, `ω_max (ω_max/alpha_max + alpha_max/j_omega_max)`
+    /// with one (`2 ω_max sqrt(ω_max/j_omega_max)` when `ω'` peaks below
+    /// `alpha_max`).
+    pub fn ramps_turn(&self) -> f64 {
+        self.omega_max * ramp_duration(self.omega_max, self.alpha_max, self.j_omega_max)
     }
 
     /// Checks that `a_max`, `omega_max`, `alpha_max` are finite and `> 0`,
-    /// `v_max`, `t_rest`, `t_cruise` finite and `>= 0`, and `|turn_angle| >=
-    /// omega_max²/alpha_max` (what the ramps alone turn); the error names the
+    /// `v_max`, `j_max`, `j_omega_max`, `t_rest`, `t_cruise` finite and `>=
+    /// 0`, and `|turn_angle| >=` [`Self::ramps_turn`]; the error names the
     /// first bad parameter.
     pub fn validate(&self) -> Result<(), String> {
         crate::non_negative("v_max", self.v_max)?;
         crate::positive("a_max", self.a_max)?;
         crate::positive("omega_max", self.omega_max)?;
         crate::positive("alpha_max", self.alpha_max)?;
+        crate::non_negative("j_max", self.j_max)?;
+        crate::non_negative("j_omega_max", self.j_omega_max)?;
         crate::non_negative("t_rest", self.t_rest)?;
         crate::non_negative("t_cruise", self.t_cruise)?;
-        let ramps = self.omega_max * self.omega_max / self.alpha_max;
+        let ramps = self.ramps_turn();
         crate::require(
             self.turn_angle.abs() >= ramps,
             "turn_angle",
             self.turn_angle,
-            &format!("at least omega_max^2/alpha_max = {ramps} rad in magnitude"),
+            &format!("at least what the two omega ramps turn, {ramps} rad, in magnitude"),
         )
     }
 
@@ -113,12 +139,12 @@ impl TurnTest {
         self.validate()?;
         let mut b = Builder::default();
         b.hold(self.t_rest);
-        b.ramp_v(self.v_max, self.a_max, 0.0);
+        b.ramp_v(self.v_max, self.a_max, self.j_max);
         b.hold(self.t_cruise);
         let omega = self.omega_max.copysign(self.turn_angle);
-        b.corner(self.turn_angle, omega, self.alpha_max);
+        b.corner(self.turn_angle, omega, self.alpha_max, self.j_omega_max);
         b.hold(self.t_cruise);
-        b.ramp_v(0.0, self.a_max, 0.0);
+        b.ramp_v(0.0, self.a_max, self.j_max);
         b.hold(self.t_rest);
         b.finish()
     }
@@ -129,6 +155,7 @@ mod tests {
     use super::*;
     use crate::kinematics::Pose;
     use crate::testing::assert_close;
+    use crate::trajectory::profile::Phase;
     use crate::trajectory::testing::{assert_pose, integral};
 
     #[test]
@@ -189,5 +216,79 @@ mod tests {
         let right = TurnTest { turn_angle: -FRAC_PI_2, ..t4 }.profile().unwrap();
         let (l, r) = (Profile::test4().pose(30.0), right.pose(30.0));
         assert_pose(r, Pose { x: l.x, y: -l.y, psi: -l.psi }, 1e-12);
+    }
+
+    #[test]
+    fn without_jerk_limits_test_4_is_the_trapezoid_phase_by_phase() {
+        // Test 4 built by hand from table 5.1's limits, the pre-jerk formulas.
+        let ph =
+            |duration, v_dot, omega_dot| Phase { duration, v_dot, omega_dot, ..Phase::default() };
+        let hand = Profile::new(
+            Pose::default(),
+            vec![
+                ph(1.0, 0.0, 0.0),
+                ph(1.0 / 0.25, 0.25, 0.0),
+                ph(4.5, 0.0, 0.0),
+                ph(0.35 / 0.35, 0.0, 0.35),
+                ph((FRAC_PI_2 / 0.35).abs() - 0.35 / 0.35, 0.0, 0.0),
+                ph(0.35 / 0.35, 0.0, -0.35),
+                ph(4.5, 0.0, 0.0),
+                ph(1.0 / 0.25, -0.25, 0.0),
+                ph(1.0, 0.0, 0.0),
+            ],
+        )
+        .unwrap();
+        let zero = TurnTest { j_max: 0.0, j_omega_max: 0.0, ..TurnTest::TEST4 };
+        assert_eq!(zero.profile().unwrap(), hand);
+    }
+
+    #[test]
+    fn jerk_limited_turn_is_continuous_bounded_and_turns_the_same_angle() {
+        // v: Δv = 1 >= a²/j = 0.25, a ramp of 1/0.25 + 0.25/0.25 = 5 s.
+        // ω: j = 0.7 reaches alpha_max (ramp 1 + 0.5 s); j = 0.2 does not
+        // (0.35 < 0.35²/0.2): ramp 2 sqrt(0.35/0.2) s, peak sqrt(0.35 0.2).
+        let t4 = TurnTest::TEST4;
+        for (j_omega, t_w, alpha_top) in
+            [(0.7, 1.5, 0.35), (0.2, 2.0 * (0.35f64 / 0.2).sqrt(), (0.35f64 * 0.2).sqrt())]
+        {
+            let p = TurnTest { j_max: 0.25, j_omega_max: j_omega, ..t4 };
+            let profile = p.profile().unwrap();
+            // The ramps turn 0.35 t_w together; the constant turn the rest.
+            assert_close(p.ramps_turn(), 0.35 * t_w, 1e-15);
+            assert_close(p.t_turn(), FRAC_PI_2 / 0.35 - t_w, 1e-14);
+            let duration = 2.0 * (1.0 + 5.0 + 4.5) + FRAC_PI_2 / 0.35 + t_w;
+            assert_close(profile.duration(), duration, 1e-12);
+
+            let dt = 1e-3;
+            let n = (profile.duration() / dt) as usize + 1;
+            let samples: Vec<_> = (0..=n).map(|k| profile.motion(k as f64 * dt)).collect();
+            for w in samples.windows(2) {
+                let (dv, dw) = (w[1].v_dot - w[0].v_dot, w[1].omega_dot - w[0].omega_dot);
+                assert!(dv.abs() <= 0.25 * dt * (1.0 + 1e-9), "{j_omega}: v_dot jumps {dv}");
+                assert!(dw.abs() <= j_omega * dt * (1.0 + 1e-9), "{j_omega}: omega_dot jumps {dw}");
+            }
+            let top = |f: fn(&crate::kinematics::Motion) -> f64| {
+                samples.iter().map(f).fold(0.0, |m: f64, x| m.max(x.abs()))
+            };
+            assert_close(top(|m| m.v_dot), 0.25, 1e-12);
+            assert!((top(|m| m.omega_dot) - alpha_top).abs() < j_omega * dt, "{j_omega}");
+            assert_close(top(|m| m.v), 1.0, 1e-12);
+            assert_close(top(|m| m.omega), 0.35, 1e-12);
+
+            let turned = integral(&profile, 1e-3, |m| m.omega);
+            assert_close(turned, FRAC_PI_2, 1e-6);
+            assert_close(profile.pose(profile.duration()).psi, FRAC_PI_2, 1e-14);
+        }
+        // The ramps alone may not exceed the turn: 0.35 rad/s ramps at
+        // j = 0.01 turn 2 0.35 sqrt(35) > π/2.
+        let slow = TurnTest { j_omega_max: 0.01, ..t4 };
+        assert!(slow.profile().unwrap_err().starts_with("turn_angle"));
+        for name in ["j_max", "j_omega_max"] {
+            for bad in [-1.0, f64::NAN] {
+                let mut p = t4;
+                *(if name == "j_max" { &mut p.j_max } else { &mut p.j_omega_max }) = bad;
+                assert!(p.profile().unwrap_err().starts_with(name), "{name} = {bad}");
+            }
+        }
     }
 }

@@ -12,7 +12,8 @@
 //! speeds `(v -+ b1 omega)/R` and accelerations `(v_dot -+ b1 omega_dot)/R`
 //! (eq. 5.1, left at `+b1` first) and the motor speeds `n` times the wheel's
 //! (eq. 4.17). Before the profile starts (`t < 0`) it rests at the origin;
-//! after its end `v` and `omega` are held (zero for this family).
+//! after its end `v` and `omega` are held (zero for this family; to a few
+//! 1e-17 with jerk limits, the rounding of the ramps' pieces).
 //!
 //! # The family and the thesis tests
 //!
@@ -34,8 +35,25 @@
 //!
 //! The family, its straight run at `turn_angle = 0` and the checks are
 //! [`agv_models::trajectory::nine_phase_profile`]'s. Not in the family: the
-//! jerk-limited third-degree profile of ch. 8.2 (`StraightTest::JERK_LIMITED`)
-//! and the lap of ch. 6.3 (`Lap`).
+//! lap of ch. 6.3 (`Lap`).
+//!
+//! # Jerk limits
+//!
+//! `j_max` \[m/s³\] and `j_omega_max` \[rad/s³\] limit the jerk of the `v`
+//! and `ω` ramps: each becomes the third-degree ramp of ch. 8.2 (the
+//! acceleration rises at the jerk limit, holds `a_max` or `alpha_max`, and
+//! falls back), so `v_dot` and `omega_dot` are continuous. A ramp by `Δv`
+//! lasts `Δv/a_max + a_max/j_max`, or `2 sqrt(Δv/j_max)` when `Δv <
+//! a_max²/j_max` and the acceleration peaks at `sqrt(Δv j_max)` below
+//! `a_max`. The pose stays exact and the turn still ends at `turn_angle` (the
+//! constant turn is shorter by what the longer `ω` ramps add). `0`, the
+//! default, keeps the thesis's trapezoids bit for bit; with `turn_angle = 0`,
+//! `j_max = 0.25`, `v_max = 1`, `t_cruise = 3` the unit runs ch. 8.2's
+//! third-degree straight (`StraightTest::JERK_LIMITED`). The two limits are
+//! separate parameters because `v` and `ω` have separate acceleration
+//! limits. The default stop time stays test 4's: a jerk-limited run lasts
+//! longer, by `a_max/j_max + alpha_max/j_omega_max` when both ramps reach
+//! their accelerations.
 //!
 //! # Reference step
 //!
@@ -137,8 +155,11 @@ impl TrajectoryFmu {
 
 type V = Variable<TrajectoryFmu>;
 
-const TURN_ANGLE: &str =
-    "total turn, negative turns right; 0 = straight (tests 2, 3), else |turn_angle| >= omega_max^2/alpha_max";
+const TURN_ANGLE: &str = "total turn, negative turns right; 0 = straight (tests 2, 3), \
+     else |turn_angle| >= what the omega ramps turn (omega_max^2/alpha_max for j_omega_max = 0)";
+const J_MAX: &str = "jerk limit |v''| of the v ramps (ch. 8.2 third-degree ramps); 0 = trapezoidal";
+const J_OMEGA_MAX: &str =
+    "jerk limit |omega''| of the omega ramps (ch. 8.2 third-degree ramps); 0 = trapezoidal";
 const STEP_SIZE: &str =
     "motor-speed reference step added to omega_mL_ref and omega_mR_ref from step_time on; 0 = none";
 
@@ -215,6 +236,8 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             test.alpha_max
         )
         .min(0.0),
+        fmi2::field!(V::parameter, "j_max", "m/s3", J_MAX, test.j_max).min(0.0),
+        fmi2::field!(V::parameter, "j_omega_max", "rad/s3", J_OMEGA_MAX, test.j_omega_max).min(0.0),
         fmi2::field!(V::parameter, "turn_angle", "rad", TURN_ANGLE, test.turn_angle),
         fmi2::field!(
             V::parameter,
@@ -260,6 +283,7 @@ impl CoSimModel for TrajectoryFmu {
         equations: "phases: rest t_rest | v: 0 -> v_max at a_max | cruise t_cruise | omega: 0 -> omega_max at alpha_max |\n\
                     turn |turn_angle|/omega_max - omega_max/alpha_max | omega -> 0 | cruise t_cruise | v -> 0 | rest t_rest   (test 4, table 5.1)\n\
                     turn_angle = 0: straight run with one cruise of 2 t_cruise (tests 2, 3); v_max = 0: spin in place (test 7)\n\
+                    j_max, j_omega_max > 0: each ramp jerk-limited (ch. 8.2), |v''| <= j_max, |omega''| <= j_omega_max, accelerations continuous\n\
                     x' = v cos psi,  y' = v sin psi,  psi' = omega   (eq. 5.2: psi exact, x, y exact on arcs, Gauss-Legendre on ramps)\n\
                     omega_L_ref = (v - b1 omega)/R,  omega_R_ref = (v + b1 omega)/R   (eq. 5.1; L = left at +b1)\n\
                     omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17), each + step_size for t >= step_time\n\
@@ -302,202 +326,4 @@ impl CoSimModel for TrajectoryFmu {
 fmi2::export_fmu!(TrajectoryFmu);
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use std::f64::consts::FRAC_PI_2;
-
-    fn get(m: &TrajectoryFmu, name: &str) -> f64 {
-        fmi2::model::get_real(m, name).unwrap()
-    }
-
-    fn set(m: &mut TrajectoryFmu, name: &str, value: f64) {
-        fmi2::model::set_real(m, name, value).unwrap()
-    }
-
-    /// A model initialized with `params` and stepped to `t` in one step.
-    fn at(params: &[(&str, f64)], t: f64) -> TrajectoryFmu {
-        let mut m = TrajectoryFmu::default();
-        for (name, value) in params {
-            set(&mut m, name, *value);
-        }
-        m.initialize().unwrap();
-        if t > 0.0 {
-            m.do_step(0.0, t, &mut Vec::new()).unwrap();
-        }
-        m
-    }
-
-    fn assert_close(actual: f64, expected: f64, tol: f64) {
-        let err = (actual - expected).abs();
-        assert!(err <= tol, "{actual} vs {expected}: error {err:e}");
-    }
-
-    #[test]
-    fn table_is_valid_and_defaults_are_test_4() {
-        fmi2::model::check_table::<TrajectoryFmu>().unwrap();
-        let m = TrajectoryFmu::default();
-        assert_eq!(nine_phase_profile(&m.test).unwrap(), Profile::test4());
-        assert_close(TEST4_DURATION, Profile::test4().duration(), 1e-12);
-        assert_close(TEST4_DURATION, 24.488, 1e-3);
-        for name in ["v", "omega", "x", "y", "psi", "omega_L_ref", "omega_mR_ref"] {
-            assert_eq!(get(&m, name), 0.0, "{name}");
-        }
-    }
-
-    #[test]
-    fn the_reference_step_adds_to_the_motor_references_only_from_its_instant() {
-        // Cruise of test 4 at 250 rad/s; a 10 rad/s step at 6.05 s.
-        let params = [("step_time", 6.05), ("step_size", 10.0)];
-        let before = at(&params, 6.05 - 1e-6);
-        assert_eq!(get(&before, "omega_mL_ref"), 250.0);
-        // The instant itself, reached by 121 steps of 0.05 s (rounding included).
-        let mut m = at(&params, 0.0);
-        for k in 0..121 {
-            m.do_step(k as f64 * 0.05, 0.05, &mut Vec::new()).unwrap();
-        }
-        assert_eq!((get(&m, "omega_mL_ref"), get(&m, "omega_mR_ref")), (260.0, 260.0));
-        assert_eq!((get(&m, "omega_L_ref"), get(&m, "v")), (10.0, 1.0));
-        let mut bad = TrajectoryFmu::default();
-        set(&mut bad, "step_size", f64::NAN);
-        assert_eq!(bad.initialize().unwrap_err(), "step_size must be finite, got NaN");
-    }
-
-    #[test]
-    fn cruise_phase_gives_v_max_and_the_wheel_references_of_eq_5_1() {
-        // Phase 3 runs from 1 + 4 s to 9.5 s.
-        let m = at(&[], 7.0);
-        assert_eq!(get(&m, "v"), 1.0);
-        assert_eq!(get(&m, "v_dot"), 0.0);
-        assert_eq!(get(&m, "omega"), 0.0);
-        assert_close(get(&m, "x"), 0.5 * 0.25 * 16.0 + 2.0, 1e-12);
-        assert_eq!(get(&m, "omega_L_ref"), 10.0);
-        assert_eq!(get(&m, "omega_mL_ref"), 250.0);
-
-        // The constant turn (phase 5) starts at 10.5 s: omega_max, wheel
-        // speeds (1 -+ 0.25 0.35)/0.1.
-        let m = at(&[], 12.0);
-        assert_eq!(get(&m, "omega"), 0.35);
-        assert_close(get(&m, "omega_L_ref"), 9.125, 1e-12);
-        assert_close(get(&m, "omega_R_ref"), 10.875, 1e-12);
-        assert_close(get(&m, "omega_mL_ref"), 25.0 * 9.125, 1e-10);
-        assert_close(get(&m, "omega_mR_ref"), 25.0 * 10.875, 1e-10);
-        // The ramp turns 0.35 rad/s2 (1 s)^2 / 2, then 1.5 s at 0.35 rad/s.
-        assert_close(get(&m, "psi"), 0.35 / 2.0 + 0.35 * 1.5, 1e-14);
-
-        // The omega ramp (phase 4, 9.5 s to 10.5 s): the wheel accelerations.
-        let m = at(&[], 10.0);
-        assert_close(get(&m, "omega_L_dot_ref"), -0.25 * 0.35 / 0.1, 1e-12);
-        assert_close(get(&m, "omega_R_dot_ref"), 0.25 * 0.35 / 0.1, 1e-12);
-    }
-
-    #[test]
-    fn the_pose_at_the_end_is_the_90_degree_turn() {
-        let m = at(&[], TEST4_DURATION + 1.0);
-        assert_close(get(&m, "psi"), FRAC_PI_2, 1e-14);
-        let end = Profile::test4().pose(Profile::test4().duration());
-        assert_eq!((get(&m, "x"), get(&m, "y")), (end.x, end.y));
-        assert_eq!(get(&m, "v"), 0.0);
-    }
-
-    #[test]
-    fn steps_follow_the_master_time() {
-        let mut m = at(&[], 0.0);
-        let h = 0.01;
-        for k in 0..1100 {
-            m.do_step(k as f64 * h, h, &mut Vec::new()).unwrap();
-        }
-        let p = Profile::test4();
-        assert_eq!(get(&m, "v"), p.motion(1100.0 * h).v);
-        assert_eq!(get(&m, "psi"), p.pose(1100.0 * h).psi);
-    }
-
-    #[test]
-    fn thesis_tests_are_members_of_the_family() {
-        let cases: [(&[(&str, f64)], Profile); 8] = [
-            (&[], Profile::test4()),
-            (&[("omega_max", 0.05)], Profile::test6a()),
-            (&[("v_max", 0.5)], Profile::test6b()),
-            (&[("a_max", 2.0)], Profile::test6c()),
-            (&[("alpha_max", 1.4)], Profile::test6d()),
-            (&[("v_max", 0.0), ("t_cruise", 0.0)], Profile::test7()),
-            (&[("turn_angle", 0.0), ("v_max", 0.1), ("t_cruise", 3.0)], Profile::test2()),
-            (&[("turn_angle", 0.0), ("v_max", 1.0), ("t_cruise", 3.0)], Profile::test3()),
-        ];
-        for (params, expected) in cases {
-            let m = at(params, 0.0);
-            assert_eq!(m.profile, expected, "{params:?}");
-        }
-        // Test 1: no turn, no speed, at rest throughout.
-        let rest = at(&[("turn_angle", 0.0), ("v_max", 0.0)], 5.0);
-        assert_eq!(rest.profile.duration(), 2.0 * (1.0 + 4.5));
-        assert_eq!((get(&rest, "v"), get(&rest, "psi")), (0.0, 0.0));
-    }
-
-    #[test]
-    fn parameters_apply_before_initialization() {
-        // Without a rest phase the ramp starts at t = 0: the initial
-        // outputs show the a_max that was set.
-        let mut m = TrajectoryFmu::default();
-        set(&mut m, "t_rest", 0.0);
-        set(&mut m, "a_max", 2.0);
-        assert_eq!(get(&m, "v_dot"), 2.0);
-        assert_eq!(get(&m, "omega_L_dot_ref"), 20.0);
-    }
-
-    #[test]
-    fn bad_parameters_are_refused_by_name() {
-        for (name, value) in [
-            ("a_max", 0.0),
-            ("omega_max", 0.0),
-            ("alpha_max", 0.0),
-            ("turn_angle", 0.1),
-            ("driving_wheel.R", 0.0),
-            ("driving_wheel.b1", 0.0),
-            ("transmission.n", 0.0),
-        ] {
-            let mut m = TrajectoryFmu::default();
-            set(&mut m, name, value);
-            let err = m.initialize().unwrap_err();
-            assert!(err.starts_with(name), "{name}: {err}");
-        }
-        // A straight run still checks the turn's limits.
-        let mut m = TrajectoryFmu::default();
-        set(&mut m, "turn_angle", 0.0);
-        set(&mut m, "alpha_max", 0.0);
-        assert!(m.initialize().unwrap_err().starts_with("alpha_max"));
-    }
-
-    #[test]
-    fn the_robots_wheel_and_ratio_set_the_wheel_and_motor_references() {
-        // The prototype through the parameters: it keeps the design's
-        // wheel and ratio, so test 4's cruise references stay.
-        let proto = Robot::prototype();
-        let mut m = TrajectoryFmu::default();
-        let mut count = 0;
-        for q in agv_models::robot::QUANTITIES {
-            if fmi2::model::variable::<TrajectoryFmu>(q.name).is_ok() {
-                set(&mut m, q.name, (q.get)(&proto));
-                count += 1;
-            }
-        }
-        assert_eq!(count, 3);
-        m.initialize().unwrap();
-        m.do_step(0.0, 12.0, &mut Vec::new()).unwrap();
-        let turn = at(&[], 12.0);
-        for name in ["omega_L_ref", "omega_R_ref", "omega_mL_ref", "omega_mR_ref"] {
-            assert_eq!(get(&m, name), get(&turn, name), "{name}");
-        }
-        // A larger wheel, a wider track and another ratio in the constant
-        // turn (v = 1 m/s, omega = 0.35 rad/s): eq. 5.1 and 4.17 by hand.
-        let (R, b1, n) = (0.125, 0.3, 30.0);
-        set(&mut m, "driving_wheel.R", R);
-        set(&mut m, "driving_wheel.b1", b1);
-        set(&mut m, "transmission.n", n);
-        let (v, omega) = (get(&m, "v"), get(&m, "omega"));
-        assert_eq!((v, omega), (1.0, 0.35));
-        assert_close(get(&m, "omega_L_ref"), (v - b1 * omega) / R, 1e-12);
-        assert_close(get(&m, "omega_R_ref"), (v + b1 * omega) / R, 1e-12);
-        assert_close(get(&m, "omega_mL_ref"), (v - b1 * omega) / R * n, 1e-10);
-        assert_close(get(&m, "omega_mR_ref"), (v + b1 * omega) / R * n, 1e-10);
-    }
-}
+mod tests;

@@ -1,5 +1,6 @@
 """Trajectory and InverseDynamics under FMPy: both validate; the trajectory
-is test 4's nine-phase profile with the wheel references of eq. 5.1; the
+is test 4's nine-phase profile with the wheel references of eq. 5.1, and
+with jerk limits its accelerations are continuous; the
 inverse dynamics at rest gives test 1's forces, and a hard start tips the
 load onto the rear castor."""
 import math
@@ -112,6 +113,46 @@ def test_a_spin_in_place_keeps_the_position(trajectory):
     assert np.all(r["v"] == 0.0) and np.all(r["x"] == 0.0) and np.all(r["y"] == 0.0)
     assert abs(r["psi"][-1] - math.pi / 2) < 1e-12
     assert r["omega_L_ref"] == pytest.approx(-r["omega_R_ref"], abs=1e-15)
+
+
+def test_a_jerk_limited_run_has_continuous_bounded_accelerations(trajectory):
+    # Test 4 with |v''| <= 0.25 m/s^3 and |omega''| <= 0.7 rad/s^3: each v ramp
+    # lasts 1/0.25 + 0.25/0.25 = 5 s, each omega ramp 0.35/0.35 + 0.35/0.7 =
+    # 1.5 s, and the constant turn is shorter by the 0.5 s they gain.
+    J, J_W, h = 0.25, 0.7, 1e-3
+    t_v, t_w = V_MAX / A_MAX + A_MAX / J, OMEGA_MAX / ALPHA_MAX + ALPHA_MAX / J_W
+    duration = 2 * (T_REST + t_v + T_CRUISE) + TURN / OMEGA_MAX + t_w
+    r = fmpy.simulate_fmu(
+        trajectory,
+        stop_time=27.0,
+        output_interval=h,
+        start_values={"j_max": J, "j_omega_max": J_W},
+    )
+    t, v, a, w, al = r["time"], r["v"], r["v_dot"], r["omega"], r["omega_dot"]
+    # No acceleration jump larger than the jerk limit allows in a step.
+    assert np.abs(np.diff(a)).max() <= J * h * (1 + 1e-9)
+    assert np.abs(np.diff(al)).max() <= J_W * h * (1 + 1e-9)
+    assert np.abs(a).max() == pytest.approx(A_MAX, abs=1e-12)
+    assert np.abs(al).max() == pytest.approx(ALPHA_MAX, abs=1e-12)
+    # v and omega are the integrals of the accelerations (trapezoidal rule).
+    v_int = np.concatenate([[0.0], np.cumsum((a[1:] + a[:-1]) / 2 * np.diff(t))])
+    w_int = np.concatenate([[0.0], np.cumsum((al[1:] + al[:-1]) / 2 * np.diff(t))])
+    assert v == pytest.approx(v_int, abs=1e-6)
+    assert w == pytest.approx(w_int, abs=1e-6)
+    # The first v ramp ends at t_rest + t_v, the last one t_rest before the end.
+    assert v[np.searchsorted(t, T_REST + t_v - 0.01)] < V_MAX
+    assert v[np.searchsorted(t, T_REST + t_v + 0.01)] == pytest.approx(V_MAX, abs=1e-15)
+    stop = duration - T_REST
+    assert v[t < stop - 0.01][-1] > 0.0 and np.all(v[t > stop + 1e-9] == 0.0)
+    # Still the 90 degree turn, on a path symmetric about the diagonal.
+    assert abs(r["psi"][-1] - TURN) < 1e-12
+    assert r["x"][-1] == pytest.approx(r["y"][-1], rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["j_max", "j_omega_max"])
+def test_a_negative_jerk_limit_is_refused(trajectory, name):
+    with pytest.raises(Exception):
+        fmpy.simulate_fmu(trajectory, stop_time=1.0, start_values={name: -0.1})
 
 
 def test_inverse_dynamics_at_rest_gives_test_1_and_a_hard_start_the_rear_castor(

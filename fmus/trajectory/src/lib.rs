@@ -52,8 +52,9 @@
 //! third-degree straight (`StraightTest::JERK_LIMITED`). The two limits are
 //! separate parameters because `v` and `ω` have separate acceleration
 //! limits. The default stop time stays test 4's: a jerk-limited run lasts
-//! longer, by `a_max/j_max + alpha_max/j_omega_max` when both ramps reach
-//! their accelerations.
+//! longer, by `2 a_max/j_max + alpha_max/j_omega_max` when both ramps reach
+//! their accelerations (each `v` ramp gains `a_max/j_max`; the `ω` ramps'
+//! gain comes off the constant turn but for `alpha_max/j_omega_max`).
 //!
 //! # Reference step
 //!

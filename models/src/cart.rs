@@ -1,29 +1,167 @@
-//! A towed cart (the thesis's "library", ch. 4.5, eq. 4.25-4.26): a body
-//! on self-aligning castors, pulled through a hitch rigid in yaw, so it
-//! moves with the robot. Its castors carry its weight; what it gives the
-//! robot is the force and vertical torque needed to accelerate it along
-//! the robot's motion.
+//! A towed or docked cart (the thesis's "library" or "truck", ch. 4.5, eq.
+//! 4.25-4.26): a rectangular base on four castors, pulled through a hitch
+//! rigid in yaw ("the track is integral to the robot", ch. 8.1), so it
+//! moves with the robot as one planar body. Its castors carry its weight;
+//! what it gives the robot is the force and vertical torque needed to
+//! accelerate it along the robot's motion.
+//!
+//! # Both models, one cart
+//!
+//! The inverse model takes the cart's load at the hitch from [`Cart::tow`]
+//! (eq. 4.25); the forward model (`body::truck`) adds the same mass, yaw
+//! inertia and mass centre to the chassis's equations of motion, rigidly in
+//! the plane. In both the castors are the thesis's: instantaneously self
+//! aligning and frictionless ("the only forces acting on the mass are the
+//! ones exchanged with the robot"), so they carry only the cart's weight,
+//! shared as [`Cart::castor_loads`] says.
+//!
+//! # The castors' loads
+//!
+//! The cart does not roll or pitch: its castors' normal forces balance its
+//! weight and the moment of its inertial force `f = m_L (a − g_h)` at its
+//! mass-centre height `h_L` against the hitch's pull on it at the hitch
+//! height `z_L`, which is `f` itself. About the ground under the mass
+//! centre, with `ρ_i` the castors' positions from it:
+//!
+//! ```text
+//! Σ N_i        = m_L g_⊥
+//! Σ ρ_ix N_i   = −(h_L − z_L) f_x        (forward accelerating loads the rear)
+//! Σ ρ_iy N_i   = −(h_L − z_L) f_y
+//! ```
+//!
+//! Four castors and three equations: the rigid rectangle is hyperstatic.
+//! The loads taken are those of four equal springs under a rigid base, the
+//! least-squares (minimum-norm) solution, which for a load at rest is the
+//! lever rule along each side.
 #![allow(non_snake_case)]
 
 use crate::environment::Tow;
 use crate::kinematics::Motion;
 use crate::robot::Hitch;
+use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-/// The cart and its payload, and where it is hitched.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+/// The cart and its payload, where it is hitched and where its castors are.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct Cart {
     /// Mass `m_L` \[kg\] and vertical inertia about its mass centre `I_Lzz`
-    /// [kg m^2].
+    /// [kg m^2]; `m_L = 0`: no cart.
     pub m_L: f64,
     pub I_Lzz: f64,
     /// Mass centre from the hitch, `x_mL` forward and `y_mL` left \[m\].
     pub x_mL: f64,
     pub y_mL: f64,
+    /// Mass-centre height `h_L` \[m\] above the ground (the castors' load
+    /// transfer only).
+    pub h_L: f64,
+    /// Centre of the castors' rectangle from the mass centre, forward
+    /// `x_cL` and left `y_cL` \[m\], and its half length `a_cL` and half
+    /// width `b_cL` \[m\]: the castors' contacts at `(x_cL ± a_cL, y_cL ±
+    /// b_cL)` from the mass centre, which must lie inside them.
+    pub x_cL: f64,
+    pub y_cL: f64,
+    pub a_cL: f64,
+    pub b_cL: f64,
+}
+
+impl Default for Cart {
+    /// No cart (`m_L = I_Lzz = 0`). Its geometry, when one is given a mass:
+    /// the mass centre on the hitch, 0.6 m high, centred on a 1.2 m × 0.8 m
+    /// rectangle of castors (a pallet-sized truck the robot docks under;
+    /// the thesis gives no dimensions).
+    fn default() -> Self {
+        Self::NONE
+    }
 }
 
 impl Cart {
+    /// [`Cart::default`], as a constant.
+    pub const NONE: Cart = Cart {
+        m_L: 0.0,
+        I_Lzz: 0.0,
+        x_mL: 0.0,
+        y_mL: 0.0,
+        h_L: 0.6,
+        x_cL: 0.0,
+        y_cL: 0.0,
+        a_cL: 0.6,
+        b_cL: 0.4,
+    };
+}
+
+/// One row of the cart's description: a field by its FMU parameter name.
+#[derive(Debug, Clone, Copy)]
+pub struct Field {
+    /// FMU parameter name, e.g. `m_L`.
+    pub name: &'static str,
+    /// FMI unit name.
+    pub unit: &'static str,
+    /// Symbol, meaning and source.
+    pub description: &'static str,
+    /// Smallest value (`None`: signed).
+    pub min: Option<f64>,
+    pub get: fn(&Cart) -> f64,
+    pub set: fn(&mut Cart, f64),
+}
+
+macro_rules! field {
+    ($name:ident, $unit:literal, $min:expr, $description:literal) => {
+        Field {
+            name: stringify!($name),
+            unit: $unit,
+            description: $description,
+            min: $min,
+            get: |c| c.$name,
+            set: |c, v| c.$name = v,
+        }
+    };
+}
+
+/// Every field of the cart by name: the rows every unit that knows the
+/// cart serves as parameters (InverseDynamics, AgvBody), so one set of
+/// names binds both models to the same cart.
+pub const FIELDS: &[Field] = &[
+    field!(m_L, "kg", Some(0.0), "cart's mass with its payload m_L; 0 = no cart (eq. 4.25)"),
+    field!(
+        I_Lzz,
+        "kg.m2",
+        Some(0.0),
+        "cart's vertical inertia about its mass centre I_Lzz (eq. 4.25)"
+    ),
+    field!(x_mL, "m", None, "cart's mass centre ahead of the hitch x_mL (eq. 4.25)"),
+    field!(y_mL, "m", None, "cart's mass centre left of the hitch y_mL (eq. 4.25)"),
+    field!(
+        h_L,
+        "m",
+        Some(0.0),
+        "cart's mass-centre height above the ground (its castors' load transfer)"
+    ),
+    field!(x_cL, "m", None, "centre of the cart's castor rectangle ahead of its mass centre"),
+    field!(y_cL, "m", None, "centre of the cart's castor rectangle left of its mass centre"),
+    field!(
+        a_cL,
+        "m",
+        Some(0.0),
+        "half length of the cart's castor rectangle (castors at x_cL +- a_cL)"
+    ),
+    field!(
+        b_cL,
+        "m",
+        Some(0.0),
+        "half width of the cart's castor rectangle (castors at y_cL +- b_cL)"
+    ),
+];
+
+/// The cart's castors in [`Cart::castor_loads`]' order.
+pub const CASTORS: [&str; 4] = ["front-left", "front-right", "rear-left", "rear-right"];
+
+impl Cart {
+    /// Whether there is a cart: a mass or an inertia.
+    pub fn is_present(&self) -> bool {
+        self.m_L > 0.0 || self.I_Lzz > 0.0
+    }
+
     /// What the cart hitched at `hitch` applies to the robot for `motion`
     /// with gravity `g_r` in the robot frame: eq. 4.25 solved for the
     /// robot's force and torque on the cart `(f_Lx, f_Ly, tau_Lz)`, and
@@ -38,13 +176,61 @@ impl Cart {
         Tow { f_tLx: -f_Lx, f_tLy: -f_Ly, tau_tLz: -tau_Lz }
     }
 
-    /// Checks the cart: mass and inertia non-negative, all finite; the
-    /// error names the field.
+    /// The castors' contacts `ρ_i` \[m\] from the ground under the mass
+    /// centre, cart (= robot) axes, in [`CASTORS`]' order.
+    pub fn castor_positions(&self) -> [[f64; 2]; 4] {
+        let (ex, ey) = (self.x_cL, self.y_cL);
+        let (a, b) = (self.a_cL, self.b_cL);
+        [[ex + a, ey + b], [ex + a, ey - b], [ex - a, ey + b], [ex - a, ey - b]]
+    }
+
+    /// The castors' normal forces \[N\] (module doc) when the robot pulls
+    /// the cart with `f = m_L (a − g_h)` \[N\] (its horizontal components
+    /// `f_x`, `f_y` in the robot frame, `−f_tL` of [`Self::tow`]), gravity
+    /// `g_z` \[m/s²\] along the robot's z axis (negative) and the hitch at
+    /// `z_L` \[m\] above the ground.
+    pub fn castor_loads(&self, f: [f64; 2], g_z: f64, z_L: f64) -> [f64; 4] {
+        let rho = self.castor_positions();
+        let arm = self.h_L - z_L;
+        let b = Vector3::new(-self.m_L * g_z, -arm * f[0], -arm * f[1]);
+        let row = |i: usize| Vector3::new(1.0, rho[i][0], rho[i][1]);
+        // N = Aᵀ (A Aᵀ)⁻¹ b, A's columns the rows above: the minimum norm.
+        let aat: Matrix3<f64> = (0..4).map(|i| row(i) * row(i).transpose()).sum();
+        let lambda = aat.lu().solve(&b).unwrap_or_else(|| Vector3::repeat(f64::NAN));
+        [0, 1, 2, 3].map(|i| row(i).dot(&lambda))
+    }
+
+    /// Checks the cart: mass and inertia non-negative, all finite; a cart
+    /// with a mass stands on a rectangle of castors (`a_cL`, `b_cL` > 0,
+    /// `h_L` >= 0) whose centre `(x_cL, y_cL)` is less than the half sizes
+    /// from its mass centre. The error names the field.
     pub fn validate(&self) -> Result<(), String> {
         crate::non_negative("cart.m_L", self.m_L)?;
         crate::non_negative("cart.I_Lzz", self.I_Lzz)?;
-        crate::require(self.x_mL.is_finite(), "cart.x_mL", self.x_mL, "finite")?;
-        crate::require(self.y_mL.is_finite(), "cart.y_mL", self.y_mL, "finite")
+        for (name, v) in [("cart.x_mL", self.x_mL), ("cart.y_mL", self.y_mL)] {
+            crate::require(v.is_finite(), name, v, "finite")?;
+        }
+        for (name, v) in [("cart.x_cL", self.x_cL), ("cart.y_cL", self.y_cL)] {
+            crate::require(v.is_finite(), name, v, "finite")?;
+        }
+        crate::non_negative("cart.h_L", self.h_L)?;
+        if self.m_L == 0.0 {
+            return Ok(());
+        }
+        crate::positive("cart.a_cL", self.a_cL)?;
+        crate::positive("cart.b_cL", self.b_cL)?;
+        let inside = |name: &str, offset: f64, half: &str, size: f64| {
+            if offset.abs() < size {
+                return Ok(());
+            }
+            Err(format!(
+                "{name} = {offset}: the cart's mass centre is {} m from the centre of its \
+                 castors, outside their support ({half} = {size} m): its weight would tip it",
+                offset.abs()
+            ))
+        };
+        inside("cart.x_cL", self.x_cL, "cart.a_cL", self.a_cL)?;
+        inside("cart.y_cL", self.y_cL, "cart.b_cL", self.b_cL)
     }
 }
 
@@ -70,7 +256,7 @@ mod tests {
     fn in_a_steady_turn_the_cart_needs_its_centripetal_force() {
         // Mass centre 1 m behind the logic centre; turning left at 0.5 rad/s
         // at 0.5 m/s: acceleration v omega (left) - x omega^2 (forward).
-        let cart = Cart { m_L: 100.0, I_Lzz: 30.0, x_mL: -0.7, y_mL: 0.0 };
+        let cart = Cart { m_L: 100.0, I_Lzz: 30.0, x_mL: -0.7, y_mL: 0.0, ..Cart::NONE };
         let hitch = Hitch { x_L: -0.3, z_L: 0.0, ..Hitch::default() };
         let turn = Motion { v: 0.5, v_dot: 0.0, omega: 0.5, omega_dot: 0.0 };
         let tow = cart.tow(&turn, FLAT, &hitch);
@@ -81,9 +267,37 @@ mod tests {
         assert!((tow.tau_tLz - 0.7 * 100.0 * 0.25).abs() < 1e-12, "{}", tow.tau_tLz);
     }
 
+    /// At rest with the mass centre `u` behind the rectangle's centre and
+    /// `v` left of it, four equal springs under a rigid base deflect on a
+    /// plane, so the loads are linear in the castors' positions `(±a, ±b)`
+    /// from the centre: `N = W/4 (1 ∓ u/a ± v/b)`, the lever rule along
+    /// each side (front pair `W (a − u) / 2a`).
+    #[test]
+    fn at_rest_the_castors_share_the_weight_by_the_lever_rule() {
+        let (u, v) = (0.2, 0.1);
+        let cart = Cart { m_L: 250.0, x_cL: u, y_cL: -v, ..Cart::NONE };
+        let (a, b, w) = (cart.a_cL, cart.b_cL, 250.0 * 9.81);
+        let n = cart.castor_loads([0.0, 0.0], -9.81, 0.4);
+        let load = |front: f64, left: f64| w / 4.0 * (1.0 - front * u / a + left * v / b);
+        let want = [load(1.0, 1.0), load(1.0, -1.0), load(-1.0, 1.0), load(-1.0, -1.0)];
+        for (got, want) in n.iter().zip(want) {
+            assert!((got - want).abs() < 1e-9, "{n:?} {want}");
+        }
+        assert!((n[0] + n[1] - w * (a - u) / (2.0 * a)).abs() < 1e-9);
+        // Accelerating, with the hitch at the mass centre's height: no
+        // transfer; 0.2 m below it: f (h_L − z_L) / 2a more on each rear.
+        let level = cart.castor_loads([500.0, 0.0], -9.81, cart.h_L);
+        assert!(level.iter().zip(n).all(|(l, r)| (l - r).abs() < 1e-9));
+        let low = cart.castor_loads([500.0, 0.0], -9.81, cart.h_L - 0.2);
+        let shift = 500.0 * 0.2 / (2.0 * a) / 2.0;
+        assert!((low[2] - n[2] - shift).abs() < 1e-9 && (low[0] - n[0] + shift).abs() < 1e-9);
+    }
+
     #[test]
     fn impossible_carts_are_refused_by_name() {
         let err = Cart { m_L: -1.0, ..Cart::default() }.validate().unwrap_err();
         assert!(err.contains("cart.m_L") && err.contains("-1"), "{err}");
+        let err = Cart { m_L: 100.0, y_cL: 0.5, ..Cart::default() }.validate().unwrap_err();
+        assert!(err.contains("cart.y_cL") && err.contains("cart.b_cL = 0.4"), "{err}");
     }
 }

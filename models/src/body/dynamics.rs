@@ -17,6 +17,7 @@ use ode_solvers::System;
 use super::castor::{trailing_heading, CastorGeometry, MAX_CASTORS};
 use super::chassis::{Chassis, ChassisMotion, UPPER_VOLUME};
 use super::state::{with_len, State};
+use super::truck::{Accelerations, DockedTruck, TruckLoad};
 use super::upper_volume::Springs;
 use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::{BodyInputs, BodyParameters};
@@ -48,6 +49,8 @@ pub(super) struct Model {
     /// The upper volume on its springs, if they are on; then `chassis`
     /// has its inertia but not its mass (`upper_volume` module).
     pub(super) springs: Option<Springs>,
+    /// The docked truck, if the parameters' cart has a mass (`truck`).
+    pub(super) truck: Option<DockedTruck>,
 }
 
 /// One evaluation of the model: the rates and what the outputs need.
@@ -64,6 +67,8 @@ pub(super) struct Eval {
     pub(super) heading: [[f64; 2]; MAX_CASTORS],
     /// Planar speed \[m/s\] of each castor's mount (castor friction off).
     pub(super) mount_speed: [f64; MAX_CASTORS],
+    /// What the docked truck exchanges with the robot (zero without one).
+    pub(super) truck: TruckLoad,
 }
 
 impl Model {
@@ -98,6 +103,7 @@ impl Model {
             vertical: robot.vertical_friction,
             gravity: Vector3::from(params.slope.gravity(robot.g, 0.0)),
             springs,
+            truck: DockedTruck::new(robot, &params.cart),
         })
     }
 
@@ -113,7 +119,8 @@ impl Model {
         self.springs.is_some()
     }
 
-    /// Total mass \[kg\]: the chassis's and the upper volume's on its springs.
+    /// Total mass \[kg\]: the chassis's and the upper volume's on its
+    /// springs (not the truck's: its weight is on its castors).
     pub(super) fn mass(&self) -> f64 {
         self.chassis.mass + self.springs.map_or(0.0, |s| s.mass)
     }
@@ -223,17 +230,25 @@ impl Model {
             _ => None,
         };
 
-        // Chassis (Newton–Euler about the mass centre).
-        let v_dot = force / ch.mass + self.gravity;
-        // Each line's relative momentum k θ' changes at k θ'' + ω × k θ'
-        // (chassis frame), which the chassis supplies: the drive's reaction,
-        // the wheel's and rotor's gyroscopic moments.
+        // Chassis (Newton–Euler about the mass centre). Each line's relative
+        // momentum k θ' changes at k θ'' + ω × k θ' (chassis frame), which
+        // the chassis supplies: the drive's reaction, the wheel's and
+        // rotor's gyroscopic moments.
         let drive = |i: usize| {
             let k = &self.drive_momentum[i];
             k * spin_acc[i] + s.w.cross(k) * s.spin[i]
         };
         let M_body = rot.transpose() * moment - drive(0) - drive(1);
-        let w_dot = ch.inertia_inv * (M_body - s.w.cross(&(ch.inertia * s.w)));
+        let euler = M_body - s.w.cross(&(ch.inertia * s.w));
+        let (v_dot, w_dot, truck) = match &self.truck {
+            None => (force / ch.mass + self.gravity, ch.inertia_inv * euler, TruckLoad::default()),
+            Some(truck) => {
+                let (m, I, c) = (ch.mass, &ch.inertia, &ch.centre);
+                let Accelerations { v_dot, w_dot, load } =
+                    truck.accelerations(m, I, c, &rot, &s.w, &force, &euler, &self.gravity);
+                (v_dot, w_dot, load)
+            }
+        };
         let (delta, delta_rate) = match upper {
             Some((springs, r)) => {
                 let g_less_a_G = self.gravity - v_dot;
@@ -268,7 +283,7 @@ impl Model {
             delta,
             delta_rate,
         };
-        Eval { rates, wheels, castor_F_n, depth, heading, mount_speed }
+        Eval { rates, wheels, castor_F_n, depth, heading, mount_speed, truck }
     }
 }
 

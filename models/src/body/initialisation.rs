@@ -18,7 +18,6 @@ use nalgebra::{UnitQuaternion, Vector3};
 use super::castor::MAX_CASTORS;
 use super::dynamics::Model;
 use super::{Body, BodyInputs, BodyParameters, BodyStats, Outputs, State};
-use crate::environment::Tow;
 use crate::inverse::InverseModel;
 use crate::kinematics::Motion;
 use crate::kinematics::Pose;
@@ -32,10 +31,13 @@ impl Body {
         robot.validate()?;
         params.validate()?;
         let model = Model::new(robot, params)?;
-        let rest = InverseModel::new(robot).solve(
+        // The docked truck's weight along the slope pulls at the hitch.
+        let cart = params.cart.is_present().then_some(&params.cart);
+        let (rest, _) = InverseModel::new(robot).solve_towing(
             &Motion::default(),
-            params.slope.gravity(robot.g, start.psi),
-            &Tow::default(),
+            &params.slope,
+            start.psi,
+            cart,
         );
         let f = &rest.forces;
         let side = if rest.castor_front { CastorSide::Front } else { CastorSide::Rear };

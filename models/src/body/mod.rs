@@ -177,6 +177,7 @@ pub mod linear;
 mod outputs;
 mod parameters;
 mod state;
+mod truck;
 mod upper_volume;
 mod wheel_contact;
 
@@ -190,6 +191,8 @@ mod tests_four_castors;
 mod tests_ringing;
 #[cfg(test)]
 mod tests_springs;
+#[cfg(test)]
+mod tests_truck;
 
 pub use castor::CastorLayout;
 pub use integration::{BodyInputs, BodyStats};

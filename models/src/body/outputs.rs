@@ -17,6 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use super::castor::MAX_CASTORS;
 use super::dynamics::Model;
+use super::truck::TruckLoad;
 use super::{state, wheel_contact, Body, BodyInputs, BodyStats, CastorLayout, State};
 use crate::kinematics::Pose;
 use crate::robot::CastorSide;
@@ -39,6 +40,10 @@ pub(super) struct Outputs {
     slip: [f64; 2],
     /// Friction-circle use of the driving wheels \[1\].
     friction_use: [f64; 2],
+    /// What the docked truck exchanges with the robot (`truck` module).
+    pub(super) truck: TruckLoad,
+    /// The truck's mass centre on the ground \[m\], world.
+    pub(super) truck_position: [f64; 2],
 }
 
 /// `a` wrapped into `[−π, π)`.
@@ -128,6 +133,10 @@ impl Body {
                 } else {
                     0.0
                 }
+            }),
+            truck: e.truck,
+            truck_position: self.model.truck.map_or([r_O.x, r_O.y], |truck| {
+                truck.position(&s.r, &rot, &self.model.chassis.centre)
             }),
         };
         if self.wheel_lifted() && self.lift_off_time.is_none() {

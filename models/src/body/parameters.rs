@@ -1,10 +1,11 @@
 //! What the forward model needs beyond the robot set: the ground's slope, the
-//! castor layout and friction, the upper volume's springs, and the
-//! integrator's tolerances and limits.
+//! castor layout and friction, the upper volume's springs, the docked
+//! truck, and the integrator's tolerances and limits.
 
 use serde::{Deserialize, Serialize};
 
 use super::CastorLayout;
+use crate::cart::Cart;
 use crate::environment::Slope;
 
 /// What the forward model needs beyond the robot set.
@@ -38,6 +39,9 @@ pub struct BodyParameters {
     pub max_penetration: f64,
     /// Tilt \[rad\] of the chassis beyond which the robot has tipped over.
     pub tip_angle: f64,
+    /// The truck docked on the robot's hitch (`truck` module); the default
+    /// has no mass: no truck.
+    pub cart: Cart,
 }
 
 impl Default for BodyParameters {
@@ -57,17 +61,19 @@ impl Default for BodyParameters {
             atol: 1e-8,
             max_penetration: 0.05,
             tip_angle: 30f64.to_radians(),
+            cart: Cart::NONE,
         }
     }
 }
 
 impl BodyParameters {
-    /// Checks the slope, positive castor spacing, the springs, height,
+    /// Checks the slope, positive castor spacing, the springs, the cart, height,
     /// speed, tolerances and limits (tip angle in (0, π/2]); the error
     /// names the parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.slope.validate()?;
         self.springs.validate()?;
+        self.cart.validate()?;
         crate::positive("castor_y", self.castor_y)?;
         crate::positive("upper_volume_height", self.upper_volume_height)?;
         crate::positive("align_speed", self.align_speed)?;

@@ -12,7 +12,7 @@ use crate::robot::Hitch;
 
 /// The envelope's 300 kg cart (`agvsim envelope --cart-mass 300`, its mass
 /// centre at the hitch), here with an inertia so the turn loads it too.
-const CART: Cart = Cart { m_L: 300.0, I_Lzz: 20.0, x_mL: 0.0, y_mL: 0.0 };
+const CART: Cart = Cart { m_L: 300.0, I_Lzz: 20.0, ..Cart::NONE };
 
 /// Table A.3's robot (point castors, the rotors on the axles as A.3's spin
 /// equations have them) on contacts so stiff that it stands level, with

@@ -135,14 +135,20 @@ pub struct CartGeometry {
 impl CartGeometry {
     /// The cart of mass `mass` [kg], checked.
     pub fn cart(&self, mass: f64) -> Result<Cart, String> {
-        let cart =
-            Cart { m_L: mass, I_Lzz: self.cart_inertia, x_mL: self.cart_x, y_mL: self.cart_y };
+        let cart = Cart {
+            m_L: mass,
+            I_Lzz: self.cart_inertia,
+            x_mL: self.cart_x,
+            y_mL: self.cart_y,
+            ..Cart::NONE
+        };
         cart.validate().map_err(|e| {
             let flag = |field: &str| match field {
                 "cart.m_L" => "--cart-mass",
                 "cart.I_Lzz" => "--cart-inertia",
                 "cart.x_mL" => "--cart-x",
-                _ => "--cart-y",
+                "cart.y_mL" => "--cart-y",
+                _ => "the cart's defaults",
             };
             let field = e.split_whitespace().next().unwrap_or_default();
             format!("{} ({field}){}", flag(field), &e[field.len()..])

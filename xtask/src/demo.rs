@@ -13,24 +13,15 @@ use serde_json::Value;
 use std::path::Path;
 use std::process::Command;
 
+use crate::results::Results;
+
 /// The system, relative to the workspace root.
 const SYSTEM: &str = "systems/closed_loop.toml";
 
 /// Runs the closed loop with the FMUs in `fmus` and the release `agvsim`
 /// at `agvsim`, into `out`, and prints its summary.
 pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), String> {
-    let source = root.join(SYSTEM);
-    let text =
-        std::fs::read_to_string(&source).map_err(|e| format!("{}: {e}", source.display()))?;
-    // The file names its FMUs and its robot relative to systems/; point
-    // them at `fmus` and the workspace's robots/.
-    let robots = root.join("robots");
-    let text = text
-        .replace("\"../target/fmus/", &format!("\"{}/", fmus.display()))
-        .replace("\"../robots/", &format!("\"{}/", robots.display()));
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let system = out.join("closed_loop.toml");
-    std::fs::write(&system, text).map_err(|e| format!("{}: {e}", system.display()))?;
+    let system = localise(root, fmus, SYSTEM, out)?;
     crate::run(Command::new(agvsim).arg("run").arg(&system).arg("--out").arg(out))?;
 
     let results = Results::read(&out.join("results.csv"))?;
@@ -42,73 +33,6 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
     print_summary(&results, &summary)?;
     println!("plots and results.csv in {}", out.display());
     Ok(())
-}
-
-/// `results.csv`: the header and the rows.
-struct Results {
-    header: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
-impl Results {
-    fn read(path: &Path) -> Result<Self, String> {
-        let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-        let mut reader = csv::Reader::from_path(path).map_err(|e| fail(&e))?;
-        let header = reader.headers().map_err(|e| fail(&e))?.iter().map(str::to_owned).collect();
-        let rows = reader
-            .records()
-            .map(|r| {
-                let r = r.map_err(|e| fail(&e))?;
-                r.iter().map(|f| f.parse::<f64>().map_err(|e| fail(&e))).collect()
-            })
-            .collect::<Result<_, String>>()?;
-        Ok(Self { header, rows })
-    }
-
-    fn column(&self, name: &str) -> Result<Vec<f64>, String> {
-        let i = self
-            .header
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| format!("results.csv has no column {name}"))?;
-        Ok(self.rows.iter().map(|r| r[i]).collect())
-    }
-
-    fn last(&self, name: &str) -> Result<f64, String> {
-        self.column(name)?.last().copied().ok_or_else(|| "results.csv has no rows".into())
-    }
-
-    /// The largest `|value|` of `name` and its time.
-    fn peak(&self, name: &str) -> Result<(f64, f64), String> {
-        let t = self.column("time")?;
-        let v = self.column(name)?;
-        Ok(v.iter().zip(&t).fold(
-            (0.0, 0.0),
-            |best, (v, t)| {
-                if v.abs() > best.0 {
-                    (v.abs(), *t)
-                } else {
-                    best
-                }
-            },
-        ))
-    }
-
-    /// The smallest value of `name` and its time.
-    fn minimum(&self, name: &str) -> Result<(f64, f64), String> {
-        let t = self.column("time")?;
-        let v = self.column(name)?;
-        Ok(v.iter().zip(&t).fold(
-            (f64::INFINITY, 0.0),
-            |best, (v, t)| {
-                if *v < best.0 {
-                    (*v, *t)
-                } else {
-                    best
-                }
-            },
-        ))
-    }
 }
 
 fn print_summary(r: &Results, summary: &Value) -> Result<(), String> {
@@ -157,4 +81,27 @@ fn print_summary(r: &Results, summary: &Value) -> Result<(), String> {
     shares.push(format!("master {:.0} %", 100.0 * (wall - busy) / wall));
     println!("  share of the wall time: {}", shares.join(", "));
     Ok(())
+}
+
+/// Copies `systems/<file>` (`system`, relative to the workspace root) into
+/// `out` with its FMUs at `fmus` and its robot in the workspace's robots/
+/// (the file names them relative to systems/); returns the copy's path.
+pub fn localise(
+    root: &Path,
+    fmus: &Path,
+    system: &str,
+    out: &Path,
+) -> Result<std::path::PathBuf, String> {
+    let source = root.join(system);
+    let text =
+        std::fs::read_to_string(&source).map_err(|e| format!("{}: {e}", source.display()))?;
+    let robots = root.join("robots");
+    let text = text
+        .replace("\"../target/fmus/", &format!("\"{}/", fmus.display()))
+        .replace("\"../robots/", &format!("\"{}/", robots.display()));
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let name = Path::new(system).file_name().ok_or(format!("{system}: no file name"))?;
+    let copy = out.join(name);
+    std::fs::write(&copy, text).map_err(|e| format!("{}: {e}", copy.display()))?;
+    Ok(copy)
 }

@@ -3,6 +3,8 @@
 //! - `cargo xtask fmus`: build every unit in release mode and package it as
 //!   `target/fmus/<ModelIdentifier>.fmu`;
 //! - `cargo xtask demo`: the main job, the closed-loop robot on test 4;
+//! - `cargo xtask truck`: the closed loop pulling a loaded truck, with the
+//!   bisections over its mass (`truck`), into `target/truck/report.md`;
 //! - `cargo xtask test`: every Rust test, then the FMPy tests in a virtual
 //!   environment made from `tests/requirements.txt`;
 //! - `cargo xtask bench`: the benchmarks;
@@ -13,6 +15,8 @@
 //!   `SystemStructure.ssd` with the system's robot, `prototype.ssd` with
 //!   `robots/prototype.toml` ([`SSP_SOURCES`]).
 mod demo;
+mod results;
+mod truck;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -42,6 +46,11 @@ fn main() -> ExitCode {
             let agvsim = target_dir().join("release").join("agvsim");
             demo::run(&root(), &fmus, &agvsim, &target_dir().join("demo"))
         }),
+        Some("truck") => build_fmus().and_then(|fmus| {
+            run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "agvsim"]))?;
+            let agvsim = target_dir().join("release").join("agvsim");
+            truck::run(&root(), &fmus, &agvsim, &target_dir().join("truck"))
+        }),
         Some("test") => test(),
         Some("bench") => build_fmus().and_then(|fmus| {
             run(Command::new(cargo())
@@ -51,7 +60,7 @@ fn main() -> ExitCode {
         }),
         Some("ssp") => build_fmus().and_then(|fmus| pack_ssps(&fmus)),
         Some("ssp-sources") => build_fmus().and_then(|_| ssp_sources()),
-        _ => Err("usage: cargo xtask <fmus|demo|test|bench|ssp|ssp-sources>".into()),
+        _ => Err("usage: cargo xtask <fmus|demo|truck|test|bench|ssp|ssp-sources>".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -38,6 +38,21 @@
 //! `delta_y`, `delta_z` \[m\] are the upper volume's deflection from its
 //! rigid place (chassis frame; zero when rigid).
 //!
+//! # The docked truck
+//!
+//! The cart parameters `m_L`, `I_Lzz`, `x_mL`, `y_mL`, `h_L`, `x_cL`,
+//! `y_cL`, `a_cL`, `b_cL` (the same names and meanings as the
+//! InverseDynamics unit's, [`agv_models::cart::FIELDS`]) dock a truck on
+//! the robot's rod (the robot's `hitch.*`): rigid in the plane, its weight
+//! on its own four frictionless castors (the thesis's library, ch. 4.5).
+//! `m_L = 0`, the default, is no truck. Outputs (module `truck`): the
+//! truck's force and torque on the robot `f_tLx`, `f_tLy`, `tau_tLz`
+//! (eq. 4.26, along and left of the robot's heading), its castors' loads
+//! `Fz_truck_FL` … `Fz_truck_RR`, and its pose `x_truck`, `y_truck`,
+//! `psi_truck`. With the truck's mass centre behind the axle the robot
+//! driven by fixed torques is unstable in yaw (a Chaplygin sleigh driven
+//! backwards); a speed loop holds it.
+//!
 //! # Initialization and errors
 //!
 //! The body is built in `fmi2ExitInitializationMode`
@@ -68,6 +83,8 @@
 //! wheel has lifted off, and the first after which the robot has tipped
 //! over, each log one warning.
 #![allow(non_snake_case)]
+
+mod truck;
 
 use std::f64::consts::FRAC_PI_2;
 use std::sync::LazyLock;
@@ -112,6 +129,7 @@ impl Default for AgvBodyFmu {
 }
 
 robot_parameters::holds_robot!(AgvBodyFmu, robot);
+robot_parameters::holds_cart!(AgvBodyFmu, params.cart);
 
 /// The robot quantities the body uses (see the module doc).
 const ROBOT_PARTS: &[&str] = &[
@@ -120,6 +138,7 @@ const ROBOT_PARTS: &[&str] = &[
     "castor",
     "base",
     "upper_volume",
+    "hitch",
     "transmission.n",
     "transmission.inertia",
     "transmission.coaxial_drive",
@@ -131,7 +150,7 @@ const ROBOT_PARTS: &[&str] = &[
 type V = Variable<AgvBodyFmu>;
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let own = vec![
+    let mut own = vec![
         fmi2::field!(
             V::input,
             "tau_L",
@@ -349,6 +368,7 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
         )
         .min(0.0),
     ];
+    own.extend(truck::variables());
     robot_parameters::table(own, ROBOT_PARTS)
 });
 
@@ -364,6 +384,7 @@ impl CoSimModel for AgvBodyFmu {
                     contact friction: Coulomb with stiction (ch. 3.1.2) on the full slip, scaled by mu_scale at the driving wheels\n\
                     castors: merged front and rear at +-L1 with trail b_c, lifted castor.lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
                     upper_volume_springs: M_m a_m = M_m g - R (K delta + C delta'), the chassis gets the reaction at the upper volume's mass centre (ch. 4.1 item 4)\n\
+                    docked truck (m_L > 0): rigid in the plane at the rod, f_L = m_L (a_C - g_h), tau_Lz = I_Lzz r' + (d x f_L)_z added to the chassis's equations (Kane), castors share its weight as four equal springs (eq. 4.25-4.26)\n\
                     integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
     };
 
@@ -489,9 +510,9 @@ mod tests {
             }
         }
         // g; the driving wheel's 6; the castor's 10; the base's 6; the upper
-        // volume's 5; the ratio and 3 inertias; the vertical friction's 3;
-        // two contacts of 8.
-        assert_eq!(count, 1 + 6 + 10 + 6 + 5 + 4 + 3 + 2 * 8);
+        // volume's 5; the hitch's 3; the ratio and 3 inertias; the vertical
+        // friction's 3; two contacts of 8.
+        assert_eq!(count, 1 + 6 + 10 + 6 + 5 + 3 + 4 + 3 + 2 * 8);
         m.initialize().unwrap();
         steps(&mut m, 1000, 1e-3);
 

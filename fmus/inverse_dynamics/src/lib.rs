@@ -10,7 +10,10 @@
 //! frame comes from the slope, fixed in the world and seen from heading
 //! `psi` ([`Slope::gravity`], ch. 4.1 item 6); a towed cart (eq. 4.25-4.26,
 //! [`Cart::tow`]) adds its load at the hitch, and `m_L = I_Lzz = 0` (the
-//! default) means no cart, so no tow.
+//! default) means no cart, so no tow. The cart's parameters (`m_L`,
+//! `I_Lzz`, `x_mL`, `y_mL`, and its castors' `h_L`, `x_cL`, `y_cL`, `a_cL`,
+//! `b_cL`, checked so that it stands on them) are AgvBody's docked truck's
+//! by name ([`agv_models::cart::FIELDS`]): one binding sets both.
 //!
 //! # Parameters
 //!
@@ -112,6 +115,7 @@ impl Default for InverseDynamicsFmu {
 }
 
 robot_parameters::holds_robot!(InverseDynamicsFmu, robot);
+robot_parameters::holds_cart!(InverseDynamicsFmu, cart);
 
 impl InverseDynamicsFmu {
     /// Table A.3 solved for the inputs and parameters.
@@ -126,7 +130,7 @@ const INPUTS: &[&str] = &["v", "v_dot", "omega", "omega_dot", "psi"];
 type V = Variable<InverseDynamicsFmu>;
 
 static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
-    let own = vec![
+    let mut own = vec![
         fmi2::field!(V::input, "v", "m/s", "longitudinal speed of the logic centre", motion.v),
         fmi2::field!(V::input, "v_dot", "m/s2", "longitudinal acceleration", motion.v_dot),
         fmi2::field!(V::input, "omega", "rad/s", "yaw rate, counter-clockwise", motion.omega),
@@ -257,25 +261,6 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             "world direction the slope falls toward (0 = world x)",
             slope.fall_direction
         ),
-        // ---- the cart ----
-        fmi2::field!(
-            V::parameter,
-            "m_L",
-            "kg",
-            "towed cart's mass with its payload; 0 (and I_Lzz = 0) = no cart (eq. 4.25)",
-            cart.m_L
-        )
-        .min(0.0),
-        fmi2::field!(
-            V::parameter,
-            "I_Lzz",
-            "kg.m2",
-            "cart's vertical inertia about its mass centre (eq. 4.25)",
-            cart.I_Lzz
-        )
-        .min(0.0),
-        fmi2::field!(V::parameter, "x_mL", "m", "cart's mass centre ahead of the hitch", cart.x_mL),
-        fmi2::field!(V::parameter, "y_mL", "m", "cart's mass centre left of the hitch", cart.y_mL),
         V::boolean_parameter(
             "bearing_friction",
             "bearing friction of eq. 4.4-4.5 on (off when tau_L, tau_R feed AgvBody + Gearbox)",
@@ -283,6 +268,8 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             |m, on| m.settings.bearing_friction = on,
         ),
     ];
+    // The cart (eq. 4.25), by the names AgvBody's docked truck has too.
+    own.extend(robot_parameters::cart_parameters());
     robot_parameters::table(
         own,
         &[

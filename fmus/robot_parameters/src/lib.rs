@@ -12,7 +12,10 @@
 //!
 //! A set changes the unit's robot; the unit checks the robot as a whole
 //! ([`Robot::validate`], which names the bad quantity) when it initializes.
+pub use agv_models::cart::Cart;
 pub use agv_models::robot::Robot;
+
+use agv_models::cart::FIELDS;
 
 use agv_models::robot::{QUANTITIES, SWITCHES};
 use fmi2::Variable;
@@ -94,6 +97,53 @@ pub fn table<M: HoldsRobot>(own: Vec<Variable<M>>, parts: &[&str]) -> Vec<Variab
     let mut table = own;
     table.extend(parameters(parts));
     table
+}
+
+/// A unit that holds the description of a towed or docked cart (the
+/// thesis's library or truck, [`agv_models::cart`]).
+pub trait HoldsCart {
+    fn cart(&self) -> &Cart;
+    fn cart_mut(&mut self) -> &mut Cart;
+}
+
+/// `impl HoldsCart for $unit` through its field path `$field: Cart`.
+#[macro_export]
+macro_rules! holds_cart {
+    ($unit:ty, $($field:ident).+) => {
+        impl $crate::HoldsCart for $unit {
+            fn cart(&self) -> &$crate::Cart {
+                &self.$($field).+
+            }
+            fn cart_mut(&mut self) -> &mut $crate::Cart {
+                &mut self.$($field).+
+            }
+        }
+    };
+}
+
+/// The cart's fields ([`agv_models::cart::FIELDS`]: `m_L`, `I_Lzz`, …) as
+/// fixed Real parameters of `M`: the inverse and the forward model's units
+/// call the cart's quantities by the same names, so one set of bindings
+/// puts the same cart behind both.
+pub fn cart_parameters<M: HoldsCart>() -> Vec<Variable<M>> {
+    FIELDS
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let v = Variable::parameter_at(
+                f.name,
+                f.unit,
+                f.description,
+                i,
+                |m: &M, i| (FIELDS[i].get)(m.cart()),
+                |m: &mut M, i, v| (FIELDS[i].set)(m.cart_mut(), v),
+            );
+            match f.min {
+                Some(min) => v.min(min),
+                None => v,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -1,0 +1,310 @@
+//! `cargo xtask truck`: the robot pulling a loaded truck in closed loop,
+//! the thesis's first open question (ch. 8.1): does the decentralised PI +
+//! lag speed loop of eq. 7.30, designed for the robot alone, cope with a
+//! docked truck four times the robot's weight whose mass centre sits behind
+//! it?
+//!
+//! It runs `systems/closed_loop_truck.toml` (260 kg) and, for reference,
+//! `systems/closed_loop.toml` (the robot alone) on three scenarios (test
+//! 4, the ch. 7.4 ramp, a start uphill) with the release `agvsim`, and
+//! reports what the demo reports plus the speed error; then it bisects over
+//! the truck's mass on the ch. 7.4 ramp for the first mass at which the
+//! loop misses a requirement of the speed loop's specification (ch. 7.3,
+//! `agvsim design`'s) that it meets alone, and the first at which a
+//! driving wheel slips (its contact slides faster than the friction law's
+//! stiction speed `v_s`) or lifts. Everything goes to `target/truck/`:
+//! `report.md` and each scenario's run (results.csv, plots).
+//!
+//! The truck's yaw inertia follows its mass as a uniform 1.2 m × 0.8 m
+//! plate's, `m (1.2² + 0.8²) / 12`; its mass centre stays 0.5 m behind the
+//! rod.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::Command;
+
+use agv_models::loop_design::Specification;
+use agv_models::robot::Robot;
+
+use crate::results::Results;
+
+/// The truck closed loop and the robot-alone one, relative to the root.
+const TRUCK: &str = "systems/closed_loop_truck.toml";
+const ALONE: &str = "systems/closed_loop.toml";
+
+/// The truck's mass the file has, and the range of the bisections \[kg\].
+const MASS: f64 = 260.0;
+const MASS_RANGE: (f64, f64) = (0.0, 1000.0);
+
+/// A scenario: a name and its `--set`s and `--stop` on either system.
+struct Scenario {
+    name: &'static str,
+    title: &'static str,
+    sets: &'static [&'static str],
+    stop: Option<f64>,
+}
+
+const TEST_4: Scenario =
+    Scenario { name: "test4", title: "test 4 (90 degree turn, 24.5 s)", sets: &[], stop: None };
+const RAMP: Scenario = Scenario {
+    name: "ramp",
+    title: "ch. 7.4 ramp (1 m/s2 to 0.5 m/s, straight)",
+    sets: &["traj.turn_angle=0", "traj.v_max=0.5", "traj.a_max=1"],
+    stop: Some(12.5),
+};
+const UPHILL: Scenario = Scenario {
+    name: "uphill",
+    title: "start uphill on a 3 degree slope (straight, test 4's ramps)",
+    sets: &["body.slope_angle=0.05236", "body.slope_direction=3.14159", "traj.turn_angle=0"],
+    stop: Some(12.0),
+};
+
+/// Runs the study with the FMUs in `fmus` and the release `agvsim`, into
+/// `out`, prints the report and writes it to `out/report.md`.
+pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), String> {
+    let study = Study { root, fmus, agvsim, out };
+    let mut report = String::new();
+    let _ = writeln!(
+        report,
+        "# The robot pulling a {MASS} kg truck in closed loop (eq. 7.30 unchanged)\n\n\
+         `cargo xtask truck`: `{TRUCK}` against `{ALONE}` (the robot alone). Speed errors are \
+         the left loop's `ctrl_L.error` (reference minus measured motor speed, held over each \
+         50 ms sample); peaks and minima over the samples recorded every 10 ms.\n"
+    );
+    let _ = writeln!(
+        report,
+        "| scenario | system | max/RMS speed error [rad/s] | end point [mm] | max path error [mm] \
+         | peak current [A] | peak voltage [V] (supply 48) | lowest wheel load [N] | worst friction use |"
+    );
+    let _ = writeln!(report, "|---|---|---|---|---|---|---|---|---|");
+    for scenario in [&TEST_4, &RAMP, &UPHILL] {
+        for (label, system, mass) in [("alone", ALONE, None), ("truck", TRUCK, Some(MASS))] {
+            let dir = out.join(format!("{}_{label}", scenario.name));
+            let m = study.metrics(system, scenario, mass, &dir)?;
+            let _ = writeln!(
+                report,
+                "| {} | {label} | {:.2} / {:.2} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {:.3} |",
+                scenario.title,
+                m.e_max,
+                m.e_rms,
+                1e3 * m.end_error,
+                1e3 * m.path_error,
+                m.i_peak,
+                m.v_peak,
+                m.fz_min,
+                m.use_max
+            );
+        }
+    }
+    study.bisections(&mut report)?;
+    print!("{report}");
+    let path = out.join("report.md");
+    std::fs::write(&path, &report).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("\nreport and runs in {}", out.display());
+    Ok(())
+}
+
+struct Study<'a> {
+    root: &'a Path,
+    fmus: &'a Path,
+    agvsim: &'a Path,
+    out: &'a Path,
+}
+
+/// What one run shows.
+struct Metrics {
+    e_max: f64,
+    e_rms: f64,
+    end_error: f64,
+    path_error: f64,
+    i_peak: f64,
+    v_peak: f64,
+    fz_min: f64,
+    use_max: f64,
+    slip_max: f64,
+    ramp: Option<RampFigures>,
+}
+
+/// The speed loop's figures on the first acceleration ramp (ch. 7.3).
+struct RampFigures {
+    /// Largest held error during the ramp \[rad/s\].
+    error: f64,
+    /// Overshoot of the cruise reference after the ramp \[%\].
+    overshoot_pct: f64,
+    /// Time after the ramp until the motor speed stays within 2 % \[s\].
+    settling: f64,
+}
+
+impl Study<'_> {
+    /// Runs `system` on `scenario` (with the truck's mass `mass`, if
+    /// given) into `dir` and measures it.
+    fn metrics(
+        &self,
+        system: &str,
+        scenario: &Scenario,
+        mass: Option<f64>,
+        dir: &Path,
+    ) -> Result<Metrics, String> {
+        let copy = crate::demo::localise(self.root, self.fmus, system, dir)?;
+        let mut cmd = Command::new(self.agvsim);
+        cmd.arg("run").arg(&copy).arg("--out").arg(dir).arg("--quiet");
+        for set in scenario.sets {
+            cmd.arg("--set").arg(set);
+        }
+        if let Some(m) = mass {
+            cmd.arg("--set").arg(format!("body.m_L={m}"));
+            cmd.arg("--set").arg(format!("body.I_Lzz={}", m * (1.44 + 0.64) / 12.0));
+        }
+        if let Some(stop) = scenario.stop {
+            cmd.arg("--stop").arg(stop.to_string());
+        }
+        let output = cmd.output().map_err(|e| format!("{}: {e}", self.agvsim.display()))?;
+        if !output.status.success() {
+            return Err(format!(
+                "agvsim run {} failed: {}",
+                copy.display(),
+                String::from_utf8_lossy(&output.stderr)
+            ));
+        }
+        measure(&Results::read(&dir.join("results.csv"))?)
+    }
+
+    /// The bisections over the truck's mass on the ch. 7.4 ramp.
+    fn bisections(&self, report: &mut String) -> Result<(), String> {
+        let spec = Specification::default();
+        let v_s = Robot::design().wheel_contact.v_s;
+        let dir = self.out.join("bisection");
+        let at = |m: f64| self.metrics(TRUCK, &RAMP, Some(m), &dir);
+        let alone = at(0.0)?;
+        let figures = |m: &Metrics| m.ramp.as_ref().map(|r| [r.error, r.overshoot_pct, r.settling]);
+        let bounds = [spec.e_bar, spec.overshoot_pct, spec.t_s];
+        let names = ["ramp error [rad/s]", "overshoot [%]", "settling time (2 %) [s]"];
+        let base = figures(&alone).ok_or("the ramp scenario has no ramp")?;
+        let _ = writeln!(
+            report,
+            "\n## The specification on the ch. 7.4 ramp\n\n\
+             | requirement | bound | robot alone | with {MASS} kg |\n|---|---|---|---|"
+        );
+        let with = figures(&at(MASS)?).ok_or("the ramp scenario has no ramp")?;
+        for i in 0..3 {
+            let _ = writeln!(
+                report,
+                "| {} | <= {} | {:.3} | {:.3} |",
+                names[i], bounds[i], base[i], with[i]
+            );
+        }
+        let kept: Vec<usize> = (0..3).filter(|&i| base[i] <= bounds[i]).collect();
+        let _ = writeln!(report);
+        if kept.is_empty() {
+            let _ = writeln!(report, "The robot alone misses every requirement on this test.");
+        } else {
+            let missed: Vec<&str> =
+                (0..3).filter(|i| !kept.contains(i)).map(|i| names[i]).collect();
+            if !missed.is_empty() {
+                let _ = writeln!(
+                    report,
+                    "The robot alone already misses: {} (the bisection watches the others).",
+                    missed.join(", ")
+                );
+            }
+            let fails = |m: f64| -> Result<bool, String> {
+                let f = figures(&at(m)?).ok_or("no ramp")?;
+                Ok(kept.iter().any(|&i| f[i] > bounds[i]))
+            };
+            let _ =
+                writeln!(report, "{}", bisect("the loop first misses the specification", fails)?);
+        }
+        let slips = |m: f64| -> Result<bool, String> {
+            let r = at(m)?;
+            Ok(r.slip_max > v_s || r.fz_min <= 0.0)
+        };
+        let _ = writeln!(
+            report,
+            "{}",
+            bisect(
+                &format!("a driving wheel first slips (slip speed > v_s = {v_s} m/s) or lifts"),
+                slips
+            )?
+        );
+        Ok(())
+    }
+}
+
+/// Bisects `fails` over [`MASS_RANGE`] to 1 kg, assuming it holds from
+/// some mass on; the sentence says what it found.
+fn bisect(
+    what: &str,
+    mut fails: impl FnMut(f64) -> Result<bool, String>,
+) -> Result<String, String> {
+    let (mut lo, mut hi) = MASS_RANGE;
+    if fails(lo)? {
+        return Ok(format!("- {what}: already without a truck."));
+    }
+    if !fails(hi)? {
+        return Ok(format!("- {what}: not up to {hi} kg."));
+    }
+    while hi - lo > 1.0 {
+        let mid = 0.5 * (lo + hi);
+        if fails(mid)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(format!("- {what}: at {hi:.0} kg (fine at {lo:.0} kg), bisected on the truck's mass."))
+}
+
+/// The figures of one run's results.
+fn measure(r: &Results) -> Result<Metrics, String> {
+    let col = |name: &str| r.column(name);
+    let (t, e) = (col("time")?, col("ctrl_L.error")?);
+    let e_rms = (e.iter().map(|e| e * e).sum::<f64>() / e.len() as f64).sqrt();
+    let (tx, ty, bx, by) = (col("traj.x")?, col("traj.y")?, col("body.x")?, col("body.y")?);
+    let miss: Vec<f64> = (0..t.len()).map(|i| (bx[i] - tx[i]).hypot(by[i] - ty[i])).collect();
+    let max = |names: &[&str]| -> Result<f64, String> {
+        names.iter().try_fold(0.0f64, |m, n| Ok(m.max(r.peak(n)?.0)))
+    };
+    let fz_min = r.minimum("body.Fz_L")?.0.min(r.minimum("body.Fz_R")?.0);
+    Ok(Metrics {
+        e_max: max(&["ctrl_L.error", "ctrl_R.error"])?,
+        e_rms,
+        end_error: *miss.last().ok_or("no rows")?,
+        path_error: miss.iter().copied().fold(0.0, f64::max),
+        i_peak: max(&["motor_L.i_a", "motor_R.i_a"])?,
+        v_peak: max(&["ctrl_L.V_a", "ctrl_R.V_a"])?,
+        fz_min,
+        use_max: max(&["body.use_L", "body.use_R"])?,
+        slip_max: max(&["body.slip_L", "body.slip_R"])?,
+        ramp: ramp_figures(
+            &t,
+            &col("traj.v_dot")?,
+            &e,
+            &col("gear_L.omega_m")?,
+            &col("traj.omega_mL_ref")?,
+        ),
+    })
+}
+
+/// The first acceleration ramp's figures, if the run has one: the held
+/// error during it, then, against the reference it reaches, the overshoot
+/// and the time until the speed stays within 2 % (until the next ramp).
+fn ramp_figures(
+    t: &[f64],
+    v_dot: &[f64],
+    e: &[f64],
+    w: &[f64],
+    w_ref: &[f64],
+) -> Option<RampFigures> {
+    let start = v_dot.iter().position(|&a| a > 0.0)?;
+    let end = start + v_dot[start..].iter().position(|&a| a <= 0.0)?;
+    let next = end + v_dot[end..].iter().position(|&a| a != 0.0).unwrap_or(t.len() - end);
+    let target = w_ref[end];
+    let error = e[start..end].iter().fold(0.0f64, |m, e| m.max(e.abs()));
+    let overshoot = w[end..next].iter().fold(0.0f64, |m, w| m.max(w - target));
+    let last_out = (end..next).rev().find(|&i| (w[i] - target).abs() > 0.02 * target.abs());
+    Some(RampFigures {
+        error,
+        overshoot_pct: 100.0 * overshoot / target,
+        settling: last_out.map_or(0.0, |i| t[i] - t[end]),
+    })
+}

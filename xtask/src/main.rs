@@ -26,6 +26,7 @@ const UNITS: &[&str] = &[
     "trajectory",
     "inverse_dynamics",
     "agv_body",
+    "feedforward",
     "first_order",
     "gain",
     "failing",

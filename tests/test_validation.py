@@ -4,7 +4,7 @@ import pytest
 
 from conftest import fmu_path
 
-MODELS = ["BldcMotor", "Gearbox", "SpeedController", "Trajectory", "InverseDynamics", "AgvBody", "FirstOrder", "Gain", "Failing", "Relay"]
+MODELS = ["BldcMotor", "Gearbox", "SpeedController", "Trajectory", "InverseDynamics", "AgvBody", "Feedforward", "FirstOrder", "Gain", "Failing", "Relay"]
 
 
 @pytest.mark.parametrize("model", MODELS)

@@ -22,11 +22,15 @@
 //! a step of the held voltage the current is at its new steady state within
 //! a few `tau_arm`, long before the next sample. What leaving it out costs:
 //! each jump of the required torque (the corners of a trapezoidal ramp,
-//! where `di_a/dt` would be an impulse) is delivered with a 2.7 ms lag, a
-//! torque impulse of `tau_arm` times the jump. The hold itself costs more:
-//! the controller samples `V_ff` at each `t_k` and keeps it until
-//! `t_(k+1)`, so on a speed ramp the held back EMF trails the reference by
-//! up to one sample's rise, which the feedback must make up.
+//! where `di_a/dt` would be an impulse) is delivered `tau_arm` late, a lost
+//! torque impulse of `tau_arm` times the jump: at the start of the ch. 7.4
+//! ramp (0.43 N.m at the motor, acceleration and Coulomb friction at once)
+//! 1.2 mN.m.s, 1.4 rad/s of motor speed on `J_t` = 8.1e-4 kg.m2 (eq.
+//! 7.16). The hold costs more: the controller
+//! samples `V_ff` at each `t_k` and keeps it until `t_(k+1)`, so on a speed
+//! ramp the held back EMF trails the reference by up to one sample's rise
+//! (12.5 rad/s on that ramp, 250 rad/s2 at the motor), which the feedback
+//! must make up.
 //!
 //! # Parameters
 //!

@@ -165,7 +165,13 @@ fn pack_ssps(fmus: &Path) -> Result<(), String> {
 }
 
 /// The systems whose SSP sources `ssp/<system>/` are generated.
-const SSP_SOURCES: &[&str] = &["closed_loop", "closed_loop_ff", "validation_ch5"];
+const SSP_SOURCES: &[&str] = &[
+    "closed_loop",
+    "closed_loop_ff",
+    "closed_loop_truck",
+    "closed_loop_truck_ff",
+    "validation_ch5",
+];
 
 /// Writes each `ssp/<system>/` afresh from `systems/<system>.toml`:
 /// `SystemStructure.ssd` with the system's robot and `prototype.ssd` with

@@ -78,9 +78,9 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
     );
     let _ = writeln!(report, "|---|---|---|---|---|---|---|---|---|");
     for scenario in [&TEST_4, &RAMP, &UPHILL] {
-        for (label, system, mass) in [("alone", ALONE, None), ("truck", TRUCK, Some(MASS))] {
+        for (label, system) in [("alone", ALONE), ("truck", TRUCK)] {
             let dir = out.join(format!("{}_{label}", scenario.name));
-            let m = study.metrics(system, scenario, mass, &dir)?;
+            let m = study.metrics(system, scenario, &[], &dir)?;
             let _ = writeln!(
                 report,
                 "| {} | {label} | {:.2} / {:.2} | {:.1} | {:.1} | {:.2} | {:.2} | {:.1} | {:.3} |",
@@ -96,7 +96,10 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
             );
         }
     }
+    study.inverse_check(&mut report)?;
     study.bisections(&mut report)?;
+    study.feedforward(&mut report)?;
+    study.s_curve(&mut report)?;
     print!("{report}");
     let path = out.join("report.md");
     std::fs::write(&path, &report).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -136,24 +139,20 @@ struct RampFigures {
 }
 
 impl Study<'_> {
-    /// Runs `system` on `scenario` (with the truck's mass `mass`, if
-    /// given) into `dir` and measures it.
+    /// Runs `system` on `scenario` with the `--set`s `sets` into `dir` and
+    /// measures it.
     fn metrics(
         &self,
         system: &str,
         scenario: &Scenario,
-        mass: Option<f64>,
+        sets: &[String],
         dir: &Path,
     ) -> Result<Metrics, String> {
         let copy = crate::demo::localise(self.root, self.fmus, system, dir)?;
         let mut cmd = Command::new(self.agvsim);
         cmd.arg("run").arg(&copy).arg("--out").arg(dir).arg("--quiet");
-        for set in scenario.sets {
+        for set in scenario.sets.iter().map(|s| s.to_string()).chain(sets.iter().cloned()) {
             cmd.arg("--set").arg(set);
-        }
-        if let Some(m) = mass {
-            cmd.arg("--set").arg(format!("body.m_L={m}"));
-            cmd.arg("--set").arg(format!("body.I_Lzz={}", m * (1.44 + 0.64) / 12.0));
         }
         if let Some(stop) = scenario.stop {
             cmd.arg("--stop").arg(stop.to_string());
@@ -169,12 +168,39 @@ impl Study<'_> {
         measure(&Results::read(&dir.join("results.csv"))?)
     }
 
+    /// What the inverse model says of test 4 with the same truck (`agvsim
+    /// inverse`'s summary line): a second opinion on the wheels' grip.
+    fn inverse_check(&self, report: &mut String) -> Result<(), String> {
+        let dir = self.out.join("inverse_test4");
+        let output = Command::new(self.agvsim)
+            .args(["inverse", "--profile", "test4", "--cart-x", "-0.5"])
+            .args(["--cart-mass", &MASS.to_string()])
+            .args(["--cart-inertia", &(MASS * (1.44 + 0.64) / 12.0).to_string()])
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .map_err(|e| format!("{}: {e}", self.agvsim.display()))?;
+        let text = String::from_utf8_lossy(&output.stdout);
+        if !output.status.success() {
+            return Err(format!(
+                "agvsim inverse failed: {}",
+                String::from_utf8_lossy(&output.stderr)
+            ));
+        }
+        let line = text.lines().last().unwrap_or_default();
+        let _ = writeln!(
+            report,
+            "\nThe inverse model on test 4 with the same truck (`agvsim inverse`):\n\n> {line}"
+        );
+        Ok(())
+    }
+
     /// The bisections over the truck's mass on the ch. 7.4 ramp.
     fn bisections(&self, report: &mut String) -> Result<(), String> {
         let spec = Specification::default();
         let v_s = Robot::design().wheel_contact.v_s;
         let dir = self.out.join("bisection");
-        let at = |m: f64| self.metrics(TRUCK, &RAMP, Some(m), &dir);
+        let at = |m: f64| self.metrics(TRUCK, &RAMP, &truck("body", m), &dir);
         let alone = at(0.0)?;
         let figures = |m: &Metrics| m.ramp.as_ref().map(|r| [r.error, r.overshoot_pct, r.settling]);
         let bounds = [spec.e_bar, spec.overshoot_pct, spec.t_s];
@@ -211,8 +237,11 @@ impl Study<'_> {
                 let f = figures(&at(m)?).ok_or("no ramp")?;
                 Ok(kept.iter().any(|&i| f[i] > bounds[i]))
             };
-            let _ =
-                writeln!(report, "{}", bisect("the loop first misses the specification", fails)?);
+            let _ = writeln!(
+                report,
+                "{}",
+                first_failure("the loop first misses the specification", fails)?
+            );
         }
         let slips = |m: f64| -> Result<bool, String> {
             let r = at(m)?;
@@ -221,7 +250,7 @@ impl Study<'_> {
         let _ = writeln!(
             report,
             "{}",
-            bisect(
+            first_failure(
                 &format!("a driving wheel first slips (slip speed > v_s = {v_s} m/s) or lifts"),
                 slips
             )?
@@ -230,29 +259,135 @@ impl Study<'_> {
     }
 }
 
-/// Bisects `fails` over [`MASS_RANGE`] to 1 kg, assuming it holds from
-/// some mass on; the sentence says what it found.
-fn bisect(
+/// The `--set`s that give component `of` a truck of mass `m` \[kg\]
+/// (its yaw inertia the plate's of the module doc).
+fn truck(of: &str, m: f64) -> Vec<String> {
+    vec![format!("{of}.m_L={m}"), format!("{of}.I_Lzz={}", m * (1.44 + 0.64) / 12.0)]
+}
+
+impl Study<'_> {
+    /// Item 3 of the question: the feedforward of eq. 7.17 from the
+    /// inverse model, with the right truck mass and with it wrong by ±50 %,
+    /// against eq. 7.30 alone, on test 4 and the ramp, with and without
+    /// the truck.
+    fn feedforward(&self, report: &mut String) -> Result<(), String> {
+        let _ = writeln!(
+            report,
+            "\n## Feedforward from the model (eq. 7.17 + eq. 6.6)\n\n\
+             (a) eq. 7.30 alone; (b) with the feedforward of `systems/closed_loop_ff.toml` / \
+             `closed_loop_truck_ff.toml`, the truck's mass known; (c) the mass believed 50 % \
+             low / high.\n\n\
+             | scenario | truck | controller | max / RMS speed error [rad/s] | end point [mm] | peak current [A] |\n\
+             |---|---|---|---|---|---|"
+        );
+        let off = vec!["ff_L.gain=0".to_string(), "ff_R.gain=0".to_string()];
+        for scenario in [&TEST_4, &RAMP] {
+            let cases: [(&str, &str, &str, Vec<String>); 6] = [
+                ("none", "(a) eq. 7.30", "systems/closed_loop_ff.toml", off.clone()),
+                ("none", "(b) + feedforward", "systems/closed_loop_ff.toml", vec![]),
+                ("260 kg", "(a) eq. 7.30", "systems/closed_loop_truck_ff.toml", off.clone()),
+                ("260 kg", "(b) + feedforward", "systems/closed_loop_truck_ff.toml", vec![]),
+                (
+                    "260 kg",
+                    "(c) believed 130 kg",
+                    "systems/closed_loop_truck_ff.toml",
+                    truck("inv", 0.5 * MASS),
+                ),
+                (
+                    "260 kg",
+                    "(c) believed 390 kg",
+                    "systems/closed_loop_truck_ff.toml",
+                    truck("inv", 1.5 * MASS),
+                ),
+            ];
+            for (k, (load, controller, system, sets)) in cases.iter().enumerate() {
+                let dir = self.out.join(format!("ff_{}_{k}", scenario.name));
+                let m = self.metrics(system, scenario, sets, &dir)?;
+                let _ = writeln!(
+                    report,
+                    "| {} | {load} | {controller} | {:.2} / {:.2} | {:.1} | {:.2} |",
+                    scenario.title,
+                    m.e_max,
+                    m.e_rms,
+                    1e3 * m.end_error,
+                    m.i_peak
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Item 4: test 4 with the truck, the trapezoids against the S-curve
+    /// of the Trajectory's jerk limits.
+    fn s_curve(&self, report: &mut String) -> Result<(), String> {
+        let _ = writeln!(
+            report,
+            "\n## S-curve profiles with the truck (test 4)\n\n\
+             Jerk limits `j_max = {J_MAX} m/s3`, `j_omega_max = {J_OMEGA_MAX} rad/s3`: \
+             test 4's 0.25 m/s2 and 0.35 rad/s2 reached in 0.5 s.\n\n\
+             | profile | peak current [A] | max speed error [rad/s] | worst friction use | end point [mm] |\n\
+             |---|---|---|---|---|"
+        );
+        let jerk = vec![format!("traj.j_max={J_MAX}"), format!("traj.j_omega_max={J_OMEGA_MAX}")];
+        for (k, (name, sets)) in [("trapezoids", vec![]), ("S-curve", jerk)].iter().enumerate() {
+            let m = self.metrics(TRUCK, &TEST_4, sets, &self.out.join(format!("scurve_{k}")))?;
+            let _ = writeln!(
+                report,
+                "| {name} | {:.2} | {:.2} | {:.3} | {:.1} |",
+                m.i_peak,
+                m.e_max,
+                m.use_max,
+                1e3 * m.end_error
+            );
+        }
+        Ok(())
+    }
+}
+
+/// The S-curve's jerk limits (module doc of [`Study::s_curve`]).
+const J_MAX: f64 = 0.5;
+const J_OMEGA_MAX: f64 = 0.7;
+
+/// The first mass of [`MASS_RANGE`] at which `fails`, to 1 kg: a scan in
+/// steps of [`SCAN`] finds the first failing mass (what fails need not stay
+/// failing: a slipping wheel makes the settling time jump about), then a
+/// bisection between it and the last good one. The sentence says what it
+/// found.
+fn first_failure(
     what: &str,
     mut fails: impl FnMut(f64) -> Result<bool, String>,
 ) -> Result<String, String> {
-    let (mut lo, mut hi) = MASS_RANGE;
+    let (lo, hi) = MASS_RANGE;
     if fails(lo)? {
         return Ok(format!("- {what}: already without a truck."));
     }
-    if !fails(hi)? {
-        return Ok(format!("- {what}: not up to {hi} kg."));
+    let mut good = lo;
+    let mut bad = None;
+    while good + SCAN <= hi {
+        if fails(good + SCAN)? {
+            bad = Some(good + SCAN);
+            break;
+        }
+        good += SCAN;
     }
-    while hi - lo > 1.0 {
-        let mid = 0.5 * (lo + hi);
+    let Some(mut bad) = bad else {
+        return Ok(format!("- {what}: not up to {hi} kg (scanned every {SCAN} kg)."));
+    };
+    while bad - good > 1.0 {
+        let mid = 0.5 * (good + bad);
         if fails(mid)? {
-            hi = mid;
+            bad = mid;
         } else {
-            lo = mid;
+            good = mid;
         }
     }
-    Ok(format!("- {what}: at {hi:.0} kg (fine at {lo:.0} kg), bisected on the truck's mass."))
+    Ok(format!(
+        "- {what}: at {bad:.0} kg (fine at {good:.0} kg; scanned every {SCAN} kg from 0, then bisected)."
+    ))
 }
+
+/// The scan's step over the truck's mass \[kg\].
+const SCAN: f64 = 25.0;
 
 /// The figures of one run's results.
 fn measure(r: &Results) -> Result<Metrics, String> {

@@ -2,10 +2,11 @@
 //! instances) on test 4, 24.5 s at a 1 ms macro step, Gauss-Seidel,
 //! without recording: the wall time of a whole run (median of 5), its
 //! real-time factor, and the share of the time in each unit's FMI calls
-//! and in the master.
+//! and in the master; then the same loop pulling the docked 260 kg truck
+//! (systems/closed_loop_truck.toml).
 //!
-//! Run with `cargo xtask bench` (it packages the FMUs first). Target: at
-//! least 50x real time on one core.
+//! Run with `cargo xtask bench` (it packages the FMUs first). Targets: at
+//! least 50x real time on one core alone, 40x with the truck.
 use agvsim_engine::execution::{Execution, RunReport};
 use agvsim_engine::{system_toml, validate};
 use std::path::{Path, PathBuf};
@@ -18,15 +19,22 @@ fn fmu_dir() -> PathBuf {
 }
 
 fn main() {
+    bench("closed_loop.toml", 50.0);
+    bench("closed_loop_truck.toml", 40.0);
+}
+
+/// Runs `systems/<file>` five times and prints the median's figures
+/// against the real-time `target`.
+fn bench(file: &str, target: f64) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let text = std::fs::read_to_string(root.join("systems/closed_loop.toml")).unwrap();
+    let text = std::fs::read_to_string(root.join("systems").join(file)).unwrap();
     let fmus = fmu_dir().canonicalize().expect("the FMUs: run `cargo xtask bench`");
     let robots = root.join("robots").canonicalize().unwrap();
     let text = text
         .replace("\"../target/fmus/", &format!("\"{}/", fmus.display()))
         .replace("\"../robots/", &format!("\"{}/", robots.display()));
     let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("closed_loop.toml");
+    let path = dir.path().join(file);
     std::fs::write(&path, text).unwrap();
     let system = system_toml::read(&path).unwrap();
     let plan = validate::plan(&system).unwrap();
@@ -42,7 +50,7 @@ fn main() {
     let median = &reports[reports.len() / 2];
     let wall = median.wall.as_secs_f64();
     println!(
-        "closed loop, test 4: {} steps of {} s ({simulated} s) in {:.3} s: {:.1}x real time (target 50x)",
+        "{file}, test 4: {} steps of {} s ({simulated} s) in {:.3} s: {:.1}x real time (target {target}x)",
         median.steps,
         system.experiment.step,
         wall,

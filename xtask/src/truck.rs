@@ -100,6 +100,15 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
     study.bisections(&mut report)?;
     study.feedforward(&mut report)?;
     study.s_curve(&mut report)?;
+    let _ = writeln!(
+        report,
+        "\n## Plots\n\n\
+         Test 4 with the truck: the path (nominal, robot, truck) and the friction use\n\n\
+         ![path](test4_truck/path.svg)\n![friction use](test4_truck/friction_use.svg)\n\n\
+         The ch. 7.4 ramp with the truck: speed errors, (a) eq. 7.30 alone and (b) with the \
+         feedforward\n\n\
+         ![(a)](ff_ramp_2/speed_errors.svg)\n![(b)](ff_ramp_3/speed_errors.svg)"
+    );
     print!("{report}");
     let path = out.join("report.md");
     std::fs::write(&path, &report).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -124,6 +124,23 @@
 //! a softer `k_x` moves load from the castor to the wheels, by the lever
 //! rule (`tests_springs`).
 //!
+//! # The docked truck (ch. 4.5, 8.1)
+//!
+//! See `truck`. [`BodyParameters::cart`] (no mass by default: no truck)
+//! docks the thesis's library or truck ([`crate::cart::Cart`]) on the
+//! robot's rod: rigid in the plane, so its mass and yaw inertia join the
+//! chassis's equations of motion through the rod's tip (Kane's method, a
+//! 6 × 6 solve per evaluation), its weight on its own four frictionless,
+//! self-aligning castors, whose loads follow from its balance. The inverse
+//! model takes the same cart at the hitch (eq. 4.25): docked on a slope
+//! the two agree on every load to 1e-3, and test 4 with a 260 kg truck
+//! over the axle ends 27 mm from the nominal pose (`tests_truck`). With the
+//! truck's mass centre behind the axle the robot under fixed torques is
+//! unstable in yaw, as a Chaplygin sleigh driven backwards: a yaw
+//! disturbance grows as `e^{σt}`, `σ = m a v / I` (1.1/s at 1 m/s with
+//! 260 kg 0.5 m behind), so ch. 5's open-loop runs need the truck over the
+//! axle; the closed loop holds it through the wheels.
+//!
 //! # What the contacts' compliance shows
 //!
 //! The contacts are the thesis's Adams law (eq. 3.1, table 3.11): a driving
@@ -149,8 +166,8 @@
 //! # Left out
 //!
 //! The revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
-//! resistance, a towed cart (DESIGN §5 lists one among AgvBody's
-//! parameters), and, with the springs on, the upper volume's rocking: its
+//! resistance (the robot's and the truck's), a compliant tow bar (the truck
+//! is docked), and, with the springs on, the upper volume's rocking: its
 //! springs are translational and its rotation is locked to the chassis's.
 //!
 //! # Validation

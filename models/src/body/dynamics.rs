@@ -243,9 +243,8 @@ impl Model {
         let (v_dot, w_dot, truck) = match &self.truck {
             None => (force / ch.mass + self.gravity, ch.inertia_inv * euler, TruckLoad::default()),
             Some(truck) => {
-                let (m, I, c) = (ch.mass, &ch.inertia, &ch.centre);
                 let Accelerations { v_dot, w_dot, load } =
-                    truck.accelerations(m, I, c, &rot, &s.w, &force, &euler, &self.gravity);
+                    truck.accelerations(ch, &m, &force, &euler, &self.gravity);
                 (v_dot, w_dot, load)
             }
         };

@@ -228,3 +228,35 @@ fn a_truck_outside_its_castors_is_refused_by_name() {
     .unwrap_err();
     assert!(err.contains("cart.m_L"), "{err}");
 }
+
+/// With rolling resistance (`c_rr = 0.02`) the truck at a steady 0.5 m/s
+/// drags on the rod with `c_rr m_L g` (all four castors rolling straight),
+/// and the inverse model's torques, which know the drag, keep the robot at
+/// the nominal speed: both models take the same castor law.
+#[test]
+fn the_trucks_rolling_resistance_drags_on_the_rod_in_both_models() {
+    let robot = Robot::design();
+    let cart = Cart { c_rr: 0.02, ..OVER_THE_AXLE };
+    let mut body = design_body(BodyParameters { cart, ..Default::default() });
+    let ramp = |t: f64| Motion {
+        v: (0.25 * t).min(0.5),
+        v_dot: if t < 2.0 { 0.25 } else { 0.0 },
+        ..Motion::default()
+    };
+    drive_towing(&mut body, &cart, ramp, 5.0);
+    let drag = cart.c_rr * cart.m_L * robot.g;
+    let inverse = InverseModel::new(&robot);
+    let (_, tow) = inverse.solve_towing(&ramp(5.0), &Slope::default(), 0.0, Some(&cart));
+    assert_rel(-body.f_tL()[0], drag, 2e-3);
+    assert_rel(tow.f_tLx, -drag, 1e-5);
+    // Open loop, the speed keeps what the start cost: the body's wheels
+    // creep into motion a few ms behind the nominal start, when the inverse
+    // model's torques already pay the full drag (about 51 N for 0.03 s:
+    // 5 mm/s on the 326 kg).
+    assert_close(body.v(), 0.5, 0.01);
+    // The pull at the rod's height against the drag at the ground loads
+    // the truck's front castors: a (N_front − N_rear) = z_L c_rr m_L g.
+    let N = body.truck_Fz();
+    let z_L = robot.hitch.z_L_above_ground(robot.driving_wheel.R, robot.base.h_b);
+    assert_rel(N[0] + N[1] - N[2] - N[3], z_L * drag / cart.a_cL, 0.02);
+}

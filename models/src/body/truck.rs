@@ -53,7 +53,9 @@ use std::ops::AddAssign;
 
 use nalgebra::{Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 
+use super::chassis::{Chassis, ChassisMotion};
 use super::Body;
+use crate::cart::castors::PASSES;
 use crate::cart::Cart;
 use crate::robot::Robot;
 
@@ -89,6 +91,16 @@ pub(super) struct Accelerations {
     pub(super) load: TruckLoad,
 }
 
+impl Accelerations {
+    /// What a singular mass matrix gives: NaN, which the integrator's
+    /// finiteness check reports with the state's name.
+    fn nan() -> Self {
+        let nan = Vector3::repeat(f64::NAN);
+        let load = TruckLoad { f_tL: [f64::NAN; 2], tau_tLz: f64::NAN, castor_F_n: [f64::NAN; 4] };
+        Self { v_dot: nan, w_dot: nan, load }
+    }
+}
+
 impl DockedTruck {
     /// The truck `cart` docked on `robot`, if it has a mass or an inertia.
     pub(super) fn new(robot: &Robot, cart: &Cart) -> Option<Self> {
@@ -103,26 +115,24 @@ impl DockedTruck {
     }
 
     /// Solves the chassis's Newton–Euler equations with the truck (module
-    /// doc): `mass` and `inertia` the chassis's, `c_G` its mass centre
-    /// (chassis frame), `rot` its attitude, `w` its body angular velocity,
-    /// `force` the contacts' total (world) and `moment` the body-frame
-    /// right-hand side of Euler's equation (`M − ω × I ω`), `g` gravity
-    /// (world).
-    #[allow(clippy::too_many_arguments)]
+    /// doc) for the chassis `ch` in motion `m`, the contacts' total force
+    /// `force` (world), the body-frame right-hand side of Euler's equation
+    /// `moment` (`M − ω × I ω`) and gravity `g` (world). With rolling
+    /// resistance the castors' loads and forces depend on the accelerations
+    /// solved for: [`PASSES`] passes of the fixed point, the same mass
+    /// matrix factored once.
     pub(super) fn accelerations(
         &self,
-        mass: f64,
-        inertia: &Matrix3<f64>,
-        c_G: &Vector3<f64>,
-        rot: &Matrix3<f64>,
-        w: &Vector3<f64>,
+        ch: &Chassis,
+        m: &ChassisMotion,
         force: &Vector3<f64>,
         moment: &Vector3<f64>,
         g: &Vector3<f64>,
     ) -> Accelerations {
         let (m_L, I_L) = (self.cart.m_L, self.cart.I_Lzz);
         let P = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 0.0));
-        let rho = self.hitch - c_G;
+        let rot = &m.rot;
+        let rho = self.hitch - ch.centre;
         // The yaw row, then the rod tip's horizontal velocity and the
         // offset's swing about it.
         let mut j_r = SMatrix::<f64, 1, 6>::zeros();
@@ -132,32 +142,47 @@ impl DockedTruck {
         let mut J_v = swing * j_r;
         J_v.fixed_view_mut::<3, 3>(0, 0).add_assign(&P);
         J_v.fixed_view_mut::<3, 3>(0, 3).add_assign(&(-P * rot * rho.cross_matrix()));
-        let w_w = rot * w;
-        let a_b = P * w_w.cross(&w_w.cross(&(rot * rho))) - d * w_w.z * w_w.z;
+        let a_b = P * m.w.cross(&m.w.cross(&(rot * rho))) - d * m.w.z * m.w.z;
 
         let mut M = Matrix6::zeros();
-        M.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * mass));
-        M.fixed_view_mut::<3, 3>(3, 3).copy_from(inertia);
+        M.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * ch.mass));
+        M.fixed_view_mut::<3, 3>(3, 3).copy_from(&ch.inertia);
         M += J_v.transpose() * J_v * m_L + j_r.transpose() * j_r * I_L;
         let mut Q = Vector6::zeros();
-        Q.fixed_rows_mut::<3>(0).copy_from(&(force + g * mass));
+        Q.fixed_rows_mut::<3>(0).copy_from(&(force + g * ch.mass));
         Q.fixed_rows_mut::<3>(3).copy_from(moment);
         Q += J_v.transpose() * ((P * g - a_b) * m_L);
-        let u_dot = M.cholesky().map_or(Vector6::repeat(f64::NAN), |c| c.solve(&Q));
+        let Some(cholesky) = M.cholesky() else {
+            return Accelerations::nan();
+        };
+        let mut u_dot = cholesky.solve(&Q);
 
-        let a_C = J_v * u_dot + a_b;
-        let r_dot = (j_r * u_dot)[0];
-        let f_L = (a_C - P * g) * m_L;
-        let tau_Lz = I_L * r_dot + d.cross(&f_L).z;
         // The truck stands level on the plane: its frame is the robot's
         // heading, not the chassis's tilt.
-        let heading = Vector3::new(rot[(0, 0)], rot[(1, 0)], 0.0).normalize();
-        let f = [f_L.dot(&heading), f_L.dot(&Vector3::z().cross(&heading))];
-        let load = TruckLoad {
-            f_tL: [-f[0], -f[1]],
-            tau_tLz: -tau_Lz,
-            castor_F_n: self.cart.castor_loads(f, g.z, self.z_L),
-        };
+        let ex = Vector3::new(rot[(0, 0)], rot[(1, 0)], 0.0).normalize();
+        let ey = Vector3::z().cross(&ex);
+        let planar = |v: &Vector3<f64>| [v.dot(&ex), v.dot(&ey)];
+        let w_b = rot.transpose() * m.w;
+        let u = Vector6::new(m.v.x, m.v.y, m.v.z, w_b.x, w_b.y, w_b.z);
+        let (v_C, r) = (planar(&(J_v * u)), (j_r * u)[0]);
+        let inertia = |u_dot: &Vector6<f64>| planar(&((J_v * u_dot + a_b - P * g) * m_L));
+        let mut ground = self.cart.ground(inertia(&u_dot), v_C, r, g.z, self.z_L);
+        if self.cart.c_rr > 0.0 {
+            for _ in 0..PASSES {
+                let drag = ex * ground.drag[0] + ey * ground.drag[1];
+                let mut Q_rr = J_v.transpose() * drag;
+                Q_rr += j_r.transpose() * ground.moment;
+                u_dot = cholesky.solve(&(Q + Q_rr));
+                ground = self.cart.ground(inertia(&u_dot), v_C, r, g.z, self.z_L);
+            }
+        }
+        let r_dot = (j_r * u_dot)[0];
+        let f = inertia(&u_dot);
+        let f_L = [f[0] - ground.drag[0], f[1] - ground.drag[1]];
+        // d × f_L about z, d in the truck's axes: [x_mL, y_mL] turned by ψ.
+        let tau_Lz =
+            I_L * r_dot + self.cart.x_mL * f_L[1] - self.cart.y_mL * f_L[0] - ground.moment;
+        let load = TruckLoad { f_tL: [-f_L[0], -f_L[1]], tau_tLz: -tau_Lz, castor_F_n: ground.N };
         Accelerations {
             v_dot: u_dot.fixed_rows::<3>(0).into_owned(),
             w_dot: u_dot.fixed_rows::<3>(3).into_owned(),

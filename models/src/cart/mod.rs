@@ -11,34 +11,24 @@
 //! (eq. 4.25); the forward model (`body::truck`) adds the same mass, yaw
 //! inertia and mass centre to the chassis's equations of motion, rigidly in
 //! the plane. In both the castors are the thesis's: instantaneously self
-//! aligning and frictionless ("the only forces acting on the mass are the
-//! ones exchanged with the robot"), so they carry only the cart's weight,
-//! shared as [`Cart::castor_loads`] says.
+//! aligning ("the only forces acting on the mass are the ones exchanged
+//! with the robot"), carrying the cart's weight as [`Cart::castor_loads`]
+//! says; both models can add their rolling resistance `c_rr`
+//! ([`Cart::ground`]).
 //!
-//! # The castors' loads
+//! # The castors
 //!
-//! The cart does not roll or pitch: its castors' normal forces balance its
-//! weight and the moment of its inertial force `f = m_L (a − g_h)` at its
-//! mass-centre height `h_L` against the hitch's pull on it at the hitch
-//! height `z_L`, which is `f` itself. About the ground under the mass
-//! centre, with `ρ_i` the castors' positions from it:
-//!
-//! ```text
-//! Σ N_i        = m_L g_⊥
-//! Σ ρ_ix N_i   = −(h_L − z_L) f_x        (forward accelerating loads the rear)
-//! Σ ρ_iy N_i   = −(h_L − z_L) f_y
-//! ```
-//!
-//! Four castors and three equations: the rigid rectangle is hyperstatic.
-//! The loads taken are those of four equal springs under a rigid base, the
-//! least-squares (minimum-norm) solution, which for a load at rest is the
-//! lever rule along each side.
+//! In `castors`: where they stand, how they share the cart's weight, and
+//! their rolling resistance (off by default, as the thesis has it).
 #![allow(non_snake_case)]
+
+pub mod castors;
+
+pub use castors::Ground;
 
 use crate::environment::Tow;
 use crate::kinematics::Motion;
 use crate::robot::Hitch;
-use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// The cart and its payload, where it is hitched and where its castors are.
@@ -63,6 +53,10 @@ pub struct Cart {
     pub y_cL: f64,
     pub a_cL: f64,
     pub b_cL: f64,
+    /// Rolling resistance coefficient `c_rr` \[1\] of its castors: each
+    /// resists its rolling with `c_rr N_i` (`castors`); 0, the default:
+    /// the thesis's frictionless castors.
+    pub c_rr: f64,
 }
 
 impl Default for Cart {
@@ -87,6 +81,7 @@ impl Cart {
         y_cL: 0.0,
         a_cL: 0.6,
         b_cL: 0.4,
+        c_rr: 0.0,
     };
 }
 
@@ -151,6 +146,12 @@ pub const FIELDS: &[Field] = &[
         Some(0.0),
         "half width of the cart's castor rectangle (castors at y_cL +- b_cL)"
     ),
+    field!(
+        c_rr,
+        "",
+        Some(0.0),
+        "rolling resistance coefficient of the cart's castors (0: frictionless, the thesis's)"
+    ),
 ];
 
 /// The cart's castors in [`Cart::castor_loads`]' order.
@@ -165,39 +166,21 @@ impl Cart {
     /// What the cart hitched at `hitch` applies to the robot for `motion`
     /// with gravity `g_r` in the robot frame: eq. 4.25 solved for the
     /// robot's force and torque on the cart `(f_Lx, f_Ly, tau_Lz)`, and
-    /// eq. 4.26 `f_tL = -f_L`. The hitch's height does not enter: the
+    /// eq. 4.26 `f_tL = -f_L`. The castors' rolling resistance
+    /// ([`Self::ground`], zero unless `c_rr > 0`) adds to what the robot
+    /// pulls. The hitch's height enters only the castors' loads: the
     /// robot's balances take its moment ([`Hitch::z_L_above_ground`]).
     pub fn tow(&self, m: &Motion, g_r: [f64; 3], hitch: &Hitch) -> Tow {
         let (x, y) = (hitch.x_L + self.x_mL, hitch.y_L + self.y_mL);
         let w2 = m.omega * m.omega;
-        let f_Lx = self.m_L * (m.v_dot - y * m.omega_dot - x * w2 - g_r[0]);
-        let f_Ly = self.m_L * (m.v * m.omega - y * w2 + x * m.omega_dot - g_r[1]);
-        let tau_Lz = self.I_Lzz * m.omega_dot + self.x_mL * f_Ly - self.y_mL * f_Lx;
+        let a = [m.v_dot - y * m.omega_dot - x * w2, m.v * m.omega - y * w2 + x * m.omega_dot];
+        let inertia = [self.m_L * (a[0] - g_r[0]), self.m_L * (a[1] - g_r[1])];
+        let v_C = [m.v - y * m.omega, x * m.omega];
+        let ground = self.ground(inertia, v_C, m.omega, g_r[2], hitch.z_L);
+        let f_Lx = inertia[0] - ground.drag[0];
+        let f_Ly = inertia[1] - ground.drag[1];
+        let tau_Lz = self.I_Lzz * m.omega_dot + self.x_mL * f_Ly - self.y_mL * f_Lx - ground.moment;
         Tow { f_tLx: -f_Lx, f_tLy: -f_Ly, tau_tLz: -tau_Lz }
-    }
-
-    /// The castors' contacts `ρ_i` \[m\] from the ground under the mass
-    /// centre, cart (= robot) axes, in [`CASTORS`]' order.
-    pub fn castor_positions(&self) -> [[f64; 2]; 4] {
-        let (ex, ey) = (self.x_cL, self.y_cL);
-        let (a, b) = (self.a_cL, self.b_cL);
-        [[ex + a, ey + b], [ex + a, ey - b], [ex - a, ey + b], [ex - a, ey - b]]
-    }
-
-    /// The castors' normal forces \[N\] (module doc) when the robot pulls
-    /// the cart with `f = m_L (a − g_h)` \[N\] (its horizontal components
-    /// `f_x`, `f_y` in the robot frame, `−f_tL` of [`Self::tow`]), gravity
-    /// `g_z` \[m/s²\] along the robot's z axis (negative) and the hitch at
-    /// `z_L` \[m\] above the ground.
-    pub fn castor_loads(&self, f: [f64; 2], g_z: f64, z_L: f64) -> [f64; 4] {
-        let rho = self.castor_positions();
-        let arm = self.h_L - z_L;
-        let b = Vector3::new(-self.m_L * g_z, -arm * f[0], -arm * f[1]);
-        let row = |i: usize| Vector3::new(1.0, rho[i][0], rho[i][1]);
-        // N = Aᵀ (A Aᵀ)⁻¹ b, A's columns the rows above: the minimum norm.
-        let aat: Matrix3<f64> = (0..4).map(|i| row(i) * row(i).transpose()).sum();
-        let lambda = aat.lu().solve(&b).unwrap_or_else(|| Vector3::repeat(f64::NAN));
-        [0, 1, 2, 3].map(|i| row(i).dot(&lambda))
     }
 
     /// Checks the cart: mass and inertia non-negative, all finite; a cart
@@ -214,6 +197,7 @@ impl Cart {
             crate::require(v.is_finite(), name, v, "finite")?;
         }
         crate::non_negative("cart.h_L", self.h_L)?;
+        crate::non_negative("cart.c_rr", self.c_rr)?;
         if self.m_L == 0.0 {
             return Ok(());
         }
@@ -265,32 +249,6 @@ mod tests {
         // The lateral force at the hitch, 0.7 m ahead of the cart's mass
         // centre, would turn it: the rigid hitch holds it with a torque.
         assert!((tow.tau_tLz - 0.7 * 100.0 * 0.25).abs() < 1e-12, "{}", tow.tau_tLz);
-    }
-
-    /// At rest with the mass centre `u` behind the rectangle's centre and
-    /// `v` left of it, four equal springs under a rigid base deflect on a
-    /// plane, so the loads are linear in the castors' positions `(±a, ±b)`
-    /// from the centre: `N = W/4 (1 ∓ u/a ± v/b)`, the lever rule along
-    /// each side (front pair `W (a − u) / 2a`).
-    #[test]
-    fn at_rest_the_castors_share_the_weight_by_the_lever_rule() {
-        let (u, v) = (0.2, 0.1);
-        let cart = Cart { m_L: 250.0, x_cL: u, y_cL: -v, ..Cart::NONE };
-        let (a, b, w) = (cart.a_cL, cart.b_cL, 250.0 * 9.81);
-        let n = cart.castor_loads([0.0, 0.0], -9.81, 0.4);
-        let load = |front: f64, left: f64| w / 4.0 * (1.0 - front * u / a + left * v / b);
-        let want = [load(1.0, 1.0), load(1.0, -1.0), load(-1.0, 1.0), load(-1.0, -1.0)];
-        for (got, want) in n.iter().zip(want) {
-            assert!((got - want).abs() < 1e-9, "{n:?} {want}");
-        }
-        assert!((n[0] + n[1] - w * (a - u) / (2.0 * a)).abs() < 1e-9);
-        // Accelerating, with the hitch at the mass centre's height: no
-        // transfer; 0.2 m below it: f (h_L − z_L) / 2a more on each rear.
-        let level = cart.castor_loads([500.0, 0.0], -9.81, cart.h_L);
-        assert!(level.iter().zip(n).all(|(l, r)| (l - r).abs() < 1e-9));
-        let low = cart.castor_loads([500.0, 0.0], -9.81, cart.h_L - 0.2);
-        let shift = 500.0 * 0.2 / (2.0 * a) / 2.0;
-        assert!((low[2] - n[2] - shift).abs() < 1e-9 && (low[0] - n[0] + shift).abs() < 1e-9);
     }
 
     #[test]

@@ -165,7 +165,7 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
     let cart = match o.cart_mass {
         Some(mass) => Some(o.cart.cart(mass)?),
         None if !o.cart.is_default() => {
-            return Err("--cart-inertia, --cart-x and --cart-y need --cart-mass".into())
+            return Err("--cart-inertia, --cart-x, --cart-y and --cart-c-rr need --cart-mass".into())
         }
         None => None,
     };

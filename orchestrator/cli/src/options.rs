@@ -130,6 +130,10 @@ pub struct CartGeometry {
     /// Cart's mass centre left of the hitch [m].
     #[arg(long, default_value_t = 0.0, value_name = "M", allow_negative_numbers = true)]
     pub cart_y: f64,
+    /// Rolling resistance coefficient of the cart's castors [1] (0: the
+    /// thesis's frictionless castors).
+    #[arg(long, default_value_t = 0.0, value_name = "C", allow_negative_numbers = true)]
+    pub cart_c_rr: f64,
 }
 
 impl CartGeometry {
@@ -140,6 +144,7 @@ impl CartGeometry {
             I_Lzz: self.cart_inertia,
             x_mL: self.cart_x,
             y_mL: self.cart_y,
+            c_rr: self.cart_c_rr,
             ..Cart::NONE
         };
         cart.validate().map_err(|e| {
@@ -148,6 +153,7 @@ impl CartGeometry {
                 "cart.I_Lzz" => "--cart-inertia",
                 "cart.x_mL" => "--cart-x",
                 "cart.y_mL" => "--cart-y",
+                "cart.c_rr" => "--cart-c-rr",
                 _ => "the cart's defaults",
             };
             let field = e.split_whitespace().next().unwrap_or_default();
@@ -157,7 +163,10 @@ impl CartGeometry {
     }
 
     pub fn is_default(&self) -> bool {
-        self.cart_inertia == 0.0 && self.cart_x == 0.0 && self.cart_y == 0.0
+        self.cart_inertia == 0.0
+            && self.cart_x == 0.0
+            && self.cart_y == 0.0
+            && self.cart_c_rr == 0.0
     }
 }
 

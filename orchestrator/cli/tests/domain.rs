@@ -130,6 +130,34 @@ fn inverse_applies_the_slope_and_the_cart_of_the_command_line() {
     }
 }
 
+/// The cart's castors' rolling resistance, `c_rr` of its weight against
+/// the rolling (`agv_models::cart`'s castors), drags the robot back while
+/// it cruises; a negative coefficient is refused by its flag.
+#[test]
+fn inverse_takes_the_carts_rolling_resistance() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let args = ["inverse", "--profile", "test3", "--cart-mass", "100", "--dt", "0.5"];
+    run_ok(&[&args[..], &["--cart-c-rr", "0.02", "--out", out.to_str().unwrap()]].concat());
+    let (header, rows) = read_csv(&out.join("inverse.csv"));
+    let (v, v_dot, f) = (
+        column(&header, &rows, "v"),
+        column(&header, &rows, "v_dot"),
+        column(&header, &rows, "f_tLx"),
+    );
+    let drag = 0.02 * 100.0 * Robot::design().g;
+    let cruising: Vec<usize> = (0..rows.len()).filter(|&k| v_dot[k] == 0.0 && v[k] > 0.1).collect();
+    assert!(!cruising.is_empty());
+    for k in cruising {
+        assert!((f[k] + drag).abs() < 1e-3, "row {k}: f_tLx = {}", f[k]);
+    }
+    let refused =
+        agvsim(&[&args[..], &["--cart-c-rr", "-0.1", "--out", out.to_str().unwrap()]].concat());
+    assert!(!refused.status.success());
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(err.contains("--cart-c-rr") && err.contains("-0.1"), "{err}");
+}
+
 #[test]
 fn inverse_reads_a_profile_file() {
     let dir = tempfile::tempdir().unwrap();

@@ -4,12 +4,15 @@
 //! whole run under 0.5 s. The same with the real robot's four castors
 //! (`castor_layout = four`, 23 states instead of 19), and with castor
 //! friction on (the closed loop's setting: the swivels' stiction is the
-//! stiffest mode), and with the upper volume on its springs (25 states).
-//! Prints the internal
+//! stiffest mode), and with the upper volume on its springs (25 states),
+//! and with a 260 kg truck docked over the axle (the 6 × 6 solve of
+//! `body::truck` in every evaluation; the robot alone's torques move it
+//! slower, which does not change the cost). Prints the internal
 //! steps and right-hand-side evaluations of one run of each.
 #![allow(non_snake_case)]
 
 use agv_models::body::{Body, BodyInputs, BodyParameters, CastorLayout, UpperVolumeSprings};
+use agv_models::cart::Cart;
 use agv_models::environment::{Slope, Tow};
 use agv_models::inverse::InverseModel;
 use agv_models::kinematics::Pose;
@@ -47,11 +50,14 @@ fn test_4(c: &mut Criterion) {
     let friction = BodyParameters { castor_friction: true, ..Default::default() };
     let springs = UpperVolumeSprings { enabled: true, ..Default::default() };
     let springs = BodyParameters { springs, ..Default::default() };
+    let cart = Cart { m_L: 260.0, I_Lzz: 45.07, ..Cart::NONE };
+    let truck = BodyParameters { cart, ..Default::default() };
     let cases = [
         ("test 4 (24.49 s simulated)", BodyParameters::default()),
         ("test 4, four castors (24.49 s simulated)", four),
         ("test 4, castor friction (24.49 s simulated)", friction),
         ("test 4, upper volume springs (24.49 s simulated)", springs),
+        ("test 4, docked 260 kg truck (24.49 s simulated)", truck),
     ];
     for (name, params) in cases {
         let stats = run(&torques, params).stats();

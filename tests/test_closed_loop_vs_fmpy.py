@@ -16,20 +16,21 @@ from test_orchestrator_vs_fmpy import fmpy_master, read_results
 SYSTEM = pathlib.Path(__file__).parent.parent / "systems" / "closed_loop.toml"
 ROBOTS = (pathlib.Path(__file__).parent.parent / "robots").resolve()
 
-def scenario_file(tmp_path) -> pathlib.Path:
-    """closed_loop.toml with the scenario's parameters, 3 s, FMUs from FMU_DIR."""
-    text = SYSTEM.read_text().replace('"../target/fmus/', f'"{FMU_DIR}/')
+def scenario_file(tmp_path, system=SYSTEM) -> pathlib.Path:
+    """`system` (a closed loop) on the ch. 7.4 test cut at 3 s, FMUs from FMU_DIR."""
+    text = system.read_text().replace('"../target/fmus/', f'"{FMU_DIR}/')
     text = text.replace('"../robots/', f'"{ROBOTS}/')
     text = text.replace("stop = 24.5", "stop = 3.0")
     text = text.replace('[components.traj]\nfmu = "', '[components.traj]\nparameters = '
                         '{ turn_angle = 0.0, v_max = 0.5, a_max = 1.0 }\nfmu = "')
-    path = tmp_path / "closed_loop.toml"
+    path = tmp_path / system.name
     path.write_text(text)
     return path
 
 
-def test_closed_loop_through_fmpy_equals_agvsim(tmp_path):
-    system = scenario_file(tmp_path)
+def agvsim_equals_fmpy(system: pathlib.Path, tmp_path):
+    """Runs `system` through agvsim and through the FMPy master; asserts every
+    recorded value agrees to 1e-9; returns agvsim's header and rows."""
     out = tmp_path / "out"
     done = subprocess.run([agvsim_bin(), "run", str(system), "--out", str(out), "--quiet"],
                           capture_output=True, text=True)
@@ -41,6 +42,11 @@ def test_closed_loop_through_fmpy_equals_agvsim(tmp_path):
     for i, name in enumerate(header):
         worst = max(abs(g[i] - w[i]) for g, w in zip(got, want))
         assert worst <= 1e-9, f"{name}: agvsim and FMPy differ by {worst}"
+    return header, got
+
+
+def test_closed_loop_through_fmpy_equals_agvsim(tmp_path):
+    header, got = agvsim_equals_fmpy(scenario_file(tmp_path), tmp_path)
     # The loop did its job: both motors follow the 250 rad/s^2 ramp to
     # 125 rad/s (0.5 m/s) within a few rad/s by the end.
     end = got[-1]

@@ -3,31 +3,14 @@
 //! and Gearboxes, AgvBody) run through `agvsim`.
 mod common;
 
-use common::{column, project_system, read_csv, run};
-
-/// A run's results.csv.
-struct Results {
-    header: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
-impl Results {
-    fn column(&self, name: &str) -> Vec<f64> {
-        column(&self.header, &self.rows, name)
-    }
-
-    fn last(&self, name: &str) -> f64 {
-        *self.column(name).last().unwrap()
-    }
-}
+use common::{column, project_system, read_csv, run, Results};
 
 /// Runs closed_loop.toml with the file `edits` and the command-line `args`.
 fn closed_loop(edits: &[(&str, &str)], args: &[&str]) -> Results {
     let (_dir, path) = project_system("closed_loop.toml", edits);
     let (out, dir) = run(&path, args);
     assert!(out.status.success(), "{}", common::stderr(&out));
-    let (header, rows) = read_csv(&dir.join("results.csv"));
-    Results { header, rows }
+    Results::read(&dir.join("results.csv"))
 }
 
 /// Test 4 in closed loop ends within 10 cm of the nominal end point.

@@ -5,7 +5,7 @@
 //! truck, says their grip runs out.
 mod common;
 
-use common::{agvsim, column, project_system, read_csv, run};
+use common::{agvsim, column, project_system, read_csv, run, RAMP_7_4};
 
 /// The truck of the system's file: mass \[kg\] and mass centre behind the
 /// rod \[m\]; its yaw inertia, a uniform 1.2 m × 0.8 m plate's.
@@ -32,16 +32,7 @@ fn truck_run(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
 /// could not (the Chaplygin sleigh of the body's tests).
 #[test]
 fn on_the_ramp_the_truck_stands_on_its_castors_and_the_loops_hold_the_heading() {
-    let (h, rows) = truck_run(&[
-        "--set",
-        "traj.turn_angle=0",
-        "--set",
-        "traj.v_max=0.5",
-        "--set",
-        "traj.a_max=1",
-        "--stop",
-        "12.5",
-    ]);
+    let (h, rows) = truck_run(&RAMP_7_4);
     let col = |name: &str| column(&h, &rows, name);
     let castors = ["FL", "FR", "RL", "RR"].map(|c| col(&format!("body.Fz_truck_{c}")));
     for k in 0..rows.len() {

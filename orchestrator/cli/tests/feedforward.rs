@@ -7,19 +7,7 @@ mod common;
 
 use std::sync::OnceLock;
 
-use common::{column, project_system, read_csv, run};
-
-/// The ch. 7.4 test of both systems' headers.
-const RAMP: [&str; 8] = [
-    "--set",
-    "traj.turn_angle=0",
-    "--set",
-    "traj.v_max=0.5",
-    "--set",
-    "traj.a_max=1",
-    "--stop",
-    "12.5",
-];
+use common::{project_system, run, Results, RAMP_7_4};
 
 /// The controllers' sample period Ts [s] (eq. 7.30, ch. 7.3).
 const TS: f64 = 0.05;
@@ -28,29 +16,12 @@ const TS: f64 = 0.05;
 /// `n a Ts / R` with n = 25, a = 1 m/s2, R = 0.1 m (robots/design.toml).
 const RISE_PER_SAMPLE: f64 = 25.0 * 1.0 * TS / 0.1;
 
-/// A run's results.csv, recorded every step.
-struct Results {
-    header: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
-impl Results {
-    fn column(&self, name: &str) -> Vec<f64> {
-        column(&self.header, &self.rows, name)
-    }
-
-    fn last(&self, name: &str) -> f64 {
-        *self.column(name).last().unwrap()
-    }
-}
-
 /// Runs `systems/<file>` on the ramp with the extra `args`.
 fn ramp(file: &str, args: &[&str]) -> Results {
     let (_dir, path) = project_system(file, &[("every = 10", "every = 1")]);
-    let (out, dir) = run(&path, &[&RAMP[..], args].concat());
+    let (out, dir) = run(&path, &[&RAMP_7_4[..], args].concat());
     assert!(out.status.success(), "{file}: {}", common::stderr(&out));
-    let (header, rows) = read_csv(&dir.join("results.csv"));
-    Results { header, rows }
+    Results::read(&dir.join("results.csv"))
 }
 
 /// Feedback alone, then with the feedforward (run once for all tests).

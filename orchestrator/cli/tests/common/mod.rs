@@ -106,6 +106,43 @@ pub fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
     rows.iter().map(|r| r[i]).collect()
 }
 
+/// A run's results.csv: its header and rows.
+pub struct Results {
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Results {
+    /// The results.csv at `path`.
+    pub fn read(path: &Path) -> Self {
+        let (header, rows) = read_csv(path);
+        Self { header, rows }
+    }
+
+    /// The column of `name`.
+    pub fn column(&self, name: &str) -> Vec<f64> {
+        column(&self.header, &self.rows, name)
+    }
+
+    /// The last value of `name`.
+    pub fn last(&self, name: &str) -> f64 {
+        *self.column(name).last().unwrap()
+    }
+}
+
+/// The ch. 7.4 test of the closed loops' headers: straight, a 1 m/s2 ramp
+/// to 0.5 m/s and back, 12.5 s.
+pub const RAMP_7_4: [&str; 8] = [
+    "--set",
+    "traj.turn_angle=0",
+    "--set",
+    "traj.v_max=0.5",
+    "--set",
+    "traj.a_max=1",
+    "--stop",
+    "12.5",
+];
+
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }

@@ -285,15 +285,18 @@ impl Study<'_> {
             "\n## Feedforward from the model (eq. 7.17 + eq. 6.6)\n\n\
              (a) eq. 7.30 alone; (b) with the feedforward of `systems/closed_loop_ff.toml` / \
              `closed_loop_truck_ff.toml`, the truck's mass known; (c) the mass believed 50 % \
-             low / high.\n\n\
+             low / high; (d) (b) with the references one 50 ms sample ahead \
+             (`traj.preview`: the controller holds the feedforward over its sample).\n\n\
              | scenario | truck | controller | max / RMS speed error [rad/s] | end point [mm] | peak current [A] |\n\
              |---|---|---|---|---|---|"
         );
         let off = vec!["ff_L.gain=0".to_string(), "ff_R.gain=0".to_string()];
+        let ahead = vec!["traj.preview=0.05".to_string()];
         for scenario in [&TEST_4, &RAMP] {
-            let cases: [(&str, &str, &str, Vec<String>); 6] = [
+            let cases: [(&str, &str, &str, Vec<String>); 8] = [
                 ("none", "(a) eq. 7.30", "systems/closed_loop_ff.toml", off.clone()),
                 ("none", "(b) + feedforward", "systems/closed_loop_ff.toml", vec![]),
+                ("none", "(d) one sample ahead", "systems/closed_loop_ff.toml", ahead.clone()),
                 ("260 kg", "(a) eq. 7.30", "systems/closed_loop_truck_ff.toml", off.clone()),
                 ("260 kg", "(b) + feedforward", "systems/closed_loop_truck_ff.toml", vec![]),
                 (
@@ -307,6 +310,12 @@ impl Study<'_> {
                     "(c) believed 390 kg",
                     "systems/closed_loop_truck_ff.toml",
                     truck("inv", 1.5 * MASS),
+                ),
+                (
+                    "260 kg",
+                    "(d) one sample ahead",
+                    "systems/closed_loop_truck_ff.toml",
+                    ahead.clone(),
                 ),
             ];
             for (k, (load, controller, system, sets)) in cases.iter().enumerate() {

@@ -65,6 +65,18 @@
 //! are the profile's alone. Put `step_time` on a sample instant `k Ts` of
 //! the speed controllers to compare with the sampled-loop analysis.
 //!
+//! # Look-ahead
+//!
+//! The `*_ahead` outputs (`v_ahead`, `v_dot_ahead`, `omega_ahead`,
+//! `omega_dot_ahead`, `psi_ahead`, `omega_mL_ahead`, `omega_mR_ahead`) are
+//! the same quantities `preview` \[s\] later (0, the default: now). A
+//! feedforward through a sampled speed controller wants them one sample
+//! `Ts` ahead: the controller holds the feedforward voltage over its
+//! sample, and the motor, a few ms fast, settles to the speed that voltage
+//! asks for within it, so a voltage computed for the reference at the
+//! sample's end meets the reference there instead of lagging it by one
+//! sample's rise (`systems/closed_loop_ff.toml`).
+//!
 //! # Parameters and time
 //!
 //! The wheel radius, the half track and the gear ratio are the robot's
@@ -108,6 +120,8 @@ pub struct TrajectoryFmu {
     /// Reference step: `size` \[rad/s\] added to both motor-speed references
     /// from `time` \[s\] on (see the crate doc).
     step: ReferenceStep,
+    /// How far ahead \[s\] the `*_ahead` outputs look (see the crate doc).
+    preview: f64,
 }
 
 impl Default for TrajectoryFmu {
@@ -120,6 +134,7 @@ impl Default for TrajectoryFmu {
             geometry: DriveGeometry::default(),
             t: 0.0,
             step: ReferenceStep::default(),
+            preview: 0.0,
         };
         unit.on_parameter_change();
         unit
@@ -134,17 +149,29 @@ impl TrajectoryFmu {
         self.profile.motion(self.t)
     }
 
+    /// The reference motion `preview` ahead of the FMU's time.
+    fn motion_ahead(&self) -> Motion {
+        self.profile.motion(self.t + self.preview)
+    }
+
     /// Wheel speeds [rad/s] (eq. 5.1).
     fn wheels(&self) -> Wheels {
         let m = self.motion();
         self.geometry.wheel_speeds(m.v, m.omega)
     }
 
-    /// Motor-speed references [rad/s] (eq. 4.17) with the reference step.
-    fn motor_references(&self) -> Wheels {
-        let w = self.wheels().to_motor(self.robot.transmission.n);
-        let step = self.step.at(self.t);
+    /// Motor-speed references [rad/s] (eq. 4.17) with the reference step,
+    /// at time `t`.
+    fn motor_references_at(&self, t: f64) -> Wheels {
+        let m = self.profile.motion(t);
+        let w = self.geometry.wheel_speeds(m.v, m.omega).to_motor(self.robot.transmission.n);
+        let step = self.step.at(t);
         Wheels { left: w.left + step, right: w.right + step }
+    }
+
+    /// Motor-speed references at the FMU's time.
+    fn motor_references(&self) -> Wheels {
+        self.motor_references_at(self.t)
     }
 
     /// Wheel accelerations [rad/s2] (eq. 5.1 differentiated).
@@ -161,6 +188,8 @@ const TURN_ANGLE: &str = "total turn, negative turns right; 0 = straight (tests 
 const J_MAX: &str = "jerk limit |v''| of the v ramps (ch. 8.2 third-degree ramps); 0 = trapezoidal";
 const J_OMEGA_MAX: &str =
     "jerk limit |omega''| of the omega ramps (ch. 8.2 third-degree ramps); 0 = trapezoidal";
+const PREVIEW: &str = "how far ahead the *_ahead outputs look: one sample Ts for a feedforward \
+     through a sampled controller; 0 = now";
 const STEP_SIZE: &str =
     "motor-speed reference step added to omega_mL_ref and omega_mR_ref from step_time on; 0 = none";
 
@@ -264,6 +293,22 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             step.time
         ),
         fmi2::field!(V::parameter, "step_size", "rad/s", STEP_SIZE, step.size),
+        fmi2::field!(V::parameter, "preview", "s", PREVIEW, preview).min(0.0),
+        V::output("v_ahead", "m/s", "v at t + preview", |m| m.motion_ahead().v),
+        V::output("v_dot_ahead", "m/s2", "v_dot at t + preview", |m| m.motion_ahead().v_dot),
+        V::output("omega_ahead", "rad/s", "omega at t + preview", |m| m.motion_ahead().omega),
+        V::output("omega_dot_ahead", "rad/s2", "omega_dot at t + preview", |m| {
+            m.motion_ahead().omega_dot
+        }),
+        V::output("psi_ahead", "rad", "psi at t + preview", |m| {
+            m.profile.pose(m.t + m.preview).psi
+        }),
+        V::output("omega_mL_ahead", "rad/s", "omega_mL_ref at t + preview", |m| {
+            m.motor_references_at(m.t + m.preview).left
+        }),
+        V::output("omega_mR_ahead", "rad/s", "omega_mR_ref at t + preview", |m| {
+            m.motor_references_at(m.t + m.preview).right
+        }),
     ];
     robot_parameters::table(own, &["driving_wheel.R", "driving_wheel.b1", "transmission.n"])
 });
@@ -290,7 +335,8 @@ impl CoSimModel for TrajectoryFmu {
                     omega_mL_ref = n omega_L_ref,  omega_mR_ref = n omega_R_ref   (eq. 4.17), each + step_size for t >= step_time\n\
                     R, b1: driving_wheel.*; n: transmission.n (the robot's)\n\
                     omega_L_dot_ref = (v_dot - b1 omega_dot)/R,  omega_R_dot_ref = (v_dot + b1 omega_dot)/R\n\
-                    outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end",
+                    outputs at the FMU's time t (0 before the first step); at rest before t = 0, held after the end\n\
+                    *_ahead: v, v_dot, omega, omega_dot, psi, omega_mL_ref, omega_mR_ref at t + preview",
     };
 
     fn variables() -> &'static [V] {
@@ -310,6 +356,9 @@ impl CoSimModel for TrajectoryFmu {
     fn initialize(&mut self) -> Result<(), String> {
         self.robot.validate()?;
         self.step.validate()?;
+        if !(self.preview.is_finite() && self.preview >= 0.0) {
+            return Err(format!("preview = {}: must be finite and >= 0", self.preview));
+        }
         self.profile = nine_phase_profile(&self.test)?;
         Ok(())
     }

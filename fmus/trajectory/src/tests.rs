@@ -363,3 +363,34 @@ fn bad_jerk_limits_are_refused_by_name() {
     set(&mut m, "j_omega_max", 0.01);
     assert!(m.initialize().unwrap_err().starts_with("turn_angle"));
 }
+
+/// The `*_ahead` outputs are the outputs `preview` later: read at 9.95 s
+/// with a 50 ms preview they are the others at 10 s (test 4's turn ramp,
+/// where everything moves), the reference step included; without a
+/// preview they are the others now.
+#[test]
+fn the_ahead_outputs_are_the_outputs_preview_later() {
+    let step = [("step_time", 9.97), ("step_size", 10.0)];
+    let now = at(&step, 10.0);
+    let ahead = at(&[step[0], step[1], ("preview", 0.05)], 9.95);
+    let same = at(&step, 10.0);
+    for (out, of) in [
+        ("v_ahead", "v"),
+        ("v_dot_ahead", "v_dot"),
+        ("omega_ahead", "omega"),
+        ("omega_dot_ahead", "omega_dot"),
+        ("psi_ahead", "psi"),
+        ("omega_mL_ahead", "omega_mL_ref"),
+        ("omega_mR_ahead", "omega_mR_ref"),
+    ] {
+        assert_close(get(&ahead, out), get(&now, of), 1e-12);
+        assert_eq!(get(&same, out), get(&same, of), "{out} without a preview");
+    }
+    assert!(
+        get(&ahead, "omega") < get(&now, "omega") - 1e-3,
+        "the turn ramps up: a real look-ahead"
+    );
+    let mut m = TrajectoryFmu::default();
+    set(&mut m, "preview", f64::NAN);
+    assert!(m.initialize().unwrap_err().contains("preview"));
+}

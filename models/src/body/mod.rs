@@ -180,7 +180,7 @@
 //! The parameters beyond the robot set are in `parameters.rs`, the rest
 //! state in `initialisation.rs`, the step and its errors in
 //! `integration.rs`, the outputs in `outputs.rs`; the physics in `chassis`,
-//! `wheel_contact`, `castor`, `upper_volume` and `dynamics`.
+//! `wheel_contact`, `castor`, `upper_volume`, `truck` and `dynamics`.
 
 // Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
 #![allow(non_snake_case)]

@@ -4,11 +4,11 @@
 //! "The track is integral to the robot due to the docking structures"
 //! (ch. 8.1): the truck's mass centre `C` moves horizontally with the rod's
 //! chassis point at the hitch height, and the truck turns with the robot.
-//! Its castors carry its weight and give it no horizontal force (the
-//! thesis's frictionless, self-aligning castors, `cart` module), so the
-//! truck neither rolls nor pitches and what it adds to the chassis's
-//! equations of motion is its horizontal inertia and yaw inertia, and its
-//! weight's component along the slope.
+//! Its castors carry its weight (the thesis's self-aligning castors, `cart`
+//! module), so the truck neither rolls nor pitches and what it adds to the
+//! chassis's equations of motion is its horizontal inertia and yaw
+//! inertia, its weight's component along the slope, and, with `c_rr > 0`,
+//! its castors' rolling resistance.
 //!
 //! # Equations (Kane's method on the chassis's speeds)
 //!
@@ -34,10 +34,14 @@
 //! (M_chassis + m_L J_vᵀ J_v + I_Lzz j_rᵀ j_r) u' = Q_chassis + J_vᵀ m_L (P g − a_b)
 //! ```
 //!
-//! a 6 × 6 symmetric positive definite system (Cholesky). The hitch's
-//! force on the truck is then `f_L = m_L (a_C − P g)` (eq. 4.25), its
-//! torque about the rod `τ_Lz = I_Lzz r' + (d × f_L)_z`; the robot
-//! gets `f_tL = −f_L`, `τ_tLz = −τ_Lz` (eq. 4.26) at the rod's tip.
+//! a 6 × 6 symmetric positive definite system (Cholesky). The castors'
+//! rolling force `F_rr` and its moment `M_rr` about the mass centre add
+//! `J_vᵀ F_rr + j_rᵀ M_rr` to the right; they depend on the loads, which
+//! depend on `u'`, so the system is solved again with them, [`PASSES`]
+//! times. The hitch's force on the truck is then `f_L = m_L (a_C − P g) −
+//! F_rr` (eq. 4.25), its torque about the rod `τ_Lz = I_Lzz r' + (d ×
+//! f_L)_z − M_rr`; the robot gets `f_tL = −f_L`, `τ_tLz = −τ_Lz` (eq. 4.26)
+//! at the rod's tip.
 //!
 //! # Where the rod is
 //!

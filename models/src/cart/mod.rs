@@ -175,11 +175,17 @@ impl Cart {
         let w2 = m.omega * m.omega;
         let a = [m.v_dot - y * m.omega_dot - x * w2, m.v * m.omega - y * w2 + x * m.omega_dot];
         let inertia = [self.m_L * (a[0] - g_r[0]), self.m_L * (a[1] - g_r[1])];
-        let v_C = [m.v - y * m.omega, x * m.omega];
-        let ground = self.ground(inertia, v_C, m.omega, g_r[2], hitch.z_L);
-        let f_Lx = inertia[0] - ground.drag[0];
-        let f_Ly = inertia[1] - ground.drag[1];
-        let tau_Lz = self.I_Lzz * m.omega_dot + self.x_mL * f_Ly - self.y_mL * f_Lx - ground.moment;
+        // Without rolling resistance the castors' loads do not enter.
+        let (drag, moment) = if self.c_rr > 0.0 {
+            let v_C = [m.v - y * m.omega, x * m.omega];
+            let ground = self.ground(inertia, v_C, m.omega, g_r[2], hitch.z_L);
+            (ground.drag, ground.moment)
+        } else {
+            ([0.0; 2], 0.0)
+        };
+        let f_Lx = inertia[0] - drag[0];
+        let f_Ly = inertia[1] - drag[1];
+        let tau_Lz = self.I_Lzz * m.omega_dot + self.x_mL * f_Ly - self.y_mL * f_Lx - moment;
         Tow { f_tLx: -f_Lx, f_tLy: -f_Ly, tau_tLz: -tau_Lz }
     }
 

@@ -137,3 +137,28 @@ fn with_the_gains_at_0_it_is_the_feedback_loop() {
     }
     assert!(off.column("ff_L.V_ff").iter().all(|&v| v == 0.0));
 }
+
+/// The feedforward one sample ahead (`traj.preview = Ts`: InverseDynamics
+/// and the Feedforward units read the Trajectory's `*_ahead` outputs). The
+/// voltage held over a sample is then the one the reference at the
+/// sample's end asks for, and the motor, settled within the sample (4 ms
+/// against 50 ms), meets the reference there: the sampled error loses the
+/// one sample's rise the hold left (12.5 rad/s) but for what the models
+/// miss (the castors' friction, the armature's 2.7 ms lag). Bound: the
+/// sampled peak below a quarter of one sample's rise, and at least 5 times
+/// below feedback alone.
+#[test]
+fn one_sample_ahead_the_feedforward_meets_the_sampled_reference() {
+    let (fb, _) = runs();
+    let ahead = ramp("closed_loop_ff.toml", &["--set", "traj.preview=0.05"]);
+    for (ramp, sign) in [("accelerating", 1.0), ("decelerating", -1.0)] {
+        for side in ["L", "R"] {
+            let error = format!("ctrl_{side}.error");
+            let (fb_peak, _) = peak_rms(fb, &error, ramp_rows(fb, sign));
+            let (peak, rms) = peak_rms(&ahead, &error, ramp_rows(&ahead, sign));
+            println!("{ramp} ramp, {error} one sample ahead: peak {peak:.2} rms {rms:.2} rad/s");
+            assert!(peak < 0.25 * RISE_PER_SAMPLE, "{ramp} {error}: {peak} rad/s");
+            assert!(5.0 * peak <= fb_peak, "{ramp} {error}: {peak} against {fb_peak}");
+        }
+    }
+}

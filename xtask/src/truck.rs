@@ -68,8 +68,9 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
         report,
         "# The robot pulling a {MASS} kg truck in closed loop (eq. 7.30 unchanged)\n\n\
          `cargo xtask truck`: `{TRUCK}` against `{ALONE}` (the robot alone). Speed errors are \
-         the left loop's `ctrl_L.error` (reference minus measured motor speed, held over each \
-         50 ms sample); peaks and minima over the samples recorded every 10 ms.\n"
+         the loops' `ctrl_L.error`, `ctrl_R.error` (reference minus measured motor speed, held \
+         over each 50 ms sample): the peak of both, the RMS of the left; peaks and minima over \
+         the samples recorded every 10 ms.\n"
     );
     let _ = writeln!(
         report,
@@ -105,9 +106,10 @@ pub fn run(root: &Path, fmus: &Path, agvsim: &Path, out: &Path) -> Result<(), St
         "\n## Plots\n\n\
          Test 4 with the truck: the path (nominal, robot, truck) and the friction use\n\n\
          ![path](test4_truck/path.svg)\n![friction use](test4_truck/friction_use.svg)\n\n\
-         The ch. 7.4 ramp with the truck: speed errors, (a) eq. 7.30 alone and (b) with the \
-         feedforward\n\n\
-         ![(a)](ff_ramp_2/speed_errors.svg)\n![(b)](ff_ramp_3/speed_errors.svg)"
+         The ch. 7.4 ramp with the truck: speed errors, (a) eq. 7.30 alone, (b) with the \
+         feedforward, (d) one sample ahead\n\n\
+         ![(a)](ff_ramp_truck_a/speed_errors.svg)\n![(b)](ff_ramp_truck_b/speed_errors.svg)\n\
+         ![(d)](ff_ramp_truck_d/speed_errors.svg)"
     );
     print!("{report}");
     let path = out.join("report.md");
@@ -293,33 +295,20 @@ impl Study<'_> {
         let off = vec!["ff_L.gain=0".to_string(), "ff_R.gain=0".to_string()];
         let ahead = vec!["traj.preview=0.05".to_string()];
         for scenario in [&TEST_4, &RAMP] {
-            let cases: [(&str, &str, &str, Vec<String>); 8] = [
-                ("none", "(a) eq. 7.30", "systems/closed_loop_ff.toml", off.clone()),
-                ("none", "(b) + feedforward", "systems/closed_loop_ff.toml", vec![]),
-                ("none", "(d) one sample ahead", "systems/closed_loop_ff.toml", ahead.clone()),
-                ("260 kg", "(a) eq. 7.30", "systems/closed_loop_truck_ff.toml", off.clone()),
-                ("260 kg", "(b) + feedforward", "systems/closed_loop_truck_ff.toml", vec![]),
-                (
-                    "260 kg",
-                    "(c) believed 130 kg",
-                    "systems/closed_loop_truck_ff.toml",
-                    truck("inv", 0.5 * MASS),
-                ),
-                (
-                    "260 kg",
-                    "(c) believed 390 kg",
-                    "systems/closed_loop_truck_ff.toml",
-                    truck("inv", 1.5 * MASS),
-                ),
-                (
-                    "260 kg",
-                    "(d) one sample ahead",
-                    "systems/closed_loop_truck_ff.toml",
-                    ahead.clone(),
-                ),
+            let alone = "systems/closed_loop_ff.toml";
+            let towing = "systems/closed_loop_truck_ff.toml";
+            let cases: [(&str, &str, &str, &str, Vec<String>); 8] = [
+                ("alone_a", "none", "(a) eq. 7.30", alone, off.clone()),
+                ("alone_b", "none", "(b) + feedforward", alone, vec![]),
+                ("alone_d", "none", "(d) one sample ahead", alone, ahead.clone()),
+                ("truck_a", "260 kg", "(a) eq. 7.30", towing, off.clone()),
+                ("truck_b", "260 kg", "(b) + feedforward", towing, vec![]),
+                ("truck_c_low", "260 kg", "(c) believed 130 kg", towing, truck("inv", 0.5 * MASS)),
+                ("truck_c_high", "260 kg", "(c) believed 390 kg", towing, truck("inv", 1.5 * MASS)),
+                ("truck_d", "260 kg", "(d) one sample ahead", towing, ahead.clone()),
             ];
-            for (k, (load, controller, system, sets)) in cases.iter().enumerate() {
-                let dir = self.out.join(format!("ff_{}_{k}", scenario.name));
+            for (id, load, controller, system, sets) in &cases {
+                let dir = self.out.join(format!("ff_{}_{id}", scenario.name));
                 let m = self.metrics(system, scenario, sets, &dir)?;
                 let _ = writeln!(
                     report,

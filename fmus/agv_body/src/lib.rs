@@ -45,7 +45,10 @@
 //! InverseDynamics unit's, [`agv_models::cart::FIELDS`]) dock a truck on
 //! the robot's rod (the robot's `hitch.*`): rigid in the plane, its weight
 //! on its own four frictionless castors (the thesis's library, ch. 4.5).
-//! `m_L = 0`, the default, is no truck. Outputs (module `truck`): the
+//! `m_L = 0`, the default, is no truck; with one, the rod must stand on
+//! the robot (`|hitch.x_L| <= castor.L1`, `|hitch.y_L| <= driving_wheel.b1`)
+//! and the truck's mass centre inside its castors, or initialization names
+//! the parameter. Outputs (module `truck`): the
 //! truck's force and torque on the robot `f_tLx`, `f_tLy`, `tau_tLz`
 //! (eq. 4.26, along and left of the robot's heading), its castors' loads
 //! `Fz_truck_FL` … `Fz_truck_RR`, and its pose `x_truck`, `y_truck`,

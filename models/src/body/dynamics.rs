@@ -103,7 +103,7 @@ impl Model {
             vertical: robot.vertical_friction,
             gravity: Vector3::from(params.slope.gravity(robot.g, 0.0)),
             springs,
-            truck: DockedTruck::new(robot, &params.cart),
+            truck: DockedTruck::new(robot, &params.cart)?,
         })
     }
 

@@ -210,7 +210,7 @@ fn test_4_with_a_260_kg_truck_ends_on_the_nominal_pose() {
 }
 
 #[test]
-fn a_truck_outside_its_castors_is_refused_by_name() {
+fn a_truck_outside_its_castors_or_a_rod_off_the_robot_is_refused_by_name() {
     let cart = Cart { x_cL: 0.7, ..TRUCK };
     let err = Body::new(
         &Robot::design(),
@@ -219,6 +219,12 @@ fn a_truck_outside_its_castors_is_refused_by_name() {
     )
     .unwrap_err();
     assert!(err.contains("cart.x_cL") && err.contains("cart.a_cL"), "{err}");
+    let mut robot = Robot::design();
+    robot.hitch.x_L = -0.6;
+    let err =
+        Body::new(&robot, BodyParameters { cart: TRUCK, ..Default::default() }, Default::default())
+            .unwrap_err();
+    assert!(err.contains("hitch.x_L") && err.contains("-0.6"), "{err}");
     let cart = Cart { m_L: -5.0, ..TRUCK };
     let err = Body::new(
         &Robot::design(),

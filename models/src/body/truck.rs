@@ -107,15 +107,27 @@ impl Accelerations {
 
 impl DockedTruck {
     /// The truck `cart` docked on `robot`, if it has a mass or an inertia.
-    pub(super) fn new(robot: &Robot, cart: &Cart) -> Option<Self> {
+    /// The rod stands on the robot: within its footprint between the
+    /// castors' swivel axes (`±L1` from the base's mass centre) and the
+    /// driving wheels (`±b1`); elsewhere it is refused by name.
+    pub(super) fn new(robot: &Robot, cart: &Cart) -> Result<Option<Self>, String> {
         if !cart.is_present() {
-            return None;
+            return Ok(None);
         }
         let h = &robot.hitch;
+        let (L1, b1) = (robot.castor.L1, robot.driving_wheel.b1);
+        for (name, value, half) in [("hitch.x_L", h.x_L, L1), ("hitch.y_L", h.y_L, b1)] {
+            if value.abs() > half {
+                return Err(format!(
+                    "{name} = {value} m: a docked truck's rod stands on the robot, within {half} m \
+                     of its centre (castor.L1 ahead and behind, driving_wheel.b1 aside)"
+                ));
+            }
+        }
         let z_L = h.z_L_above_ground(robot.driving_wheel.R, robot.base.h_b);
         let hitch = Vector3::new(robot.base.d + h.x_L, h.y_L, z_L - robot.driving_wheel.R);
         let centre = hitch + Vector3::new(cart.x_mL, cart.y_mL, 0.0);
-        Some(Self { cart: *cart, hitch, centre, z_L })
+        Ok(Some(Self { cart: *cart, hitch, centre, z_L }))
     }
 
     /// Solves the chassis's Newton–Euler equations with the truck (module

@@ -186,7 +186,7 @@ impl Study<'_> {
         let output = Command::new(self.agvsim)
             .args(["inverse", "--profile", "test4", "--cart-x", "-0.5"])
             .args(["--cart-mass", &MASS.to_string()])
-            .args(["--cart-inertia", &(MASS * (1.44 + 0.64) / 12.0).to_string()])
+            .args(["--cart-inertia", &plate_inertia(MASS).to_string()])
             .arg("--out")
             .arg(&dir)
             .output()
@@ -270,10 +270,16 @@ impl Study<'_> {
     }
 }
 
+/// The truck's yaw inertia \[kg m²\] for its mass `m` \[kg\]: a uniform 1.2 m ×
+/// 0.8 m plate's, `m (1.2² + 0.8²) / 12` (module doc).
+fn plate_inertia(m: f64) -> f64 {
+    m * (1.44 + 0.64) / 12.0
+}
+
 /// The `--set`s that give component `of` a truck of mass `m` \[kg\]
-/// (its yaw inertia the plate's of the module doc).
+/// (its yaw inertia [`plate_inertia`]).
 fn truck(of: &str, m: f64) -> Vec<String> {
-    vec![format!("{of}.m_L={m}"), format!("{of}.I_Lzz={}", m * (1.44 + 0.64) / 12.0)]
+    vec![format!("{of}.m_L={m}"), format!("{of}.I_Lzz={}", plate_inertia(m))]
 }
 
 impl Study<'_> {

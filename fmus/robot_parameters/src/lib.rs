@@ -74,10 +74,7 @@ pub fn parameters<M: HoldsRobot>(parts: &[&str]) -> Vec<Variable<M>> {
             |m: &M, i| (QUANTITIES[i].get)(m.robot()),
             |m: &mut M, i, v| (QUANTITIES[i].set)(m.robot_mut(), v),
         );
-        match q.min {
-            Some(min) => v.min(min),
-            None => v,
-        }
+        at_least(v, q.min)
     });
     let switches = SWITCHES.iter().enumerate().filter(|(_, q)| selected(q.name)).map(|(i, q)| {
         Variable::boolean_parameter_at(
@@ -89,6 +86,14 @@ pub fn parameters<M: HoldsRobot>(parts: &[&str]) -> Vec<Variable<M>> {
         )
     });
     reals.chain(switches).collect()
+}
+
+/// `v` with the lower bound `min`, if the row has one.
+fn at_least<M>(v: Variable<M>, min: Option<f64>) -> Variable<M> {
+    match min {
+        Some(min) => v.min(min),
+        None => v,
+    }
 }
 
 /// A unit's whole variable table: its own rows, then the robot quantities
@@ -138,10 +143,7 @@ pub fn cart_parameters<M: HoldsCart>() -> Vec<Variable<M>> {
                 |m: &M, i| (FIELDS[i].get)(m.cart()),
                 |m: &mut M, i, v| (FIELDS[i].set)(m.cart_mut(), v),
             );
-            match f.min {
-                Some(min) => v.min(min),
-                None => v,
-            }
+            at_least(v, f.min)
         })
         .collect()
 }

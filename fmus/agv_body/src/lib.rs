@@ -5,7 +5,7 @@
 //!
 //! Inputs `tau_L`, `tau_R` \[N.m\] (wheel side, positive forward) and the
 //! driving wheels' friction scale `mu_scale` \[1\] (start 1) are held over a
-//! communication step; [`Body::step`] integrates it with DOPRI5 at the
+//! communication step; [`Body::step`] integrates it with the Bogacki–Shampine 3(2) pair at the
 //! tolerances `rtol`, `atol`. The outputs are those of DESIGN section 5
 //! (`omega_L`, `omega_R`, `x`, `y`, `psi`, `v`, `omega`, `Fz_L`, `Fz_R`,
 //! `Fz_front`, `Fz_rear`, `slip_L`, `slip_R`) plus `pitch`, `roll`, the
@@ -358,7 +358,7 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             V::parameter,
             "rtol",
             "",
-            "relative tolerance of the DOPRI5 integrator",
+            "relative tolerance of the integrator (Bogacki-Shampine 3(2))",
             params.rtol
         )
         .min(0.0),
@@ -366,7 +366,7 @@ static VARIABLES: LazyLock<Vec<V>> = LazyLock::new(|| {
             V::parameter,
             "atol",
             "",
-            "absolute tolerance of the DOPRI5 integrator (SI units of each state)",
+            "absolute tolerance of the integrator (SI units of each state)",
             params.atol
         )
         .min(0.0),
@@ -388,7 +388,7 @@ impl CoSimModel for AgvBodyFmu {
                     castors: merged front and rear at +-L1 with trail b_c, lifted castor.lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
                     upper_volume_springs: M_m a_m = M_m g - R (K delta + C delta'), the chassis gets the reaction at the upper volume's mass centre (ch. 4.1 item 4)\n\
                     docked truck (m_L > 0): rigid in the plane at the rod, f_L = m_L (a_C - g_h), tau_Lz = I_Lzz r' + (d x f_L)_z added to the chassis's equations (Kane), castors share its weight as four equal springs (eq. 4.25-4.26)\n\
-                    integration: DOPRI5 with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
+                    integration: Bogacki-Shampine 3(2) with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
     };
 
     fn variables() -> &'static [V] {

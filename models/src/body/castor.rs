@@ -260,7 +260,8 @@ impl CastorGeometry {
 pub fn trailing_heading(v_mount: &Vector3<f64>, held: f64, align_speed: f64) -> [f64; 2] {
     let (s, c) = held.sin_cos();
     let (x, y) = (v_mount.x + align_speed * c, v_mount.y + align_speed * s);
-    let norm = x.hypot(y);
+    // Speeds of m/s: no overflow to guard against, so no (slow) hypot.
+    let norm = (x * x + y * y).sqrt();
     if norm > 1e-300 {
         [x / norm, y / norm]
     } else {

@@ -12,7 +12,6 @@
 #![allow(non_snake_case)]
 
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
-use ode_solvers::System;
 
 use super::castor::{trailing_heading, CastorGeometry, MAX_CASTORS};
 use super::chassis::{Chassis, ChassisMotion, UPPER_VOLUME};
@@ -188,7 +187,7 @@ impl Model {
                 ([cos, sin], s.swivel_rate[j])
             } else {
                 let v_mount = rot.transpose() * velocity(&mount);
-                mount_speed[j] = v_mount.x.hypot(v_mount.y);
+                mount_speed[j] = (v_mount.x.powi(2) + v_mount.y.powi(2)).sqrt();
                 (trailing_heading(&v_mount, s.swivel[j], self.params.align_speed), 0.0)
             };
             let (centre, axle) = self.castors.wheel_at(j, h);
@@ -283,17 +282,5 @@ impl Model {
             delta_rate,
         };
         Eval { rates, wheels, castor_F_n, depth, heading, mount_speed, truck }
-    }
-}
-
-/// The right-hand side as the integrator sees it.
-pub(super) struct Rhs<'a> {
-    pub(super) model: &'a Model,
-    pub(super) inputs: BodyInputs,
-}
-
-impl<const S: usize> System<f64, SVector<f64, S>> for Rhs<'_> {
-    fn system(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>) {
-        *dy = self.model.evaluate(y, &self.inputs).rates.to_vector();
     }
 }

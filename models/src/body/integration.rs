@@ -1,38 +1,39 @@
 //! One communication step of the forward model, and its errors.
 //!
 //! [`Body::step`] holds the inputs over a communication step `h` and
-//! integrates with the embedded Dormand–Prince 5(4) pair with PI step-size
-//! control of the `ode_solvers` crate (0.6, `Dopri5`, Hairer's DOPRI5: error
-//! norm `√(mean((err_i/(atol + rtol |y_i|))²)) <= 1`), without its
-//! stiffness detection. The contacts make the problem mildly stiff: the
-//! stiction branch of the friction law is a damper of `1.5 μ_s F_n / v_s ≈
-//! 27 kN·s/m` at each driving wheel, which couples spin and chassis at about
-//! −2100 1/s, and the contact's vertical modes are at −130…−200 1/s (contact
-//! module). DOPRI5 is stable to `h |λ| ≈ 3.3`, i.e. to steps of about 1.5
-//! ms (with 10 ms communication steps it takes about 1.25 ms), so a 1 ms
-//! communication step is usually one internal step. With castor friction
-//! on, the swivel's stiction (`1.5 μ_s F_n b_c² / (v_s I_czz) ≈ 7400 1/s`,
-//! the same with four castors: each has half the load and half the
-//! inertia) brings the steps down to about 0.6 ms. The step size is carried
-//! from one communication step to the next. The crate has no hook to change
-//! the state between accepted steps, so the attitude quaternion is
-//! renormalised after every communication step, and the right-hand side
-//! uses the normalised quaternion for the rotation (its norm's drift inside
-//! a step has no effect on the physics).
+//! integrates with the Bogacki–Shampine 3(2) pair of `bogacki_shampine`
+//! (why that method, and why by hand, is in its module doc). The contacts
+//! make the problem mildly stiff: the stiction branch of the friction law is
+//! a damper of `1.5 μ_s F_n / v_s ≈ 27 kN·s/m` at each driving wheel, which
+//! couples spin and chassis at about −2100 1/s, and the contact's vertical
+//! modes are at −130…−200 1/s (contact module). The pair is stable to `h |λ|
+//! ≈ 2.5`, i.e. to steps of about 1.2 ms, so a 1 ms communication step is
+//! one internal step (with 10 ms communication steps the steps are about
+//! 1 ms). With castor friction on, the swivel's stiction (`1.5 μ_s F_n b_c² /
+//! (v_s I_czz) ≈ 7400 1/s`, the same with four castors: each has half the
+//! load and half the inertia) brings the steps down to about 0.3 ms. The step
+//! size is carried from one communication step to the next. The attitude
+//! quaternion is renormalised after every communication step, and the
+//! right-hand side uses the normalised quaternion for the rotation (its
+//! norm's drift inside a step has no effect on the physics).
+//!
+//! A communication step costs the first stage at its start (the inputs
+//! have changed) and three evaluations per internal step; the last of them
+//! is at the end state, and the outputs are read from it, so no evaluation
+//! is made for them (`Body::refresh_with`).
 //!
 //! Tolerances ([`BodyParameters::rtol`], [`BodyParameters::atol`]):
 //! `rtol = 1e-6`, `atol = 1e-8` (positions in m, velocities in m/s, angles
 //! in rad). The steps they allow are longer than those the communication
 //! step (`h_max = h`) and stability already impose, so the results hardly
 //! depend on them: halving both moves the end pose of a 10 s run of ch. 5
-//! test 4 (1 ms steps, inverse-model torques) by 3e-12 m, and of the tests'
-//! 0.5 s acceleration by 3e-16 m; even `rtol = 1e-4`, `atol = 1e-6` stays
-//! within 4e-10 m of `1e-9`/`1e-11`, and with 10 ms communication steps
-//! (stability-bound internal steps of about 1.25 ms) within 4e-9 m.
+//! test 4 (1 ms steps, inverse-model torques) by less than 1e-9 m, and test 4's
+//! end point is within a few nanometres of Hairer's DOPRI5's
+//! (`tests_integrator`).
 //!
 //! `step` counts accepted and rejected steps and right-hand-side
-//! evaluations ([`Body::stats`]); each communication step also evaluates the
-//! forces once at its end for the outputs.
+//! evaluations ([`Body::stats`]), the first stage of each communication
+//! step included.
 //!
 //! # Errors
 //!
@@ -44,10 +45,10 @@
 //! never garbage.
 
 use nalgebra::SVector;
-use ode_solvers::{Dopri5, OutputType};
 use serde::{Deserialize, Serialize};
 
-use super::dynamics::Rhs;
+use super::bogacki_shampine::{self, Tolerances};
+use super::dynamics::Eval;
 use super::state::{self, with_len};
 use super::{Body, State};
 
@@ -92,6 +93,16 @@ impl BodyInputs {
     }
 }
 
+/// What one communication step's integration did.
+struct Counts {
+    /// The step to try first in the next \[s\].
+    h_next: f64,
+    accepted: u32,
+    rejected: u32,
+    /// Right-hand-side evaluations, the first stage included.
+    evaluations: u32,
+}
+
 /// Integrator work since the start.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct BodyStats {
@@ -114,62 +125,53 @@ impl Body {
             return Err(format!("step size h = {h} s at t = {} s must be > 0", self.t));
         }
         let t_end = self.t + h;
-        let (state, stats, h_next) = with_len!(self.model.castors.layout, self.model.has_springs(), S => {
+        let (state, end, stats) = with_len!(self.model.castors.layout, self.model.has_springs(), S => {
             self.integrate::<S>(inputs, t_end, h)?
         });
         let saved = (self.state, self.t, self.out, self.h_next);
         self.state = state;
         self.t = t_end;
-        self.h_next = h_next;
-        if let Err(e) = self.refresh(&inputs) {
+        self.h_next = stats.h_next;
+        if let Err(e) = self.refresh_with(&inputs, &end) {
             (self.state, self.t, self.out, self.h_next) = saved;
             return Err(e);
         }
         self.stats.communication_steps += 1;
-        self.stats.accepted_steps += u64::from(stats.accepted_steps);
-        self.stats.rejected_steps += u64::from(stats.rejected_steps);
-        self.stats.rhs_evaluations += u64::from(stats.num_eval);
+        self.stats.accepted_steps += u64::from(stats.accepted);
+        self.stats.rejected_steps += u64::from(stats.rejected);
+        self.stats.rhs_evaluations += u64::from(stats.evaluations);
         Ok(())
     }
 
-    /// DOPRI5 from the current state to `t_end` with `inputs` held and steps
-    /// of at most `h` \[s\], on the state vector of length `S` (the layout's):
-    /// the end state, the integrator's counts, and the step to try next.
+    /// The pair from the current state to `t_end` with `inputs` held and
+    /// steps of at most `h` \[s\], on the state vector of length `S` (the
+    /// layout's): the end state, the evaluation there, and the
+    /// integrator's counts (the first stage included).
     fn integrate<const S: usize>(
         &self,
         inputs: BodyInputs,
         t_end: f64,
         h: f64,
-    ) -> Result<(State, ode_solvers::dop_shared::Stats, f64), String> {
+    ) -> Result<(State, Eval, Counts), String> {
         let p = self.model.params;
-        let rhs = Rhs { model: &self.model, inputs };
-        let h0 = self.h_next.min(h);
         let y0: SVector<f64, S> = self.state.to_vector();
-        let mut solver = Dopri5::from_param(
-            rhs,
-            self.t,
-            t_end,
-            h,
-            y0,
-            p.rtol,
-            p.atol,
-            0.9,
-            0.04,
-            0.2,
-            10.0,
-            h,
-            h0,
-            MAX_STEPS,
-            u32::MAX,
-            OutputType::Sparse,
-        );
-        let stats = solver.integrate().map_err(|e| self.diagnose(&inputs, &e.to_string()))?;
-        let ts = solver.x_out();
-        let n = ts.len();
-        let last = if n >= 2 { ts[n - 1] - ts[n - 2] } else { h };
-        let before = if n >= 3 { ts[n - 2] - ts[n - 3] } else { last };
-        let y = solver.y_out().last().expect("the integrator stores the end state");
-        Ok((State::from_vector(y), stats, 1.2 * last.max(before)))
+        let mut last = self.model.evaluate(&y0, &inputs);
+        let dy0 = last.rates.to_vector();
+        let f = |y: &SVector<f64, S>| {
+            last = self.model.evaluate(y, &inputs);
+            last.rates.to_vector()
+        };
+        let tol = Tolerances { rtol: p.rtol, atol: p.atol, max_steps: MAX_STEPS };
+        let reached =
+            bogacki_shampine::integrate(f, y0, dy0, (self.t, t_end), (self.h_next, h), tol)
+                .map_err(|e| self.diagnose(&inputs, &e))?;
+        let counts = Counts {
+            h_next: reached.h_next,
+            accepted: reached.accepted,
+            rejected: reached.rejected,
+            evaluations: reached.evaluations + 1,
+        };
+        Ok((State::from_vector(&reached.y), last, counts))
     }
 
     /// The error for a failed integration from the current state: the

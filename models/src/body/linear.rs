@@ -64,6 +64,10 @@ use crate::robot::Robot;
 const SETTLE_TIME: f64 = 2.0;
 /// Communication step \[s\] of the settling run.
 const SETTLE_STEP: f64 = 0.01;
+/// Factor on the tolerances while it settles: the equilibrium's stiff
+/// components (the swivels' stiction, 7400 1/s) are then settled to far
+/// below the integrator's usual noise in them (about `atol`).
+const SETTLE_TOLERANCE: f64 = 1e-3;
 /// Finite-difference step in each coordinate's unit (module doc).
 const DELTA: f64 = 1e-7;
 
@@ -98,7 +102,12 @@ impl Body {
             params.slope.angle,
             "0 (the cruise is on flat ground)",
         )?;
-        let mut body = Body::new(robot, params, Pose::default())?;
+        let tight = BodyParameters {
+            rtol: params.rtol * SETTLE_TOLERANCE,
+            atol: params.atol * SETTLE_TOLERANCE,
+            ..params
+        };
+        let mut body = Body::new(robot, tight, Pose::default())?;
         let rot = super::dynamics::Model::rotation(&body.state);
         // The logic centre at v, the mass centre carried along with it.
         body.state.v = rot * Vector3::new(v, 0.0, 0.0);
@@ -107,6 +116,7 @@ impl Body {
         for _ in 0..(SETTLE_TIME / SETTLE_STEP).round() as usize {
             body.step(zero, SETTLE_STEP)?;
         }
+        body.model.params = params;
         Ok(body)
     }
 

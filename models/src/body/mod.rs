@@ -185,6 +185,7 @@
 // Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
 #![allow(non_snake_case)]
 
+mod bogacki_shampine;
 mod castor;
 mod chassis;
 mod dynamics;
@@ -204,6 +205,8 @@ mod tests;
 mod tests_drive;
 #[cfg(test)]
 mod tests_four_castors;
+#[cfg(test)]
+mod tests_integrator;
 #[cfg(test)]
 mod tests_ringing;
 #[cfg(test)]

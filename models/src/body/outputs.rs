@@ -16,7 +16,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::castor::MAX_CASTORS;
-use super::dynamics::Model;
+use super::dynamics::{Eval, Model};
 use super::truck::TruckLoad;
 use super::{state, wheel_contact, Body, BodyInputs, BodyStats, CastorLayout, State};
 use crate::kinematics::Pose;
@@ -63,6 +63,15 @@ impl Body {
     /// After a step: renormalises the quaternion, holds the kinematic
     /// castors' headings, checks the state, and computes the outputs.
     pub(super) fn refresh(&mut self, inputs: &BodyInputs) -> Result<(), String> {
+        let e = self.model.evaluate_state(&self.state, inputs);
+        self.refresh_with(inputs, &e)
+    }
+
+    /// [`Self::refresh`] with the evaluation `e` at the current state
+    /// already made (the integrator's last). The quaternion's norm does not
+    /// enter the forces (`Model::rotation`), so `e` holds before and after
+    /// the renormalisation.
+    pub(super) fn refresh_with(&mut self, inputs: &BodyInputs, e: &Eval) -> Result<(), String> {
         let t = self.t;
         let (castors, springs) = (self.model.castors, self.model.has_springs());
         let n = state::len(castors.count(), springs);
@@ -77,7 +86,6 @@ impl Body {
         }
         let mut s = self.state;
         s.q = s.q.normalize();
-        let e = self.model.evaluate_state(&s, inputs);
         if !self.model.params.castor_friction {
             // Below the align speed the castor keeps its heading: following
             // the µm/s creep of a settling robot would swing it round.

@@ -189,7 +189,13 @@ pub fn driving_wheel(
     let force = n * patch.F_n + (t1 * f1 + t2 * f2) * mu_scale;
     let yaw_rate = w.dot(&n);
     let torque = n * (mu_scale * vertical.torque(yaw_rate, patch.F_n));
-    WheelLoad { force, point: p, torque, F_n: patch.F_n, slip: slip[0].hypot(slip[1]) }
+    WheelLoad {
+        force,
+        point: p,
+        torque,
+        F_n: patch.F_n,
+        slip: (slip[0].powi(2) + slip[1].powi(2)).sqrt(),
+    }
 }
 
 #[cfg(test)]

@@ -102,7 +102,8 @@ impl Contact {
     #[inline]
     pub fn friction_force(&self, slip: [f64; 2], F_n: f64) -> [f64; 2] {
         debug_assert!(F_n >= 0.0 || F_n.is_nan(), "normal force must be >= 0, got {F_n}");
-        let g = -self.mu_over_speed(slip[0].hypot(slip[1])) * F_n;
+        // Slip speeds of m/s: no overflow to guard against, so no (slow) hypot.
+        let g = -self.mu_over_speed((slip[0].powi(2) + slip[1].powi(2)).sqrt()) * F_n;
         [g * slip[0], g * slip[1]]
     }
 }

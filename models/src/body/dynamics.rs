@@ -13,12 +13,12 @@
 
 use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 
-use super::castor::{trailing_heading, CastorGeometry, MAX_CASTORS};
+use super::castor::{CastorGeometry, MAX_CASTORS};
 use super::chassis::{Chassis, ChassisMotion, UPPER_VOLUME};
+use super::ground_loads::{CastorLoads, WheelLoads};
 use super::state::{with_len, State};
 use super::truck::{Accelerations, DockedTruck, TruckLoad};
 use super::upper_volume::Springs;
-use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::{BodyInputs, BodyParameters};
 use crate::contact::{Contact, VerticalFriction};
 use crate::robot::{Robot, Wheel};
@@ -56,18 +56,18 @@ pub(super) struct Model {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Eval {
     pub(super) rates: State,
-    pub(super) wheels: [WheelLoad; 2],
-    /// Castor normal forces \[N\] (castor indices of the `castor` module).
-    pub(super) castor_F_n: [f64; MAX_CASTORS],
-    /// Deepest penetration \[m\] of the left and right wheel, then of each
-    /// castor.
-    pub(super) depth: [f64; 2 + MAX_CASTORS],
-    /// Castor headings `[cos β, sin β]` used.
-    pub(super) heading: [[f64; 2]; MAX_CASTORS],
-    /// Planar speed \[m/s\] of each castor's mount (castor friction off).
-    pub(super) mount_speed: [f64; MAX_CASTORS],
+    pub(super) wheels: WheelLoads,
+    pub(super) castors: CastorLoads,
     /// What the docked truck exchanges with the robot (zero without one).
     pub(super) truck: TruckLoad,
+}
+
+impl Eval {
+    /// Deepest penetration \[m\] of the left and right wheel, then of each
+    /// of `castors` castors.
+    pub(super) fn depths(&self, castors: usize) -> impl Iterator<Item = f64> + '_ {
+        self.wheels.depth.iter().chain(&self.castors.depth[..castors]).copied()
+    }
 }
 
 impl Model {
@@ -134,86 +134,38 @@ impl Model {
     /// Forces, torques and rates at state `y` under inputs `u`: the
     /// right-hand side. No allocation.
     pub(super) fn evaluate<const S: usize>(&self, y: &SVector<f64, S>, u: &BodyInputs) -> Eval {
+        self.evaluate_reusing(y, u, None, None)
+    }
+
+    /// [`Self::evaluate`], with the wheels' and the castors' loads given
+    /// where they are known at this state (`ground_loads` module).
+    pub(super) fn evaluate_reusing<const S: usize>(
+        &self,
+        y: &SVector<f64, S>,
+        u: &BodyInputs,
+        wheels: Option<&WheelLoads>,
+        castor_loads: Option<&CastorLoads>,
+    ) -> Eval {
         let (castors, with_springs) = State::layout::<S>();
         debug_assert_eq!(castors, self.castors.count(), "state vector of another layout");
         debug_assert_eq!(with_springs, self.has_springs(), "state vector of another layout");
         let s = State::from_vector(y);
         let rot = Self::rotation(&s);
         let m = ChassisMotion { rot, r: s.r, v: s.v, w: rot * s.w, centre: self.chassis.centre };
-        let velocity = |p: &Vector3<f64>| m.velocity(p);
-        let n = normal();
-        let mut force = Vector3::zeros();
-        let mut moment = Vector3::zeros(); // about the mass centre, world axes
-
-        // Driving wheels: contact and spin equation. The chassis gets the
-        // whole contact load; the lines' momentum change is below.
-        let axle: Vector3<f64> = rot.column(1).into_owned();
-        let tau = [u.tau_L, u.tau_R];
-        let mut spin_acc = [0.0; 2];
-        let mut depth = [0.0; 2 + MAX_CASTORS];
-        let wheels = [0, 1].map(|i| {
-            let rim = Rim::new(m.point(&self.wheel_centres[i]), axle, self.R, self.half_width);
-            depth[i] = rim.depth();
-            let load = driving_wheel(
-                &rim,
-                &self.wheel_contact,
-                &self.vertical,
-                u.mu_scale,
-                s.spin[i],
-                &m.w,
-                velocity,
-            );
-            let M_c = (load.point - rim.centre).cross(&load.force) + load.torque;
-            let M_axle = M_c.dot(&axle);
-            spin_acc[i] = (tau[i] + M_axle) / self.J_tot;
-            force += load.force;
-            moment += (load.point - s.r).cross(&load.force) + load.torque;
-            load
-        });
-
-        // Castors.
-        let k: Vector3<f64> = rot.column(2).into_owned();
-        let friction = self.params.castor_friction;
-        let mut swivel_moment = [0.0; MAX_CASTORS];
-        let mut castor_F_n = [0.0; MAX_CASTORS];
-        let mut heading = [[1.0, 0.0]; MAX_CASTORS];
-        let mut mount_speed = [0.0; MAX_CASTORS];
-        // One castor as a closure, as the wheels are: with its body inline
-        // in the loop the whole right-hand side ran 5 % slower.
-        let mut castor = |j: usize| {
-            let mount = m.point(&self.castors.mount(j));
-            let (h, rate) = if friction {
-                let (sin, cos) = s.swivel[j].sin_cos();
-                ([cos, sin], s.swivel_rate[j])
-            } else {
-                let v_mount = rot.transpose() * velocity(&mount);
-                mount_speed[j] = (v_mount.x.powi(2) + v_mount.y.powi(2)).sqrt();
-                (trailing_heading(&v_mount, s.swivel[j], self.params.align_speed), 0.0)
-            };
-            let (centre, axle) = self.castors.wheel_at(j, h);
-            let c = &self.castors;
-            let rim = Rim::new(m.point(&centre), rot * axle, c.r_c, c.half_length);
-            depth[2 + j] = rim.depth();
-            let velocity = |p: &Vector3<f64>| velocity(p) + k.cross(&(p - mount)) * rate;
-            let patch = rim.patch(&self.castor_contact, velocity);
-            castor_F_n[j] = patch.F_n;
-            let mut F = n * patch.F_n;
-            if friction {
-                let lateral = rim.axle - n * rim.axle.dot(&n);
-                let lateral = lateral / lateral.norm();
-                let slip = velocity(&patch.point).dot(&lateral);
-                F += lateral * self.castor_contact.friction_force([0.0, slip], patch.F_n)[1];
-                let M_s = (patch.point - mount).cross(&F).dot(&k);
-                swivel_moment[j] = M_s;
-                moment -= k * M_s;
-            }
-            force += F;
-            moment += (patch.point - s.r).cross(&F);
-            h
+        let wheels = match wheels {
+            Some(known) => *known,
+            None => self.wheel_loads(&s, &m, u.mu_scale),
         };
-        for (j, h) in heading.iter_mut().enumerate().take(castors) {
-            *h = castor(j);
-        }
+        let castor_loads = match castor_loads {
+            Some(known) => *known,
+            None => self.castor_loads(&s, &m, castors),
+        };
+        let mut force = wheels.force + castor_loads.force;
+        let mut moment = wheels.moment + castor_loads.moment; // about the mass centre, world axes
+                                                              // The spin equation (eq. 4.19); the chassis gets the whole contact
+                                                              // load, the lines' momentum change is below.
+        let tau = [u.tau_L, u.tau_R];
+        let spin_acc = [0, 1].map(|i| (tau[i] + wheels.M_axle[i]) / self.J_tot);
 
         // The upper volume on its springs: −F_s on the chassis at its mass
         // centre (`upper_volume` module). `with_springs` is the layout's
@@ -264,10 +216,10 @@ impl Model {
         };
         let mut swivel = [0.0; MAX_CASTORS];
         let mut swivel_rate = [0.0; MAX_CASTORS];
-        if friction {
+        if self.params.castor_friction {
             for j in 0..castors {
                 swivel[j] = s.swivel_rate[j];
-                swivel_rate[j] = swivel_moment[j] / self.castors.I_czz - w_dot.z;
+                swivel_rate[j] = castor_loads.M_s[j] / self.castors.I_czz - w_dot.z;
             }
         }
         let rates = State {
@@ -281,6 +233,6 @@ impl Model {
             delta,
             delta_rate,
         };
-        Eval { rates, wheels, castor_F_n, depth, heading, mount_speed, truck }
+        Eval { rates, wheels, castors: castor_loads, truck }
     }
 }

@@ -59,10 +59,10 @@ impl Body {
         let mut state = Self::rest_state(&model, start, h, roll, pitch);
         for _ in 0..50 {
             let e = model.evaluate_state(&state, &BodyInputs::default());
-            let castor: f64 = pair.iter().map(|&j| cc.static_penetration(e.castor_F_n[j])).sum();
+            let castor: f64 = pair.iter().map(|&j| cc.static_penetration(e.castors.F_n[j])).sum();
             let now = [
-                wc.static_penetration(e.wheels[0].F_n),
-                wc.static_penetration(e.wheels[1].F_n),
+                wc.static_penetration(e.wheels.wheel[0].F_n),
+                wc.static_penetration(e.wheels.wheel[1].F_n),
                 castor / pair.len() as f64,
             ];
             let err = [0, 1, 2].map(|i| target[i] - now[i]);
@@ -81,6 +81,7 @@ impl Body {
             t: 0.0,
             h_next: f64::INFINITY,
             out: Outputs::at_heading(start.psi),
+            last: None,
             stats: BodyStats::default(),
             lift_off_time: None,
             tip_over_time: None,

@@ -49,6 +49,7 @@ use serde::{Deserialize, Serialize};
 
 use super::bogacki_shampine::{self, Tolerances};
 use super::dynamics::Eval;
+use super::ground_loads::{CastorLoads, WheelLoads};
 use super::state::{self, with_len};
 use super::{Body, State};
 
@@ -93,6 +94,40 @@ impl BodyInputs {
     }
 }
 
+/// The ground loads at the end of the last communication step, for the
+/// next step's first stage: the inputs change between steps, the loads
+/// need not. The refresh after a step renormalises the quaternion (which
+/// moves nothing, `Model::rotation`) and turns kinematic castors to their
+/// new headings; so the wheels' loads hold at the next start unless
+/// `mu_scale` changed, the castors' unless they were turned (always with
+/// castor friction on, where nothing turns them but the integration). Any
+/// other change of the state (a set state, a restored snapshot) fails the
+/// comparison, and the loads are computed anew.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct LastLoads {
+    /// The state they were computed at, its quaternion normalised.
+    at: State,
+    mu_scale: f64,
+    wheels: WheelLoads,
+    castors: CastorLoads,
+}
+
+impl LastLoads {
+    /// The wheels' and the castors' loads that hold at state `s` with
+    /// `mu_scale`.
+    pub(super) fn holding(
+        &self,
+        s: &State,
+        mu_scale: f64,
+    ) -> (Option<&WheelLoads>, Option<&CastorLoads>) {
+        let a = &self.at;
+        let chassis = (a.r, a.q, a.v, a.w) == (s.r, s.q, s.v, s.w);
+        let wheels = chassis && a.spin == s.spin && self.mu_scale == mu_scale;
+        let castors = chassis && (a.swivel, a.swivel_rate) == (s.swivel, s.swivel_rate);
+        (wheels.then_some(&self.wheels), castors.then_some(&self.castors))
+    }
+}
+
 /// What one communication step's integration did.
 struct Counts {
     /// The step to try first in the next \[s\].
@@ -128,12 +163,20 @@ impl Body {
         let (state, end, stats) = with_len!(self.model.castors.layout, self.model.has_springs(), S => {
             self.integrate::<S>(inputs, t_end, h)?
         });
-        let saved = (self.state, self.t, self.out, self.h_next);
+        let saved = (self.state, self.t, self.out, self.h_next, self.last);
         self.state = state;
         self.t = t_end;
         self.h_next = stats.h_next;
+        let mut at = state;
+        at.q = at.q.normalize(); // as `refresh_with` normalises it
+        self.last = Some(LastLoads {
+            at,
+            mu_scale: inputs.mu_scale,
+            wheels: end.wheels,
+            castors: end.castors,
+        });
         if let Err(e) = self.refresh_with(&inputs, &end) {
-            (self.state, self.t, self.out, self.h_next) = saved;
+            (self.state, self.t, self.out, self.h_next, self.last) = saved;
             return Err(e);
         }
         self.stats.communication_steps += 1;
@@ -155,7 +198,11 @@ impl Body {
     ) -> Result<(State, Eval, Counts), String> {
         let p = self.model.params;
         let y0: SVector<f64, S> = self.state.to_vector();
-        let mut last = self.model.evaluate(&y0, &inputs);
+        let (wheels, castors) = match &self.last {
+            Some(last) => last.holding(&self.state, inputs.mu_scale),
+            None => (None, None),
+        };
+        let mut last = self.model.evaluate_reusing(&y0, &inputs, wheels, castors);
         let dy0 = last.rates.to_vector();
         let f = |y: &SVector<f64, S>| {
             last = self.model.evaluate(y, &inputs);

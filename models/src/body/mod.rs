@@ -189,6 +189,7 @@ mod bogacki_shampine;
 mod castor;
 mod chassis;
 mod dynamics;
+mod ground_loads;
 mod initialisation;
 mod integration;
 pub mod linear;
@@ -234,6 +235,10 @@ pub struct Body {
     /// Step size to try first in the next communication step \[s\].
     h_next: f64,
     out: Outputs,
+    /// The ground loads at the end of the last step (`integration`); not
+    /// part of a snapshot's data, which recomputes them.
+    #[serde(skip)]
+    last: Option<integration::LastLoads>,
     stats: BodyStats,
     lift_off_time: Option<f64>,
     tip_over_time: Option<f64>,

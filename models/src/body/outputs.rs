@@ -90,13 +90,13 @@ impl Body {
             // Below the align speed the castor keeps its heading: following
             // the µm/s creep of a settling robot would swing it round.
             let align = self.model.params.align_speed;
-            for j in (0..castors.count()).filter(|&j| e.mount_speed[j] >= align) {
-                let [c, sin] = e.heading[j];
+            for j in (0..castors.count()).filter(|&j| e.castors.mount_speed[j] >= align) {
+                let [c, sin] = e.castors.heading[j];
                 s.swivel[j] += wrap(sin.atan2(c) - s.swivel[j]);
             }
         }
         self.state = s;
-        for (i, depth) in e.depth[..2 + castors.count()].iter().copied().enumerate() {
+        for (i, depth) in e.depths(castors.count()).enumerate() {
             if depth.is_nan() || depth > self.model.params.max_penetration {
                 let name = match i {
                     0 => "left wheel",
@@ -109,7 +109,7 @@ impl Body {
                 ));
             }
         }
-        let pair_Fz = |side| castors.layout.pair(side).iter().map(|&j| e.castor_F_n[j]).sum();
+        let pair_Fz = |side| castors.layout.pair(side).iter().map(|&j| e.castors.F_n[j]).sum();
         let rot = Model::rotation(&s);
         let r_O = s.r - rot * self.model.chassis.centre;
         let w = rot * s.w;
@@ -126,14 +126,14 @@ impl Body {
             roll: rot[(2, 1)].atan2(rot[(2, 2)]),
             tilt: rot[(2, 2)].clamp(-1.0, 1.0).acos(),
             Fz: [
-                e.wheels[0].F_n,
-                e.wheels[1].F_n,
+                e.wheels.wheel[0].F_n,
+                e.wheels.wheel[1].F_n,
                 pair_Fz(CastorSide::Front),
                 pair_Fz(CastorSide::Rear),
             ],
-            castor_Fz: e.castor_F_n,
-            slip: [e.wheels[0].slip, e.wheels[1].slip],
-            friction_use: e.wheels.map(|w| {
+            castor_Fz: e.castors.F_n,
+            slip: [e.wheels.wheel[0].slip, e.wheels.wheel[1].slip],
+            friction_use: e.wheels.wheel.map(|w| {
                 let grip = inputs.mu_scale * self.model.wheel_contact.mu_s * w.F_n;
                 let traction = (w.force - wheel_contact::normal() * w.F_n).norm();
                 if grip > 0.0 {

@@ -264,11 +264,13 @@ fn a_runaway_penetration_is_an_error() {
     let mut body = design_body(BodyParameters::default());
     body.model.wheel_contact.k *= 1e-3;
     body.model.castor_contact.k *= 1e-3;
+    body.last = None; // loads of the stiffer contacts
     let err = (0..2000).find_map(|_| body.step(BodyInputs::default(), H).err());
     let err = err.expect("a penetration of decimetres");
     assert!(err.contains("runaway penetration") && err.contains("limit 0.05 m"), "{err}");
     // The body stays at its last sound state, within the limit.
-    let depth = body.model.evaluate_state(&body.state, &BodyInputs::default()).depth;
+    let e = body.model.evaluate_state(&body.state, &BodyInputs::default());
+    let depth: Vec<f64> = e.depths(2).collect();
     assert!(depth.iter().all(|&d| d <= 0.05) && depth[0] > 0.02, "{depth:?}");
 }
 
@@ -278,6 +280,7 @@ fn a_nan_in_the_right_hand_side_is_reported_with_the_quantity() {
     // sound and break the model behind it.
     let mut body = design_body(BodyParameters::default());
     body.model.wheel_contact.k = f64::NAN;
+    body.last = None;
     let err = body.step(BodyInputs::default(), H).unwrap_err();
     assert!(err.contains("integration failed") && err.contains("rate of the"), "{err}");
     assert_eq!(body.time(), 0.0);

@@ -4,7 +4,7 @@
 //! tolerances. Test 4's end point, driven by the inverse model's torques
 //! as in the body benchmark, for each model option the benchmark runs.
 
-use nalgebra::SVector;
+use nalgebra::{SVector, Vector3};
 use ode_solvers::{Dopri5, OutputType, System};
 
 use super::castor::CastorLayout;
@@ -17,6 +17,7 @@ use crate::environment::{Slope, Tow};
 use crate::inverse::InverseModel;
 use crate::kinematics::Pose;
 use crate::robot::Robot;
+use crate::testing::assert_rel;
 use crate::trajectory::Profile;
 
 /// The model's right-hand side as `ode_solvers` sees it.
@@ -115,5 +116,49 @@ fn test_4_ends_where_dopri5_at_tight_tolerances_ends() {
         // The bound for the new integrator: 1e-6 m.
         assert!(apart < 1e-6, "{name}: {apart} m");
         assert!((ours.psi - reference.psi).abs() < 1e-6, "{name}");
+    }
+}
+
+/// The first stage of a step reuses the last step's end loads (module doc
+/// of `integration`): they must be those a fresh evaluation finds at the
+/// new start, and be refused where they no longer hold.
+#[test]
+fn the_loads_kept_from_the_last_step_are_those_at_the_next_start() {
+    let close = |a: &Vector3<f64>, b: &Vector3<f64>| (a - b).norm() <= 1e-12 * b.norm().max(1.0);
+    for castor_friction in [false, true] {
+        let params = BodyParameters { castor_friction, ..Default::default() };
+        let mut body = Body::new(&Robot::design(), params, Pose::default()).unwrap();
+        let inputs = BodyInputs { tau_L: 3.0, tau_R: 2.0, mu_scale: 1.0 };
+        for _ in 0..300 {
+            body.step(inputs, H).unwrap();
+        }
+        let fresh = body.model.evaluate_state(&body.state, &inputs);
+        let last = body.last.unwrap();
+        let (wheels, castors) = last.holding(&body.state, 1.0);
+        let wheels = wheels.expect("the refresh does not move the wheels");
+        assert!(
+            close(&wheels.force, &fresh.wheels.force)
+                && close(&wheels.moment, &fresh.wheels.moment)
+        );
+        for i in 0..2 {
+            assert_rel(wheels.M_axle[i], fresh.wheels.M_axle[i], 1e-12);
+        }
+        match castors {
+            // Nothing but the integration turns a castor with friction.
+            Some(c) => {
+                assert!(castor_friction);
+                assert!(
+                    close(&c.force, &fresh.castors.force)
+                        && close(&c.moment, &fresh.castors.moment)
+                );
+            }
+            // The refresh turned the kinematic castors of a moving robot.
+            None => assert!(!castor_friction && body.v() > 0.05, "v = {}", body.v()),
+        }
+        // Another grip, or a state set from outside: computed anew.
+        assert!(last.holding(&body.state, 0.5).0.is_none());
+        let mut moved = body.state;
+        moved.r.x += 1e-9;
+        assert_eq!(last.holding(&moved, 1.0), (None, None));
     }
 }

@@ -163,22 +163,18 @@ impl Body {
         let (state, end, stats) = with_len!(self.model.castors.layout, self.model.has_springs(), S => {
             self.integrate::<S>(inputs, t_end, h)?
         });
-        let saved = (self.state, self.t, self.out, self.h_next, self.last);
+        let saved = (self.state, self.t, self.out, self.h_next);
         self.state = state;
         self.t = t_end;
         self.h_next = stats.h_next;
-        let mut at = state;
-        at.q = at.q.normalize(); // as `refresh_with` normalises it
-        self.last = Some(LastLoads {
-            at,
-            mu_scale: inputs.mu_scale,
-            wheels: end.wheels,
-            castors: end.castors,
-        });
         if let Err(e) = self.refresh_with(&inputs, &end) {
-            (self.state, self.t, self.out, self.h_next, self.last) = saved;
+            (self.state, self.t, self.out, self.h_next) = saved;
             return Err(e);
         }
+        let mut at = state;
+        at.q = at.q.normalize(); // as `refresh_with` normalised it
+        let (mu_scale, wheels, castors) = (inputs.mu_scale, end.wheels, end.castors);
+        self.last = Some(LastLoads { at, mu_scale, wheels, castors });
         self.stats.communication_steps += 1;
         self.stats.accepted_steps += u64::from(stats.accepted);
         self.stats.rejected_steps += u64::from(stats.rejected);

@@ -9,11 +9,13 @@
 //! −2100 1/s. What a step costs is then its right-hand-side evaluations per
 //! unit of stability interval on the negative real axis: Dormand–Prince 5(4)
 //! reaches `h |λ| ≈ 3.3` with 6 new evaluations per step, this pair `h |λ| ≈
-//! 2.5` with 3 (its fourth stage is the next step's first, FSAL), so one 1 ms
-//! step costs 3 evaluations here against 6. The third order is plenty for
-//! steps that short: at 1 ms its error estimate stays far below the
-//! tolerances, so the steps are those of the communication step, as they
-//! were with DOPRI5, and test 4's end point agrees with DOPRI5's to a few
+//! 2.5` with 3 (its fourth stage is the next step's first, FSAL): 0.83 per
+//! evaluation against 0.55. Where a step of the communication step's
+//! length is stable (−2100 1/s and 1 ms) it costs 3 evaluations here
+//! against 6; where it is not, two of these (6) still cost what one of
+//! DOPRI5's does. The third order is plenty for steps that short: the error
+//! estimate stays far below the tolerances, and test 4's end point agrees
+//! with DOPRI5's at tight tolerances to a few
 //! nanometres (`body::tests_integrator`).
 //!
 //! # Why by hand
@@ -22,8 +24,8 @@
 //! the first stage anew, stores every step in `Vec`s, and has no hook for
 //! the model to hand it the first stage or read the last one. Here the
 //! first stage comes in from the caller and the last evaluation is at the
-//! end state, which is what lets a 1 ms communication step cost 4 to 5
-//! evaluations, the outputs included, instead of DOPRI5's 8.
+//! end state, which is what lets a 1 ms communication step of test 4 cost
+//! 5.3 evaluations on average, the outputs included, instead of DOPRI5's 8.
 //!
 //! # The pair (Bogacki and Shampine 1989)
 //!
@@ -38,12 +40,13 @@
 //!
 //! The PI controller (Gustafsson's, Hairer and Wanner vol. II ch. IV.2)
 //! keeps the step from see-sawing where stability, not accuracy, bounds it,
-//! which is where this model lives. A proposal of at least 3/4 of what is
-//! left to the end of the communication step is stretched to the end: at
-//! the stability bound (about 1 ms here) the alternative is a full step and
-//! a sliver, twice the evaluations, and the error estimate still judges the
-//! stretched step (test 4: 1.19 internal steps per 1 ms communication step
-//! against 1.42 without).
+//! which is where this model lives. Steps are never stretched beyond the
+//! controller's proposal to reach the end of a communication step: at the
+//! stability bound (about 1 ms here, where the stability function is near
+//! −1) that saved 14 % of the evaluations on test 4 but left the stiff
+//! wheel-spin mode ringing from step to step at the atol level, which made
+//! the gearboxes' friction of a robot at rest flip sign every step
+//! (`closed_loop` test of the cli).
 
 use nalgebra::SVector;
 
@@ -53,9 +56,6 @@ const SAFETY: f64 = 0.9;
 const SHRINK_MAX: f64 = 0.2;
 const GROW_MAX: f64 = 5.0;
 const BETA: f64 = 0.1;
-/// The least proposed step, as a fraction of what remains to the end,
-/// that is stretched to the end.
-const STRETCH: f64 = 0.75;
 const ALPHA: f64 = 1.0 / 3.0 - 0.75 * BETA;
 
 /// Tolerances and limits of one integration.
@@ -108,13 +108,10 @@ pub(super) fn integrate<const S: usize>(
                 tol.max_steps
             ));
         }
-        // The last step lands on t_end exactly. A proposal of at least
-        // STRETCH of what remains is stretched to it (the proposal carries
-        // the safety factor; the error estimate still judges the step),
-        // but not right after a rejection, which would repeat it.
+        // The last step lands on t_end exactly; one that would leave a
+        // sliver of less than 1 % of itself takes the sliver with it.
         let remaining = t_end - t;
-        let reach = if just_rejected { 1.0 } else { STRETCH };
-        let last = h >= reach * remaining;
+        let last = h >= 0.99 * remaining;
         let step = if last { remaining } else { h };
         let k2 = f(&(y + k1 * (0.5 * step)));
         let k3 = f(&(y + k2 * (0.75 * step)));

@@ -7,11 +7,10 @@
 //! a damper of `1.5 μ_s F_n / v_s ≈ 27 kN·s/m` at each driving wheel, which
 //! couples spin and chassis at about −2100 1/s, and the contact's vertical
 //! modes are at −130…−200 1/s (contact module). The pair is stable to `h |λ|
-//! ≈ 2.5`, i.e. to steps of about 1.2 ms, so a 1 ms communication step is
-//! one internal step (with 10 ms communication steps the steps are about
-//! 1 ms). With castor friction on, the swivel's stiction (`1.5 μ_s F_n b_c² /
+//! ≈ 2.5`, i.e. to steps of 0.9–1.2 ms as the wheel loads vary, so a 1 ms
+//! communication step takes one or two internal steps (1.4 on test 4). With castor friction on, the swivel's stiction (`1.5 μ_s F_n b_c² /
 //! (v_s I_czz) ≈ 7400 1/s`, the same with four castors: each has half the
-//! load and half the inertia) brings the steps down to about 0.3 ms. The step
+//! load and half the inertia) brings the steps down to about 0.32 ms. The step
 //! size is carried from one communication step to the next. The attitude
 //! quaternion is renormalised after every communication step, and the
 //! right-hand side uses the normalised quaternion for the rotation (its

@@ -7,13 +7,16 @@
 //!   bisections over its mass (`truck`), into `target/truck/report.md`;
 //! - `cargo xtask test`: every Rust test, then the FMPy tests in a virtual
 //!   environment made from `tests/requirements.txt`;
-//! - `cargo xtask bench`: the benchmarks;
+//! - `cargo xtask bench [--peers]`: the benchmarks and one table of their
+//!   figures against the targets (`bench`), with `--peers` libcosim and
+//!   FMPy on the same systems;
 //! - `cargo xtask ssp`: each SSP source `ssp/<system>/` packed with the
 //!   built FMUs into `target/ssp/<system>.ssp` (by `agvsim export-ssp`);
 //! - `cargo xtask ssp-sources`: regenerates the SSP sources `ssp/<system>/`
 //!   of `systems/<system>.toml` from the built FMUs and `robots/`:
 //!   `SystemStructure.ssd` with the system's robot, `prototype.ssd` with
 //!   `robots/prototype.toml` ([`SSP_SOURCES`]).
+mod bench;
 mod demo;
 mod results;
 mod truck;
@@ -53,12 +56,9 @@ fn main() -> ExitCode {
             truck::run(&root(), &fmus, &agvsim, &target_dir().join("truck"))
         }),
         Some("test") => test(),
-        Some("bench") => build_fmus().and_then(|fmus| {
-            run(Command::new(cargo())
-                .args(["bench", "--workspace"])
-                .args(&args[1..])
-                .env("AGVSIM_FMU_DIR", fmus))
-        }),
+        Some("bench") => {
+            build_fmus().and_then(|fmus| bench::run(&root(), &target_dir(), &fmus, &args[1..]))
+        }
         Some("ssp") => build_fmus().and_then(|fmus| pack_ssps(&fmus)),
         Some("ssp-sources") => build_fmus().and_then(|_| ssp_sources()),
         _ => Err("usage: cargo xtask <fmus|demo|truck|test|bench|ssp|ssp-sources>".into()),
@@ -116,24 +116,28 @@ fn test() -> Result<(), String> {
     let fmus = build_fmus()?;
     run(Command::new(cargo()).args(["test", "--workspace"]).env("AGVSIM_FMU_DIR", &fmus))?;
     run(Command::new(cargo()).args(["build", "--quiet", "-p", "agvsim"]))?;
+    let python = venv(&["tests/requirements.txt"])?;
+    run(Command::new(&python)
+        .args(["-m", "pytest", "-q", "tests"])
+        .env("AGVSIM_FMU_DIR", &fmus)
+        .env("AGVSIM_BIN", target_dir().join("debug").join("agvsim")))
+}
+
+/// The Python of `target/venv`, made if missing, with the packages of
+/// `requirements` (files relative to the workspace) installed.
+fn venv(requirements: &[&str]) -> Result<PathBuf, String> {
     let venv = target_dir().join("venv");
     let python = venv.join("bin").join("python");
     if !python.exists() {
         run(Command::new("python3").arg("-m").arg("venv").arg(&venv))?;
     }
-    run(Command::new(&python).args([
-        "-m",
-        "pip",
-        "install",
-        "--quiet",
-        "--disable-pip-version-check",
-        "-r",
-        "tests/requirements.txt",
-    ]))?;
-    run(Command::new(&python)
-        .args(["-m", "pytest", "-q", "tests"])
-        .env("AGVSIM_FMU_DIR", &fmus)
-        .env("AGVSIM_BIN", target_dir().join("debug").join("agvsim")))
+    let mut pip = Command::new(&python);
+    pip.args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"]);
+    for file in requirements {
+        pip.args(["-r", file]);
+    }
+    run(&mut pip)?;
+    Ok(python)
 }
 
 /// Packs every `ssp/<system>/` (a directory with `SystemStructure.ssd`)

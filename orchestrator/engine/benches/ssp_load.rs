@@ -10,22 +10,17 @@
 //! `K` drives every `Kp`, and the subsystem outputs fan out to monitor
 //! outputs of the root until there are 1,000 connections.
 //!
-//! Run with `cargo xtask bench` (it packages the FMUs first). Target: under
-//! 1 s for load and validation (median of 5).
+//! Run with `cargo xtask bench` (it packages the FMUs first; the target,
+//! for load and validation, median of 5, is in its table).
+mod support;
+
 use agvsim_engine::{load, validate};
 use std::fmt::Write;
-use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 const SUBSYSTEMS: usize = 10;
 const GAINS: usize = 10;
 const CONNECTIONS: usize = 1000;
-
-fn fmu_dir() -> PathBuf {
-    std::env::var_os("AGVSIM_FMU_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/fmus"))
-}
 
 fn connection(out: &mut String, from: (&str, &str), to: (&str, &str), count: &mut usize) {
     let element = |key: &str, e: &str| {
@@ -138,9 +133,7 @@ fn main() {
     let dir = tempfile::tempdir().unwrap();
     let resources = dir.path().join("resources");
     std::fs::create_dir_all(&resources).unwrap();
-    let gain = fmu_dir().join("Gain.fmu");
-    std::fs::copy(&gain, resources.join("Gain.fmu"))
-        .unwrap_or_else(|e| panic!("{}: {e}; run `cargo xtask bench`", gain.display()));
+    std::fs::copy(support::fmu("Gain"), resources.join("Gain.fmu")).unwrap();
     let (text, count) = ssd();
     std::fs::write(dir.path().join("SystemStructure.ssd"), &text).unwrap();
 
@@ -154,17 +147,13 @@ fn main() {
         let set = system.components.iter().filter(|c| !c.settings.is_empty()).count();
         summary = (plan.components.len(), plan.links.len(), set);
     }
-    times.sort_by(f64::total_cmp);
-    let median = times[times.len() / 2];
+    let median = support::median(&mut times);
     let (components, links, parameterized) = summary;
     println!(
         "ssp_load: {components} components, {count} SSD connections ({links} between \
          components after flattening, K bound on {parameterized} gains), {} kB of SSD",
         text.len() / 1024
     );
-    println!(
-        "ssp_load: load + validate {:.1} ms (median of 5; target < 1000 ms): {}",
-        median * 1e3,
-        if median < 1.0 { "ok" } else { "TOO SLOW" }
-    );
+    println!("ssp_load: load + validate {:.1} ms (median of 5)", median * 1e3);
+    support::record("ssp_load", &[("load_validate_s", median)]);
 }

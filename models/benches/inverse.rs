@@ -1,5 +1,5 @@
-//! Inverse solves per second on one core (target: at least 5 million, under
-//! 200 ns each): the design robot on test 4's turn, sampled along the
+//! Inverse solves per second on one core (the target is in `cargo xtask
+//! bench`'s table): the design robot on test 4's turn, sampled along the
 //! profile so every solve sees a different motion, plus the same with the
 //! bearing friction's fixed-point iteration on.
 use agv_models::environment::{Slope, Tow};

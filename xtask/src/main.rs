@@ -61,7 +61,9 @@ fn main() -> ExitCode {
         }
         Some("ssp") => build_fmus().and_then(|fmus| pack_ssps(&fmus)),
         Some("ssp-sources") => build_fmus().and_then(|_| ssp_sources()),
-        _ => Err("usage: cargo xtask <fmus|demo|truck|test|bench|ssp|ssp-sources>".into()),
+        _ => {
+            Err("usage: cargo xtask <fmus|demo|truck|test|bench [--peers]|ssp|ssp-sources>".into())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,6 +1,7 @@
 //! The safe-limits envelope of the default 27 load cases (3 carts x 3
 //! slopes x 3 friction values, each uphill, downhill and across), from the
-//! bisections through the CSV to the 27 SVGs. Target: under 1 s.
+//! bisections through the CSV to the 27 SVGs (the target is in `cargo
+//! xtask bench`'s table).
 use agvsim::envelope::{self, EnvelopeOptions};
 use clap::Parser;
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -5,8 +5,10 @@
 //! calls; each connection one copy).
 //!
 //! Then Jacobi serially and on 2 threads on the same chains (and the
-//! 2-unit pair): the pool's hand-off costs a few microseconds per step, so
-//! it pays only when the units' steps cost more than that.
+//! 2-unit pair): the pool's hand-off costs microseconds per step, so it
+//! pays only when the units' steps cost more than that, and the master
+//! keeps it only where its first steps were faster (`src/algorithm/
+//! jacobi.rs`): 2 threads should never take much more than serial.
 //!
 //! Under `cargo xtask bench --peers`, libcosim's fixed-step master on the
 //! same chains (built through its API), alternating with agvsim.

@@ -7,7 +7,8 @@
 //!   reading the newest outputs of those before it;
 //! - [`Jacobi`]: every unit steps from the previous point's outputs
 //!   (optionally on a thread pool: the inputs are gathered before any unit
-//!   steps, so the result is the same as serial);
+//!   steps, so the result is the same as serial; the pool is kept only if
+//!   its first steps were faster than serial ones);
 //! - [`MultiRate`]: wraps either; a unit with `every = N` steps once per
 //!   N macro steps with communication step N h and holds its outputs
 //!   between.

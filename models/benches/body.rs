@@ -1,7 +1,8 @@
 //! AgvBody's model alone on ch. 5 test 4 (24.49 s) driven by recorded
 //! torques (the inverse model's, computed beforehand at each 1 ms
-//! communication step): target at least 50x real time on one core, the
-//! whole run under 0.5 s. The same with the real robot's four castors
+//! communication step), on one core; `cargo xtask bench` turns the time
+//! into microseconds per communication step against its target. The same
+//! with the real robot's four castors
 //! (`castor_layout = four`, 23 states instead of 19), and with castor
 //! friction on (the closed loop's setting: the swivels' stiction is the
 //! stiffest mode), and with the upper volume on its springs (25 states),

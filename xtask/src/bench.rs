@@ -171,49 +171,35 @@ const ROWS: &[Row] = &[
     ),
 ];
 
+/// A `--peers` row: how many times agvsim's time, figure `peer` over
+/// figure `ours` of `record`.
+const fn peer(
+    name: &'static str,
+    record: &'static str,
+    peer: &'static str,
+    ours: &'static str,
+) -> Row {
+    row(name, Source::Ratio(record, peer, ours), "x", Target::None)
+}
+
 /// The rows `--peers` adds: how many times agvsim's time each peer takes.
 const PEER_ROWS: &[Row] = &[
-    row(
-        "libcosim / agvsim, closed loop (SSP)",
-        Source::Ratio("closed_loop_peers", "libcosim_s", "agvsim_s"),
-        "x",
-        Target::None,
-    ),
-    row(
-        "FMPy / agvsim, closed loop",
-        Source::Ratio("closed_loop_peers", "fmpy_s", "agvsim_s"),
-        "x",
-        Target::None,
-    ),
-    row(
-        "libcosim / agvsim, 2 units",
-        Source::Ratio("master_overhead_peers", "libcosim_ns", "agvsim_ns"),
-        "x",
-        Target::None,
-    ),
-    row(
-        "FMPy / agvsim, 2 units",
-        Source::Ratio("master_overhead_peers", "fmpy_ns", "agvsim_ns"),
-        "x",
-        Target::None,
-    ),
-    row(
-        "libcosim / agvsim, chain of 10 Gains",
-        Source::Ratio("scaling_peers", "libcosim_10_ns", "agvsim_10_ns"),
-        "x",
-        Target::None,
-    ),
-    row(
+    peer("libcosim / agvsim, closed loop (SSP)", "closed_loop_peers", "libcosim_s", "agvsim_s"),
+    peer("FMPy / agvsim, closed loop", "closed_loop_peers", "fmpy_s", "agvsim_s"),
+    peer("libcosim / agvsim, 2 units", "master_overhead_peers", "libcosim_ns", "agvsim_ns"),
+    peer("FMPy / agvsim, 2 units", "master_overhead_peers", "fmpy_ns", "agvsim_ns"),
+    peer("libcosim / agvsim, chain of 10 Gains", "scaling_peers", "libcosim_10_ns", "agvsim_10_ns"),
+    peer(
         "libcosim / agvsim, chain of 100 Gains",
-        Source::Ratio("scaling_peers", "libcosim_100_ns", "agvsim_100_ns"),
-        "x",
-        Target::None,
+        "scaling_peers",
+        "libcosim_100_ns",
+        "agvsim_100_ns",
     ),
-    row(
+    peer(
         "libcosim / agvsim, chain of 1000 Gains",
-        Source::Ratio("scaling_peers", "libcosim_1000_ns", "agvsim_1000_ns"),
-        "x",
-        Target::None,
+        "scaling_peers",
+        "libcosim_1000_ns",
+        "agvsim_1000_ns",
     ),
 ];
 

@@ -8,10 +8,11 @@
 //! couples spin and chassis at about −2100 1/s, and the contact's vertical
 //! modes are at −130…−200 1/s (contact module). The pair is stable to `h |λ|
 //! ≈ 2.5`, i.e. to steps of 0.9–1.2 ms as the wheel loads vary, so a 1 ms
-//! communication step takes one or two internal steps (1.4 on test 4). With castor friction on, the swivel's stiction (`1.5 μ_s F_n b_c² /
+//! communication step takes one or two internal steps (1.4 on test 4).
+//! With castor friction on, the swivel's stiction (`1.5 μ_s F_n b_c² /
 //! (v_s I_czz) ≈ 7400 1/s`, the same with four castors: each has half the
-//! load and half the inertia) brings the steps down to about 0.32 ms. The step
-//! size is carried from one communication step to the next. The attitude
+//! load and half the inertia) brings the steps down to about 0.32 ms. The
+//! step size is carried from one communication step to the next. The attitude
 //! quaternion is renormalised after every communication step, and the
 //! right-hand side uses the normalised quaternion for the rotation (its
 //! norm's drift inside a step has no effect on the physics).
@@ -26,9 +27,9 @@
 //! in rad). The steps they allow are longer than those the communication
 //! step (`h_max = h`) and stability already impose, so the results hardly
 //! depend on them: halving both moves the end pose of a 10 s run of ch. 5
-//! test 4 (1 ms steps, inverse-model torques) by less than 1e-9 m, and test 4's
-//! end point is within a few nanometres of Hairer's DOPRI5's
-//! (`tests_integrator`).
+//! test 4 (1 ms steps, inverse-model torques) by 4e-13 m, and test 4's
+//! end point is within a few nanometres of Hairer's DOPRI5's at tight
+//! tolerances (`tests_integrator`).
 //!
 //! `step` counts accepted and rejected steps and right-hand-side
 //! evaluations ([`Body::stats`]), the first stage of each communication

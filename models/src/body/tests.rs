@@ -226,7 +226,9 @@ fn test_4_for_10_s_converges() {
     let moved = (a.x - b.x).hypot(a.y - b.y);
     println!("test 4, 10 s: end pose {a:?}; halving the tolerances moves it by {moved:.2e} m");
     println!("nominal {:?}", profile.pose(10.0));
-    assert!(moved < 1e-3);
+    // Issue 16's bound for any integrator of the body: the steps are those
+    // of stability and the communication step, not of the tolerances.
+    assert!(moved < 1e-9, "{moved}");
 }
 
 #[test]

@@ -71,36 +71,37 @@ fn seconds(ns: f64) -> f64 {
     ns * 1e-9
 }
 
+/// A row of the body bench's `function`, in us per communication step.
+const fn body_row(name: &'static str, function: &'static str, target: Target) -> Row {
+    row(name, Source::Criterion("body", function, body), "us/step", target)
+}
+
+/// A row of the scaling bench's Gauss-Seidel `figure`, per step and unit.
+const fn chain_row(name: &'static str, figure: &'static str) -> Row {
+    row(name, Source::Record("scaling", figure), "ns/(step unit)", Target::AtMost(150.0))
+}
+
 /// The table (issue 16's targets).
 const ROWS: &[Row] = &[
-    row(
-        "body, test 4",
-        Source::Criterion("body", "test 4 (24.49 s simulated)", body),
-        "us/step",
-        Target::AtMost(3.0),
-    ),
-    row(
+    body_row("body, test 4", "test 4 (24.49 s simulated)", Target::AtMost(3.0)),
+    body_row(
         "body, test 4, four castors",
-        Source::Criterion("body", "test 4, four castors (24.49 s simulated)", body),
-        "us/step",
+        "test 4, four castors (24.49 s simulated)",
         Target::None,
     ),
-    row(
+    body_row(
         "body, test 4, castor friction",
-        Source::Criterion("body", "test 4, castor friction (24.49 s simulated)", body),
-        "us/step",
+        "test 4, castor friction (24.49 s simulated)",
         Target::None,
     ),
-    row(
+    body_row(
         "body, test 4, upper volume springs",
-        Source::Criterion("body", "test 4, upper volume springs (24.49 s simulated)", body),
-        "us/step",
+        "test 4, upper volume springs (24.49 s simulated)",
         Target::None,
     ),
-    row(
+    body_row(
         "body, test 4, docked 260 kg truck",
-        Source::Criterion("body", "test 4, docked 260 kg truck (24.49 s simulated)", body),
-        "us/step",
+        "test 4, docked 260 kg truck (24.49 s simulated)",
         Target::None,
     ),
     row(
@@ -127,24 +128,9 @@ const ROWS: &[Row] = &[
         "ns/step",
         Target::AtMost(1000.0),
     ),
-    row(
-        "master, chain of 10 Gains",
-        Source::Record("scaling", "gauss_seidel_10_ns"),
-        "ns/(step unit)",
-        Target::AtMost(150.0),
-    ),
-    row(
-        "master, chain of 100 Gains",
-        Source::Record("scaling", "gauss_seidel_100_ns"),
-        "ns/(step unit)",
-        Target::AtMost(150.0),
-    ),
-    row(
-        "master, chain of 1000 Gains",
-        Source::Record("scaling", "gauss_seidel_1000_ns"),
-        "ns/(step unit)",
-        Target::AtMost(150.0),
-    ),
+    chain_row("master, chain of 10 Gains", "gauss_seidel_10_ns"),
+    chain_row("master, chain of 100 Gains", "gauss_seidel_100_ns"),
+    chain_row("master, chain of 1000 Gains", "gauss_seidel_1000_ns"),
     row(
         "inverse solves",
         Source::Criterion("inverse", "solve", inverse),

@@ -67,7 +67,6 @@ fn main() {
         figures.push((format!("jacobi_{gains}_serial_ns"), serial));
         figures.push((format!("jacobi_{gains}_2_threads_ns"), parallel));
     }
-    let figures: Vec<(&str, f64)> = figures.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     support::record("scaling", &figures);
 
     let Some(python) = support::peers() else { return };
@@ -95,6 +94,5 @@ fn main() {
         peers.push((format!("libcosim_{gains}_ns"), libcosim));
         peers.push((format!("agvsim_{gains}_ns"), agvsim));
     }
-    let peers: Vec<(&str, f64)> = peers.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     support::record("scaling_peers", &peers);
 }

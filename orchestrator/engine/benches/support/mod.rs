@@ -31,13 +31,13 @@ pub fn fmu(name: &str) -> PathBuf {
 }
 
 /// Writes the figures of `bench` for the table.
-pub fn record(bench: &str, figures: &[(&str, f64)]) {
+pub fn record(bench: &str, figures: &[(impl AsRef<str>, f64)]) {
     let dir = std::env::var_os("AGVSIM_BENCH_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("target/bench"));
     std::fs::create_dir_all(&dir).unwrap();
     let object: serde_json::Map<String, serde_json::Value> =
-        figures.iter().map(|(name, value)| (name.to_string(), (*value).into())).collect();
+        figures.iter().map(|(name, value)| (name.as_ref().to_string(), (*value).into())).collect();
     let path = dir.join(format!("{bench}.json"));
     std::fs::write(&path, serde_json::to_string_pretty(&object).unwrap()).unwrap();
 }

@@ -388,6 +388,7 @@ impl CoSimModel for AgvBodyFmu {
                     castors: merged front and rear at +-L1 with trail b_c, lifted castor.lift (ch. 3.4); four_castors: the real four at (+-L1, +-castor_y), m_c/2 each\n\
                     upper_volume_springs: M_m a_m = M_m g - R (K delta + C delta'), the chassis gets the reaction at the upper volume's mass centre (ch. 4.1 item 4)\n\
                     docked truck (m_L > 0): rigid in the plane at the rod, f_L = m_L (a_C - g_h), tau_Lz = I_Lzz r' + (d x f_L)_z added to the chassis's equations (Kane), castors share its weight as four equal springs (eq. 4.25-4.26)\n\
+                    towed truck (tow_bar): a planar body on F = k_t (H - E) + c_t (v_H - v_E), tau = k_psi (psi - psi_L) + c_psi (r - r_L); m_L v_C' = F + F_rr + m_L g_h, I_Lzz r_L' = ((E - C) x F)_z + tau + M_rr; the robot gets -F at the hitch and -tau\n\
                     integration: Bogacki-Shampine 3(2) with PI step control inside each communication step (rtol = 1e-6, atol = 1e-8)",
     };
 

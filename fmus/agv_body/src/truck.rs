@@ -1,10 +1,12 @@
-//! The docked truck's rows of AgvBody's variable table
-//! ([`agv_models::body`]'s `truck` module): the cart's parameters, by the
-//! names the InverseDynamics unit gives them (`m_L`, `I_Lzz`, `x_mL`, …,
-//! [`agv_models::cart::FIELDS`]), and what the truck exchanges with the
-//! robot: the rod's force and torque on the robot (eq. 4.26, robot frame),
-//! the truck's four castor loads and its pose. `m_L = 0` (the default): no
-//! truck, and the outputs are zero (the pose the robot's).
+//! The truck's rows of AgvBody's variable table ([`agv_models::body`]'s
+//! `truck` and `tow_bar` modules): the cart's parameters, by the names the
+//! InverseDynamics unit gives them (`m_L`, `I_Lzz`, `x_mL`, …,
+//! [`agv_models::cart::FIELDS`]); the tow bar's (`tow_bar` off, the
+//! default: the truck is docked), which are AgvBody's own (the inverse
+//! model takes the truck as docked); and what the truck exchanges with the
+//! robot: the hitch's force and torque on the robot (eq. 4.26, robot
+//! frame), the truck's four castor loads and its pose. `m_L = 0` (the
+//! default): no truck, and the outputs are zero (the pose the robot's).
 
 use fmi2::Variable;
 
@@ -16,24 +18,61 @@ type V = Variable<AgvBodyFmu>;
 pub(crate) fn variables() -> Vec<V> {
     let mut rows = robot_parameters::cart_parameters();
     rows.extend([
+        V::boolean_parameter(
+            "tow_bar",
+            "the truck on a compliant tow bar behind the robot; off: docked, rigid in the plane",
+            |m| m.params.tow_bar.enabled,
+            |m, on| m.params.tow_bar.enabled = on,
+        ),
+        fmi2::field!(
+            V::parameter,
+            "k_tow",
+            "N/m",
+            "tow bar's stiffness in the plane k_t, between the hitch and the truck's eye",
+            params.tow_bar.k
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "zeta_tow",
+            "",
+            "tow bar's damping ratio on the truck's mass: c_t = 2 zeta_tow sqrt(k_t m_L)",
+            params.tow_bar.zeta
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "k_tow_psi",
+            "N.m/rad",
+            "tow bar's yaw stiffness k_psi; 0: a pin, the truck free in yaw",
+            params.tow_bar.k_psi
+        )
+        .min(0.0),
+        fmi2::field!(
+            V::parameter,
+            "zeta_tow_psi",
+            "",
+            "tow bar's yaw damping ratio: c_psi = 2 zeta_tow_psi sqrt(k_psi I_Lzz)",
+            params.tow_bar.zeta_psi
+        )
+        .min(0.0),
+    ]);
+    rows.extend([
         V::output(
             "f_tLx",
             "N",
-            "docked truck's force on the robot at the rod, forward (eq. 4.26)",
+            "truck's force on the robot at the hitch, along its heading (eq. 4.26)",
             |m| m.body.f_tL()[0],
         ),
         V::output(
             "f_tLy",
             "N",
-            "docked truck's force on the robot at the rod, leftward (eq. 4.26)",
+            "truck's force on the robot at the hitch, leftward (eq. 4.26)",
             |m| m.body.f_tL()[1],
         ),
-        V::output(
-            "tau_tLz",
-            "N.m",
-            "docked truck's vertical torque on the robot (eq. 4.26)",
-            |m| m.body.tau_tLz(),
-        ),
+        V::output("tau_tLz", "N.m", "truck's vertical torque on the robot (eq. 4.26)", |m| {
+            m.body.tau_tLz()
+        }),
         V::output("Fz_truck_FL", "N", "normal force on the truck's front-left castor", |m| {
             m.body.truck_Fz()[0]
         }),
@@ -48,16 +87,19 @@ pub(crate) fn variables() -> Vec<V> {
         }),
         V::output("x_truck", "m", "truck's mass centre x on the plane", |m| m.body.truck_pose().x),
         V::output("y_truck", "m", "truck's mass centre y on the plane", |m| m.body.truck_pose().y),
-        V::output("psi_truck", "rad", "truck's heading (docked: the robot's)", |m| {
-            m.body.truck_pose().psi
-        }),
+        V::output(
+            "psi_truck",
+            "rad",
+            "truck's heading (docked: the robot's; towed: its own)",
+            |m| m.body.truck_pose().psi,
+        ),
     ]);
     rows
 }
 
 #[cfg(test)]
 mod tests {
-    use fmi2::model::{get_real, set_real};
+    use fmi2::model::{get_real, set_boolean, set_real};
     use fmi2::CoSimModel;
 
     use crate::AgvBodyFmu;
@@ -107,5 +149,35 @@ mod tests {
         set_real(&mut m, "y_cL", 0.0).unwrap();
         let err = m.initialize().unwrap_err();
         assert!(err.contains("cart.m_L"), "{err}");
+    }
+
+    /// The same truck on the tow bar, hitched 0.35 m behind the robot: at
+    /// rest it stands on its castors behind the hitch; in a turn it keeps
+    /// its own heading, lagging the robot's. A hitch inside the robot is
+    /// refused by name.
+    #[test]
+    fn a_towed_truck_set_by_name_trails_behind_the_hitch() {
+        let mut m = AgvBodyFmu::default();
+        for (name, value) in [("m_L", 200.0), ("I_Lzz", 30.0), ("x_mL", -0.6)] {
+            set_real(&mut m, name, value).unwrap();
+        }
+        set_boolean(&mut m, "tow_bar", true).unwrap();
+        let err = m.initialize().unwrap_err();
+        assert!(err.contains("hitch.x_L") && err.contains("inside the robot"), "{err}");
+        set_real(&mut m, "hitch.x_L", -0.35).unwrap();
+        m.initialize().unwrap();
+        assert!((get(&m, "x_truck") + 0.95).abs() < 1e-3, "{}", get(&m, "x_truck"));
+        let weight = 200.0 * 9.81;
+        let loads = ["FL", "FR", "RL", "RR"].map(|c| get(&m, &format!("Fz_truck_{c}")));
+        assert!((loads.iter().sum::<f64>() - weight).abs() < 1e-9, "{loads:?}");
+        set_real(&mut m, "tau_L", 1.0).unwrap();
+        set_real(&mut m, "tau_R", 5.0).unwrap();
+        let mut warnings = Vec::new();
+        for k in 0..1000 {
+            m.do_step(k as f64 * 1e-3, 1e-3, &mut warnings).unwrap();
+        }
+        assert!(get(&m, "f_tLx") < -10.0, "{}", get(&m, "f_tLx"));
+        let (psi, psi_truck) = (get(&m, "psi"), get(&m, "psi_truck"));
+        assert!(psi > 0.05 && psi_truck < psi, "{psi} {psi_truck}");
     }
 }

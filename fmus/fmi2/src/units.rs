@@ -24,6 +24,7 @@ pub const SI_UNITS: &[(&str, BaseUnit)] = &[
     ("N", si(1, 1, -2, 0, 0)),
     ("N.m", si(1, 2, -2, 0, 0)),
     ("N.m.s/rad", si(1, 2, -1, 0, -1)),
+    ("N.m/rad", si(1, 2, -2, 0, -1)),
     ("N/m", si(1, 0, -2, 0, 0)),
     ("N.s/m", si(1, 0, -1, 0, 0)),
     ("m.s/rad", si(0, 1, 1, 0, -1)),
@@ -59,11 +60,13 @@ mod tests {
         };
         let add = |x: [i32; 5], y: [i32; 5]| std::array::from_fn::<i32, 5, _>(|i| x[i] + y[i]);
         let sub = |x: [i32; 5], y: [i32; 5]| std::array::from_fn::<i32, 5, _>(|i| x[i] - y[i]);
-        // W = V.A, V = Ohm.A, N.m = (N.m/A).A, N.m.s/rad = N.m / (rad/s), H = Ohm.s
+        // W = V.A, V = Ohm.A, N.m = (N.m/A).A, N.m.s/rad = N.m / (rad/s), H = Ohm.s,
+        // N.m/rad = N.m / rad
         assert_eq!(exps("W"), add(exps("V"), exps("A")));
         assert_eq!(exps("V"), add(exps("Ohm"), exps("A")));
         assert_eq!(exps("N.m"), add(exps("N.m/A"), exps("A")));
         assert_eq!(exps("N.m.s/rad"), sub(exps("N.m"), exps("rad/s")));
+        assert_eq!(exps("N.m/rad"), sub(exps("N.m"), exps("rad")));
         assert_eq!(exps("H"), add(exps("Ohm"), exps("s")));
         assert_eq!(exps("V.s/rad"), sub(exps("V"), exps("rad/s")));
         assert_eq!(exps("V/rad"), sub(exps("V"), exps("rad")));

@@ -16,7 +16,8 @@ use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
 use super::castor::{CastorGeometry, MAX_CASTORS};
 use super::chassis::{Chassis, ChassisMotion, UPPER_VOLUME};
 use super::ground_loads::{CastorLoads, WheelLoads};
-use super::state::{with_len, State};
+use super::state::{with_len, Blocks, State};
+use super::tow_bar::TowedTruck;
 use super::truck::{Accelerations, DockedTruck, TruckLoad};
 use super::upper_volume::Springs;
 use super::{BodyInputs, BodyParameters};
@@ -48,8 +49,11 @@ pub(super) struct Model {
     /// The upper volume on its springs, if they are on; then `chassis`
     /// has its inertia but not its mass (`upper_volume` module).
     pub(super) springs: Option<Springs>,
-    /// The docked truck, if the parameters' cart has a mass (`truck`).
+    /// The docked truck, if the parameters' cart has a mass and the tow
+    /// bar is off (`truck`).
     pub(super) truck: Option<DockedTruck>,
+    /// The truck on the tow bar, if it is on (`tow_bar`).
+    pub(super) towed: Option<TowedTruck>,
 }
 
 /// One evaluation of the model: the rates and what the outputs need.
@@ -58,7 +62,7 @@ pub(super) struct Eval {
     pub(super) rates: State,
     pub(super) wheels: WheelLoads,
     pub(super) castors: CastorLoads,
-    /// What the docked truck exchanges with the robot (zero without one).
+    /// What the truck exchanges with the robot (zero without one).
     pub(super) truck: TruckLoad,
 }
 
@@ -87,6 +91,10 @@ impl Model {
             springs
         });
         let w = &robot.driving_wheel;
+        let (truck, towed) = match params.tow_bar.enabled {
+            false => (DockedTruck::new(robot, &params.cart)?, None),
+            true => (None, TowedTruck::new(robot, &params.cart, &params.tow_bar)?),
+        };
         Ok(Self {
             params,
             chassis: Chassis::from_parts(&parts)?,
@@ -102,7 +110,8 @@ impl Model {
             vertical: robot.vertical_friction,
             gravity: Vector3::from(params.slope.gravity(robot.g, 0.0)),
             springs,
-            truck: DockedTruck::new(robot, &params.cart)?,
+            truck,
+            towed,
         })
     }
 
@@ -118,6 +127,13 @@ impl Model {
         self.springs.is_some()
     }
 
+    /// What the state vector holds beyond the chassis and the wheels.
+    #[inline]
+    pub(super) fn blocks(&self) -> Blocks {
+        let (castors, springs) = (self.castors.count(), self.has_springs());
+        Blocks { castors, springs, towed: self.towed.is_some() }
+    }
+
     /// Total mass \[kg\]: the chassis's and the upper volume's on its
     /// springs (not the truck's: its weight is on its castors).
     pub(super) fn mass(&self) -> f64 {
@@ -126,30 +142,34 @@ impl Model {
 
     /// [`Self::evaluate`] at the named state `s`, on its layout's vector.
     pub(super) fn evaluate_state(&self, s: &State, u: &BodyInputs) -> Eval {
-        with_len!(self.castors.layout, self.has_springs(), S => {
-            self.evaluate(&s.to_vector::<S>(), u)
+        with_len!(self.castors.layout, self.has_springs(), self.towed.is_some(), S, T => {
+            self.evaluate::<S, T>(&s.to_vector::<S, T>(), u)
         })
     }
 
     /// Forces, torques and rates at state `y` under inputs `u`: the
     /// right-hand side. No allocation.
-    pub(super) fn evaluate<const S: usize>(&self, y: &SVector<f64, S>, u: &BodyInputs) -> Eval {
-        self.evaluate_reusing(y, u, None, None)
+    pub(super) fn evaluate<const S: usize, const T: bool>(
+        &self,
+        y: &SVector<f64, S>,
+        u: &BodyInputs,
+    ) -> Eval {
+        self.evaluate_reusing::<S, T>(y, u, None, None)
     }
 
     /// [`Self::evaluate`], with the wheels' and the castors' loads given
     /// where they are known at this state (`ground_loads` module).
-    pub(super) fn evaluate_reusing<const S: usize>(
+    pub(super) fn evaluate_reusing<const S: usize, const T: bool>(
         &self,
         y: &SVector<f64, S>,
         u: &BodyInputs,
         wheels: Option<&WheelLoads>,
         castor_loads: Option<&CastorLoads>,
     ) -> Eval {
-        let (castors, with_springs) = State::layout::<S>();
-        debug_assert_eq!(castors, self.castors.count(), "state vector of another layout");
-        debug_assert_eq!(with_springs, self.has_springs(), "state vector of another layout");
-        let s = State::from_vector(y);
+        let blocks = Blocks::of::<S, T>();
+        let (castors, with_springs) = (blocks.castors, blocks.springs);
+        debug_assert_eq!(blocks, self.blocks(), "state vector of another layout");
+        let s = State::from_vector::<S, T>(y);
         let rot = Self::rotation(&s);
         let m = ChassisMotion { rot, r: s.r, v: s.v, w: rot * s.w, centre: self.chassis.centre };
         let wheels = match wheels {
@@ -161,9 +181,10 @@ impl Model {
             None => self.castor_loads(&s, &m, castors),
         };
         let mut force = wheels.force + castor_loads.force;
-        let mut moment = wheels.moment + castor_loads.moment; // about the mass centre, world axes
-                                                              // The spin equation (eq. 4.19); the chassis gets the whole contact
-                                                              // load, the lines' momentum change is below.
+        // About the mass centre, world axes.
+        let mut moment = wheels.moment + castor_loads.moment;
+        // The spin equation (eq. 4.19); the chassis gets the whole contact
+        // load, the lines' momentum change is below.
         let tau = [u.tau_L, u.tau_R];
         let spin_acc = [0, 1].map(|i| (tau[i] + wheels.M_axle[i]) / self.J_tot);
 
@@ -180,6 +201,17 @@ impl Model {
             }
             _ => None,
         };
+        // The towed truck: the bar's pull at the hitch (`tow_bar` module).
+        // `T` is the layout's constant: the other layouts compile without it.
+        let towing = match (T, &self.towed) {
+            (true, Some(towed)) => {
+                let t = towed.towing(&s, &m, &self.gravity);
+                force += t.force;
+                moment += (t.hitch - s.r).cross(&t.force) + Vector3::z() * t.torque;
+                Some(t)
+            }
+            _ => None,
+        };
 
         // Chassis (Newton–Euler about the mass centre). Each line's relative
         // momentum k θ' changes at k θ'' + ω × k θ' (chassis frame), which
@@ -192,7 +224,10 @@ impl Model {
         let M_body = rot.transpose() * moment - drive(0) - drive(1);
         let euler = M_body - s.w.cross(&(ch.inertia * s.w));
         let (v_dot, w_dot, truck) = match &self.truck {
-            None => (force / ch.mass + self.gravity, ch.inertia_inv * euler, TruckLoad::default()),
+            None => {
+                let load = towing.as_ref().map_or(TruckLoad::default(), |t| t.load);
+                (force / ch.mass + self.gravity, ch.inertia_inv * euler, load)
+            }
             Some(truck) => {
                 let Accelerations { v_dot, w_dot, load } =
                     truck.accelerations(ch, &m, &force, &euler, &self.gravity);
@@ -232,6 +267,11 @@ impl Model {
             swivel_rate,
             delta,
             delta_rate,
+            truck: match &towing {
+                Some(_) => s.truck_rate,
+                None => [0.0; 3],
+            },
+            truck_rate: towing.map_or([0.0; 3], |t| t.acceleration),
         };
         Eval { rates, wheels, castors: castor_loads, truck }
     }

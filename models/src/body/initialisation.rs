@@ -92,15 +92,21 @@ impl Body {
 
     /// The state at rest with the logic centre at `start` (x, y) and height
     /// `h` \[m\], heading `start.psi`, roll and pitch \[rad\], castors trailing.
-    /// With the springs, the upper volume rests at its static deflection.
+    /// With the springs, the upper volume rests at its static deflection;
+    /// a towed truck rests behind the hitch on its stretched bar.
     fn rest_state(model: &Model, start: Pose, h: f64, roll: f64, pitch: f64) -> State {
         let q = UnitQuaternion::from_euler_angles(roll, pitch, start.psi);
         let r_O = Vector3::new(start.x, start.y, h);
         let rot = q.to_rotation_matrix().into_inner();
         let delta =
             model.springs.map_or(Vector3::zeros(), |s| s.static_deflection(&rot, &model.gravity));
+        let r = r_O + q * model.chassis.centre;
+        let truck = model.towed.map_or([0.0; 3], |towed| {
+            let hitch = r + rot * (towed.hitch - model.chassis.centre);
+            towed.rest(&hitch, start.psi, &model.gravity)
+        });
         State {
-            r: r_O + q * model.chassis.centre,
+            r,
             q: q.into_inner(),
             v: Vector3::zeros(),
             w: Vector3::zeros(),
@@ -109,6 +115,8 @@ impl Body {
             swivel_rate: [0.0; MAX_CASTORS],
             delta,
             delta_rate: Vector3::zeros(),
+            truck,
+            truck_rate: [0.0; 3],
         }
     }
 

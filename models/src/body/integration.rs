@@ -160,8 +160,9 @@ impl Body {
             return Err(format!("step size h = {h} s at t = {} s must be > 0", self.t));
         }
         let t_end = self.t + h;
-        let (state, end, stats) = with_len!(self.model.castors.layout, self.model.has_springs(), S => {
-            self.integrate::<S>(inputs, t_end, h)?
+        let m = &self.model;
+        let (state, end, stats) = with_len!(m.castors.layout, m.has_springs(), m.towed.is_some(), S, T => {
+            self.integrate::<S, T>(inputs, t_end, h)?
         });
         let saved = (self.state, self.t, self.out, self.h_next);
         self.state = state;
@@ -186,23 +187,23 @@ impl Body {
     /// steps of at most `h` \[s\], on the state vector of length `S` (the
     /// layout's): the end state, the evaluation there, and the
     /// integrator's counts (the first stage included).
-    fn integrate<const S: usize>(
+    fn integrate<const S: usize, const T: bool>(
         &self,
         inputs: BodyInputs,
         t_end: f64,
         h: f64,
     ) -> Result<(State, Eval, Counts), String> {
         let p = self.model.params;
-        let y0: SVector<f64, S> = self.state.to_vector();
+        let y0: SVector<f64, S> = self.state.to_vector::<S, T>();
         let (wheels, castors) = match &self.last {
             Some(last) => last.holding(&self.state, inputs.mu_scale),
             None => (None, None),
         };
-        let mut last = self.model.evaluate_reusing(&y0, &inputs, wheels, castors);
-        let dy0 = last.rates.to_vector();
+        let mut last = self.model.evaluate_reusing::<S, T>(&y0, &inputs, wheels, castors);
+        let dy0 = last.rates.to_vector::<S, T>();
         let f = |y: &SVector<f64, S>| {
-            last = self.model.evaluate(y, &inputs);
-            last.rates.to_vector()
+            last = self.model.evaluate::<S, T>(y, &inputs);
+            last.rates.to_vector::<S, T>()
         };
         let tol = Tolerances { rtol: p.rtol, atol: p.atol, max_steps: MAX_STEPS };
         let reached =
@@ -214,20 +215,21 @@ impl Body {
             rejected: reached.rejected,
             evaluations: reached.evaluations + 1,
         };
-        Ok((State::from_vector(&reached.y), last, counts))
+        Ok((State::from_vector::<S, T>(&reached.y), last, counts))
     }
 
     /// The error for a failed integration from the current state: the
     /// integrator's reason and the first non-finite rate there, if any.
     fn diagnose(&self, inputs: &BodyInputs, reason: &str) -> String {
-        let (castors, springs) = (self.model.castors, self.model.has_springs());
-        let n = state::len(castors.count(), springs);
+        let blocks = self.model.blocks();
+        let n = blocks.len();
         let mut rates = [0.0; state::MAX_LEN];
         let e = self.model.evaluate_state(&self.state, inputs);
-        e.rates.write(&mut rates[..n], castors.count(), springs);
+        e.rates.write(&mut rates[..n], blocks);
         let culprit = match rates[..n].iter().position(|v| !v.is_finite()) {
             Some(i) => {
-                format!("; the rate of the {} is {}", state::name(castors.layout, i), rates[i])
+                let name = state::name(self.model.castors.layout, blocks, i);
+                format!("; the rate of the {name} is {}", rates[i])
             }
             None => String::new(),
         };

@@ -123,6 +123,11 @@ impl Body {
     /// The linearisation about this body's state, which should be a
     /// straight cruise ([`Body::cruising`]) on flat ground.
     pub fn linearise(&self) -> Result<Linearisation, String> {
+        if self.is_towing() {
+            return Err("tow_bar: the linearisation has no towed truck's states; dock the truck \
+                        (tow_bar off) or leave it out"
+                .to_string());
+        }
         let frame = Frame::new(self);
         let xi0 = frame.coordinates(&self.state);
         let n = xi0.len();
@@ -277,11 +282,13 @@ impl Frame {
         .map(String::from)
         .to_vec();
         // The swivel angles, then their rates, named as in the full state.
-        let (k, first) = (self.swivels(), super::state::len(0, false));
+        let (k, first) = (self.swivels(), super::state::len(0, false, false));
         let n = self.layout.count();
         let swivel = (0..k).chain(n..n + k);
         let springs = if self.springs { 2 * n..2 * n + 6 } else { 0..0 };
-        names.extend(swivel.chain(springs).map(|j| super::state::name(self.layout, first + j)));
+        let blocks = super::state::Blocks { castors: n, springs: self.springs, towed: false };
+        let name = |j| super::state::name(self.layout, blocks, first + j);
+        names.extend(swivel.chain(springs).map(name));
         names
     }
 }

@@ -141,6 +141,16 @@
 //! 260 kg 0.5 m behind), so ch. 5's open-loop runs need the truck over the
 //! axle; the closed loop holds it through the wheels.
 //!
+//! # The towed truck
+//!
+//! See `tow_bar`. With [`BodyParameters::tow_bar`] on, the same cart is a
+//! planar body of its own (six more states) pulled through a spring-damper
+//! between the robot's hitch and its eye, with an optional yaw spring (0:
+//! a pin). The hitch must then stand off the robot. A stiff bar reproduces
+//! the docked truck to 1 %, a soft undamped one rings at the two-mass
+//! frequency, and a pinned truck with rolling resistance trails its robot
+//! out of a turn (`tests_tow_bar`).
+//!
 //! # What the contacts' compliance shows
 //!
 //! The contacts are the thesis's Adams law (eq. 3.1, table 3.11): a driving
@@ -165,10 +175,11 @@
 //!
 //! # Left out
 //!
-//! The revolute-joint friction of eq. 3.4, the castor wheels' spin and rolling
-//! resistance (the robot's and the truck's), a compliant tow bar (the truck
-//! is docked), and, with the springs on, the upper volume's rocking: its
-//! springs are translational and its rotation is locked to the chassis's.
+//! The revolute-joint friction of eq. 3.4, the robot's castor wheels' spin
+//! and rolling resistance, the truck's castors' swivel (they align
+//! instantly, so nothing resists their turning), and, with the springs on,
+//! the upper volume's rocking: its springs are translational and its
+//! rotation is locked to the chassis's.
 //!
 //! # Validation
 //!
@@ -180,7 +191,8 @@
 //! The parameters beyond the robot set are in `parameters.rs`, the rest
 //! state in `initialisation.rs`, the step and its errors in
 //! `integration.rs`, the outputs in `outputs.rs`; the physics in `chassis`,
-//! `wheel_contact`, `castor`, `upper_volume`, `truck` and `dynamics`.
+//! `wheel_contact`, `castor`, `upper_volume`, `truck`, `tow_bar` and
+//! `dynamics`.
 
 // Thesis symbols (J_tot, I_wyy, F_n, …) keep their capitals.
 #![allow(non_snake_case)]
@@ -196,6 +208,7 @@ pub mod linear;
 mod outputs;
 mod parameters;
 mod state;
+mod tow_bar;
 mod truck;
 mod upper_volume;
 mod wheel_contact;
@@ -213,12 +226,14 @@ mod tests_ringing;
 #[cfg(test)]
 mod tests_springs;
 #[cfg(test)]
+mod tests_tow_bar;
+#[cfg(test)]
 mod tests_truck;
 
 pub use castor::CastorLayout;
 pub use integration::{BodyInputs, BodyStats};
 pub use linear::Linearisation;
-pub use parameters::{BodyParameters, UpperVolumeSprings};
+pub use parameters::{BodyParameters, TowBar, UpperVolumeSprings};
 pub use state::State;
 
 use serde::{Deserialize, Serialize};

@@ -73,14 +73,14 @@ impl Body {
     /// the renormalisation.
     pub(super) fn refresh_with(&mut self, inputs: &BodyInputs, e: &Eval) -> Result<(), String> {
         let t = self.t;
-        let (castors, springs) = (self.model.castors, self.model.has_springs());
-        let n = state::len(castors.count(), springs);
+        let (castors, blocks) = (self.model.castors, self.model.blocks());
+        let n = blocks.len();
         let mut y = [0.0; state::MAX_LEN];
-        self.state.write(&mut y[..n], castors.count(), springs);
+        self.state.write(&mut y[..n], blocks);
         if let Some(i) = y[..n].iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "state {} = {} at t = {t} s is not finite",
-                state::name(castors.layout, i),
+                state::name(castors.layout, blocks, i),
                 y[i]
             ));
         }
@@ -143,9 +143,11 @@ impl Body {
                 }
             }),
             truck: e.truck,
-            truck_position: self.model.truck.map_or([r_O.x, r_O.y], |truck| {
-                truck.position(&s.r, &rot, &self.model.chassis.centre)
-            }),
+            truck_position: match (&self.model.truck, &self.model.towed) {
+                (Some(docked), _) => docked.position(&s.r, &rot, &self.model.chassis.centre),
+                (None, Some(_)) => [s.truck[0], s.truck[1]],
+                (None, None) => [r_O.x, r_O.y],
+            },
         };
         if self.wheel_lifted() && self.lift_off_time.is_none() {
             self.lift_off_time = Some(t);

@@ -1,6 +1,6 @@
 //! What the forward model needs beyond the robot set: the ground's slope, the
-//! castor layout and friction, the upper volume's springs, the docked
-//! truck, and the integrator's tolerances and limits.
+//! castor layout and friction, the upper volume's springs, the truck and
+//! its tow bar, and the integrator's tolerances and limits.
 
 use serde::{Deserialize, Serialize};
 
@@ -39,9 +39,11 @@ pub struct BodyParameters {
     pub max_penetration: f64,
     /// Tilt \[rad\] of the chassis beyond which the robot has tipped over.
     pub tip_angle: f64,
-    /// The truck docked on the robot's hitch (`truck` module); the default
-    /// has no mass: no truck.
+    /// The truck on the robot's hitch, docked (`truck` module) or on the
+    /// tow bar; the default has no mass: no truck.
     pub cart: Cart,
+    /// The compliant tow bar (`tow_bar` module); off: the truck is docked.
+    pub tow_bar: TowBar,
 }
 
 impl Default for BodyParameters {
@@ -62,18 +64,21 @@ impl Default for BodyParameters {
             max_penetration: 0.05,
             tip_angle: 30f64.to_radians(),
             cart: Cart::NONE,
+            tow_bar: TowBar::default(),
         }
     }
 }
 
 impl BodyParameters {
-    /// Checks the slope, positive castor spacing, the springs, the cart, height,
+    /// Checks the slope, positive castor spacing, the springs, the cart and
+    /// the tow bar, height,
     /// speed, tolerances and limits (tip angle in (0, π/2]); the error
     /// names the parameter.
     pub fn validate(&self) -> Result<(), String> {
         self.slope.validate()?;
         self.springs.validate()?;
         self.cart.validate()?;
+        self.tow_bar.validate()?;
         crate::positive("castor_y", self.castor_y)?;
         crate::positive("upper_volume_height", self.upper_volume_height)?;
         crate::positive("align_speed", self.align_speed)?;
@@ -125,5 +130,43 @@ impl UpperVolumeSprings {
         crate::positive("k_y", self.k_y)?;
         crate::positive("k_z", self.k_z)?;
         crate::non_negative("zeta_spring", self.zeta)
+    }
+}
+
+/// The compliant tow bar of a towed truck (`tow_bar` module): a
+/// spring-damper in the plane between the robot's hitch and the truck's
+/// eye, and a spring in yaw. Like the springs, the forward model's own:
+/// the inverse model takes the truck as docked.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TowBar {
+    /// The truck on the tow bar; off, it is docked rigidly.
+    pub enabled: bool,
+    /// Stiffness `k_t` \[N/m\] in the plane, both axes.
+    pub k: f64,
+    /// Damping ratio `ζ_t` \[1\] on the truck's mass: `c_t = 2 ζ_t √(k_t m_L)`.
+    pub zeta: f64,
+    /// Yaw stiffness `k_ψ` [N·m/rad]; 0: a pin, free in yaw.
+    pub k_psi: f64,
+    /// Yaw damping ratio `ζ_ψ` \[1\]: `c_ψ = 2 ζ_ψ √(k_ψ I_Lzz)`.
+    pub zeta_psi: f64,
+}
+
+impl Default for TowBar {
+    /// Off; when on, 1e5 N/m (a 260 kg truck at 3.1 Hz, stretched 2.6 mm by
+    /// a 1 m/s² pull), `ζ_t = 0.5`, a pin (`k_ψ = 0`), `ζ_ψ = 0.5`.
+    fn default() -> Self {
+        Self { enabled: false, k: 1e5, zeta: 0.5, k_psi: 0.0, zeta_psi: 0.5 }
+    }
+}
+
+impl TowBar {
+    /// Stiffness finite and > 0, yaw stiffness and damping ratios finite
+    /// and >= 0, by the AgvBody unit's names (`k_tow`, …).
+    pub fn validate(&self) -> Result<(), String> {
+        crate::positive("k_tow", self.k)?;
+        crate::non_negative("zeta_tow", self.zeta)?;
+        crate::non_negative("k_tow_psi", self.k_psi)?;
+        crate::non_negative("zeta_tow_psi", self.zeta_psi)
     }
 }

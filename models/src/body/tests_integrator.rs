@@ -20,15 +20,16 @@ use crate::robot::Robot;
 use crate::testing::assert_rel;
 use crate::trajectory::Profile;
 
-/// The model's right-hand side as `ode_solvers` sees it.
-struct Rhs<'a> {
+/// The model's right-hand side as `ode_solvers` sees it (`T`: a towed
+/// truck's states).
+struct Rhs<'a, const T: bool> {
     model: &'a Model,
     inputs: BodyInputs,
 }
 
-impl<const S: usize> System<f64, SVector<f64, S>> for Rhs<'_> {
+impl<const S: usize, const T: bool> System<f64, SVector<f64, S>> for Rhs<'_, T> {
     fn system(&self, _t: f64, y: &SVector<f64, S>, dy: &mut SVector<f64, S>) {
-        *dy = self.model.evaluate(y, &self.inputs).rates.to_vector();
+        *dy = self.model.evaluate::<S, T>(y, &self.inputs).rates.to_vector::<S, T>();
     }
 }
 
@@ -36,9 +37,9 @@ impl<const S: usize> System<f64, SVector<f64, S>> for Rhs<'_> {
 /// 1e-12`, then the body's own refresh (renormalisation, castor headings,
 /// outputs), as `Body::step` does with its integrator.
 fn dopri5_step(body: &mut Body, inputs: BodyInputs, h: f64) {
-    fn integrate<const S: usize>(body: &Body, inputs: BodyInputs, h: f64) -> State {
-        let rhs = Rhs { model: &body.model, inputs };
-        let y0: SVector<f64, S> = body.state.to_vector();
+    fn integrate<const S: usize, const T: bool>(body: &Body, inputs: BodyInputs, h: f64) -> State {
+        let rhs = Rhs::<T> { model: &body.model, inputs };
+        let y0: SVector<f64, S> = body.state.to_vector::<S, T>();
         let (t, t_end) = (body.t, body.t + h);
         let mut solver = Dopri5::from_param(
             rhs,
@@ -59,10 +60,11 @@ fn dopri5_step(body: &mut Body, inputs: BodyInputs, h: f64) {
             OutputType::Sparse,
         );
         solver.integrate().unwrap();
-        State::from_vector(solver.y_out().last().unwrap())
+        State::from_vector::<S, T>(solver.y_out().last().unwrap())
     }
-    body.state = with_len!(body.model.castors.layout, body.model.has_springs(), S => {
-        integrate::<S>(body, inputs, h)
+    let m = &body.model;
+    body.state = with_len!(m.castors.layout, m.has_springs(), m.towed.is_some(), S, T => {
+        integrate::<S, T>(body, inputs, h)
     });
     body.t += h;
     body.refresh(&inputs).unwrap();

@@ -224,13 +224,13 @@ impl DockedTruck {
 }
 
 impl Body {
-    /// Force `[f_tLx, f_tLy]` \[N\] of the docked truck on the robot at the
-    /// hitch, robot frame (eq. 4.26; zero without a truck).
+    /// Force `[f_tLx, f_tLy]` \[N\] of the truck on the robot at the hitch,
+    /// robot frame (eq. 4.26; zero without a truck), docked or towed.
     pub fn f_tL(&self) -> [f64; 2] {
         self.out.truck.f_tL
     }
 
-    /// Vertical torque `τ_tLz` [N·m] of the docked truck on the robot.
+    /// Vertical torque `τ_tLz` [N·m] of the truck on the robot.
     pub fn tau_tLz(&self) -> f64 {
         self.out.truck.tau_tLz
     }
@@ -242,15 +242,21 @@ impl Body {
     }
 
     /// The truck's pose `(x, y, psi)`: its mass centre on the plane \[m\]
-    /// and its heading, the robot's (docked, rigid in yaw). Without a truck,
-    /// the robot's pose.
+    /// and its heading: the robot's when docked (rigid in yaw), its own on
+    /// the tow bar. Without a truck, the robot's pose.
     pub fn truck_pose(&self) -> crate::kinematics::Pose {
         let [x, y] = self.out.truck_position;
-        crate::kinematics::Pose { x, y, psi: self.psi() }
+        let psi = if self.is_towing() { self.state.truck[2] } else { self.psi() };
+        crate::kinematics::Pose { x, y, psi }
     }
 
-    /// Whether a truck is docked.
+    /// Whether a truck is docked or towed.
     pub fn has_truck(&self) -> bool {
-        self.model.truck.is_some()
+        self.model.truck.is_some() || self.is_towing()
+    }
+
+    /// Whether the truck is on the tow bar (`tow_bar` module).
+    pub fn is_towing(&self) -> bool {
+        self.model.towed.is_some()
     }
 }

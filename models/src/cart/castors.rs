@@ -108,13 +108,28 @@ impl Cart {
     /// yaw rate `r` \[rad/s\] (cart axes), gravity `g_z` and the hitch height
     /// `z_L`. Without rolling resistance, the loads alone.
     pub fn ground(&self, f: [f64; 2], v_C: [f64; 2], r: f64, g_z: f64, z_L: f64) -> Ground {
-        let mut g = Ground { N: self.castor_loads(f, [0.0; 2], g_z, z_L), ..Ground::default() };
+        self.ground_with(|_| f, v_C, r, g_z, z_L)
+    }
+
+    /// [`Self::ground`] for an inertial force that depends on the rolling
+    /// force `F_rr`, `f(F_rr)`: a towed cart's is its pull plus the drag
+    /// (`body::tow_bar`). The same fixed point, [`PASSES`] of it.
+    pub fn ground_with(
+        &self,
+        f: impl Fn([f64; 2]) -> [f64; 2],
+        v_C: [f64; 2],
+        r: f64,
+        g_z: f64,
+        z_L: f64,
+    ) -> Ground {
+        let mut g =
+            Ground { N: self.castor_loads(f([0.0; 2]), [0.0; 2], g_z, z_L), ..Ground::default() };
         if self.c_rr == 0.0 {
             return g;
         }
         for _ in 0..PASSES {
             (g.drag, g.moment) = self.rolling(v_C, r, &g.N);
-            g.N = self.castor_loads(f, g.drag, g_z, z_L);
+            g.N = self.castor_loads(f(g.drag), g.drag, g_z, z_L);
         }
         (g.drag, g.moment) = self.rolling(v_C, r, &g.N);
         g

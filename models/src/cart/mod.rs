@@ -10,7 +10,9 @@
 //! The inverse model takes the cart's load at the hitch from [`Cart::tow`]
 //! (eq. 4.25); the forward model (`body::truck`) adds the same mass, yaw
 //! inertia and mass centre to the chassis's equations of motion, rigidly in
-//! the plane. In both the castors are the thesis's: instantaneously self
+//! the plane, or, with its tow bar on (`body::tow_bar`), moves the cart as
+//! a body of its own pulled through a spring-damper at the hitch, for a
+//! cart towed behind rather than docked. In both the castors are the thesis's: instantaneously self
 //! aligning ("the only forces acting on the mass are the ones exchanged
 //! with the robot"), carrying the cart's weight as [`Cart::castor_loads`]
 //! says; both models can add their rolling resistance `c_rr`

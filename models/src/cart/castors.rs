@@ -41,8 +41,6 @@
 // Thesis symbols (N_i, F_rr, …) keep their capitals.
 #![allow(non_snake_case)]
 
-use nalgebra::{Matrix3, Vector3};
-
 use super::Cart;
 
 /// Speed \[m/s\] below which a castor's rolling resistance fades out.
@@ -75,16 +73,24 @@ impl Cart {
     /// `f = m_L (a − g_h)` \[N\] and the rolling force `drag` \[N\] (cart
     /// axes), gravity `g_z` \[m/s²\] along the cart's z axis (negative) and
     /// the hitch at `z_L` \[m\] above the ground.
+    ///
+    /// The minimum-norm solution in closed form: about the rectangle's
+    /// centre the castors' offsets `(±a, ±b)` make the three equations'
+    /// columns orthogonal (norms `4`, `4 a²`, `4 b²`), so each castor takes
+    /// a quarter of the weight plus its share of the two moments about the
+    /// centre, `N_i = W/4 + u_i M_x / 4a² + v_i M_y / 4b²`.
     pub fn castor_loads(&self, f: [f64; 2], drag: [f64; 2], g_z: f64, z_L: f64) -> [f64; 4] {
-        let rho = self.castor_positions();
         let arm = self.h_L - z_L;
-        let b =
-            Vector3::new(-self.m_L * g_z, -arm * f[0] - z_L * drag[0], -arm * f[1] - z_L * drag[1]);
-        let row = |i: usize| Vector3::new(1.0, rho[i][0], rho[i][1]);
-        // N = Aᵀ (A Aᵀ)⁻¹ b, A's columns the rows above: the minimum norm.
-        let aat: Matrix3<f64> = (0..4).map(|i| row(i) * row(i).transpose()).sum();
-        let lambda = aat.lu().solve(&b).unwrap_or_else(|| Vector3::repeat(f64::NAN));
-        [0, 1, 2, 3].map(|i| row(i).dot(&lambda))
+        let weight = -self.m_L * g_z;
+        // Σ ρ N about the mass centre, then about the rectangle's centre.
+        let about_mass_centre = [0, 1].map(|i| -arm * f[i] - z_L * drag[i]);
+        let (a, b) = (self.a_cL, self.b_cL);
+        let m_x = about_mass_centre[0] - self.x_cL * weight;
+        let m_y = about_mass_centre[1] - self.y_cL * weight;
+        let (front, left) = (m_x / (4.0 * a), m_y / (4.0 * b));
+        let quarter = 0.25 * weight;
+        // `CASTORS` order: (+a, +b), (+a, −b), (−a, +b), (−a, −b).
+        [quarter + front + left, quarter + front - left, quarter - front + left, quarter - front - left]
     }
 
     /// The castors' rolling forces for the loads `N` with the mass centre

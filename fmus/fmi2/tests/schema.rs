@@ -89,6 +89,11 @@ fn a_foreign_description_is_read_with_what_the_orchestrator_needs() {
     );
     assert_eq!(md.variable("der(h)").unwrap().real.as_ref().unwrap().derivative, Some(2));
     assert_eq!(md.variable("g").unwrap().unit(), Some("m/s2"));
+    // A unit from the variable, else from its declared type; none for the
+    // others.
+    assert_eq!(md.unit_of("g"), Some("m/s2"));
+    assert_eq!(md.unit_of("h"), Some("m"));
+    assert_eq!((md.unit_of("der(h)"), md.unit_of("flag"), md.unit_of("nope")), (None, None, None));
     assert_eq!(md.variable("mode").unwrap().kind(), Some(VariableType::Enumeration));
     assert_eq!(md.variable("count").unwrap().kind(), Some(VariableType::Integer));
     assert_eq!(md.variable("flag").unwrap().boolean.as_ref().unwrap().start, Some(true));

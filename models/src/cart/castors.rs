@@ -90,7 +90,12 @@ impl Cart {
         let (front, left) = (m_x / (4.0 * a), m_y / (4.0 * b));
         let quarter = 0.25 * weight;
         // `CASTORS` order: (+a, +b), (+a, −b), (−a, +b), (−a, −b).
-        [quarter + front + left, quarter + front - left, quarter - front + left, quarter - front - left]
+        [
+            quarter + front + left,
+            quarter + front - left,
+            quarter - front + left,
+            quarter - front - left,
+        ]
     }
 
     /// The castors' rolling forces for the loads `N` with the mass centre

@@ -262,16 +262,38 @@ fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
             .collect()
     };
     let magnitude = of_l("|L|", |b| (b.omega.log10(), b.magnitude_dB));
-    draw(dir, "bode_magnitude.svg", "log10 omega [rad/s]", "|L| [dB]", &magnitude, false)?;
+    draw(
+        dir,
+        "bode_magnitude.svg",
+        "Loop gain |L| of the speed loop",
+        "log10 omega [rad/s]",
+        "|L| [dB]",
+        &magnitude,
+    )?;
     let phase = of_l("arg L", |b| (b.omega.log10(), b.phase_deg));
-    draw(dir, "bode_phase.svg", "log10 omega [rad/s]", "arg L [deg]", &phase, false)?;
+    draw(
+        dir,
+        "bode_phase.svg",
+        "Loop phase arg L of the speed loop",
+        "log10 omega [rad/s]",
+        "arg L [deg]",
+        &phase,
+    )?;
     let [s_locus, t_locus] = r.loci(200)?;
     let mut nichols = of_l("L", |b| (b.phase_deg, b.magnitude_dB));
     for (name, locus) in [("|S| = S_p", s_locus), ("|T| = T_p", t_locus)] {
         nichols.push(series(name, locus.iter().map(|p| (p.phase_deg, p.magnitude_dB)).collect()));
     }
-    draw(dir, "nichols.svg", "arg L [deg]", "|L| [dB]", &nichols, false)?;
-    for (file, pick) in [("step.svg", 0), ("ramp.svg", 1)] {
+    draw(
+        dir,
+        "nichols.svg",
+        "Nichols chart: L and the S_p, T_p loci",
+        "arg L [deg]",
+        "|L| [dB]",
+        &nichols,
+    )?;
+    let responses = [("step.svg", "Step response", 0), ("ramp.svg", "Ramp response", 1)];
+    for (file, title, pick) in responses {
         let mut lines = Vec::new();
         for (n, a) in both {
             let response = if pick == 0 { &a.step } else { &a.ramp };
@@ -282,7 +304,7 @@ fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
                 lines.push(series("reference", fine().map(|p| (p.t, p.r)).collect()));
             }
         }
-        draw(dir, file, "time [s]", "motor speed [rad/s]", &lines, false)?;
+        draw(dir, file, title, "time [s]", "motor speed [rad/s]", &lines)?;
     }
     Ok(())
 }
@@ -290,10 +312,10 @@ fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
 fn draw(
     dir: &Path,
     file: &str,
+    title: &str,
     x: &str,
     y: &str,
     series: &[Series],
-    equal_scale: bool,
 ) -> Result<(), String> {
-    draw_chart(&dir.join(file), &Chart { x_label: x, y_label: y, series, equal_scale })
+    draw_chart(&dir.join(file), &Chart::new(title, x, y, series))
 }

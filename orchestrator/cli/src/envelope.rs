@@ -157,7 +157,9 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
     let mut files = Vec::new();
     for ((cart_mass, slope_deg, mu), region) in &regions {
         let file = format!("envelope_cart{cart_mass}kg_slope{slope_deg}deg_mu{mu}.svg");
-        draw_region(&o.out.join(&file), region, o.cruise)?;
+        let title =
+            format!("Safe accelerations: cart {cart_mass} kg, slope {slope_deg} deg, mu {mu}");
+        draw_region(&o.out.join(&file), &title, region, o.cruise)?;
         files.push(file);
     }
     print_table(o, &robot_label(&o.model, &robot), &rows);
@@ -324,7 +326,12 @@ fn show(limit: Limit) -> String {
 }
 
 /// The safe region of one load case: one closed polygon per heading.
-fn draw_region(path: &Path, region: &[(Orientation, Boundary)], cruise: f64) -> Result<(), String> {
+fn draw_region(
+    path: &Path,
+    title: &str,
+    region: &[(Orientation, Boundary)],
+    cruise: f64,
+) -> Result<(), String> {
     let series: Vec<Series> = region
         .iter()
         .map(|(orientation, points)| match points {
@@ -338,11 +345,6 @@ fn draw_region(path: &Path, region: &[(Orientation, Boundary)], cruise: f64) -> 
     let x_label = format!("longitudinal acceleration v_dot [m/s^2] at v = {cruise} m/s");
     plot::draw_chart(
         path,
-        &Chart {
-            x_label: &x_label,
-            y_label: "lateral acceleration v omega [m/s^2]",
-            series: &series,
-            equal_scale: true,
-        },
+        &Chart::new(title, &x_label, "lateral acceleration v omega [m/s^2]", &series).equal_scale(),
     )
 }

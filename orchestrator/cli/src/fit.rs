@@ -56,12 +56,12 @@ pub fn run(o: &FitOptions) -> Result<(), String> {
         Series::markers("right wheel, tests", points(Wheel::Right)),
         Series::line("right wheel, fit", line_points(&right)),
     ];
-    let chart = Chart {
-        x_label: "motor speed omega_m [rad/s]",
-        y_label: "motor torque tau_a [N m]",
-        series: &series,
-        equal_scale: false,
-    };
+    let chart = Chart::new(
+        "Transmission friction: the tests and the fitted lines (eq. 6.6)",
+        "motor speed omega_m [rad/s]",
+        "motor torque tau_a [N m]",
+        &series,
+    );
     draw_chart(&o.out.join("friction.svg"), &chart)?;
     println!(
         "friction.toml and friction.svg in {}. `--robot {}` (inverse, envelope) reads it over the \

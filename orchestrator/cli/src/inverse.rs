@@ -280,7 +280,9 @@ fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
         ),
     ];
     for (file, x_label, y_label, series) in &charts {
-        let chart = Chart { x_label, y_label, series, equal_scale: *file == "path.svg" };
+        let title = crate::plot::humanised(std::path::Path::new(file));
+        let chart = Chart::new(&title, x_label, y_label, series);
+        let chart = if *file == "path.svg" { chart.paths() } else { chart };
         plot::draw_chart(&dir.join(file), &chart)?;
     }
     Ok(())

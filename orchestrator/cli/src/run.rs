@@ -5,7 +5,7 @@ use agvsim_engine::execution::{Execution, Outcome, RunError, RunReport};
 use agvsim_engine::load::{self, Overrides};
 use agvsim_engine::observer::{CsvWriter, Observer, OutDir, PlotCollector, Summary};
 use agvsim_engine::plan::Plan;
-use agvsim_engine::system::Number;
+use agvsim_engine::system::{Endpoint, Number};
 use agvsim_engine::validate;
 use fmi2::schema::VariableType;
 use std::path::Path;
@@ -92,7 +92,11 @@ pub fn run(
     // failure of theirs making the run a failed one, summary.json last.
     let written = csv.finish(&report).and_then(|_| plots.finish(&report)).and_then(|_| {
         let rows: Vec<&[f64]> = plots.rows().collect();
-        plot::draw_plots(out, &system.plots, plots.names(), &rows)
+        let unit_of = |e: &Endpoint| {
+            let c = plan.components.iter().find(|c| c.name == e.component)?;
+            c.fmu.model_description().unit_of(&e.variable).map(str::to_owned)
+        };
+        plot::draw_plots(out, &system.plots, plots.names(), &rows, &unit_of)
     });
     if let (Err(e), false) = (&written, matches!(report.outcome, Outcome::Failed(_))) {
         let error = RunError { component: None, time: report.time, message: e.clone() };

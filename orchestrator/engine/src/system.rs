@@ -253,6 +253,8 @@ pub struct Plot {
     /// absolute paths, `..` and [`RUN_FILES`]; a subdirectory is created
     /// when the plot is drawn.
     pub file: PathBuf,
+    /// The title drawn above it; `None`: the file's name, humanised.
+    pub title: Option<String>,
     /// Empty: every `y` against time; one: every `y` against it; as many as
     /// `y`: each `y` against its own `x` (e.g. two paths in one plot).
     pub x: Vec<Endpoint>,

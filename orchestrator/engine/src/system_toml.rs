@@ -27,6 +27,7 @@
 //!
 //! [[plots]]
 //! file = "path.svg"
+//! title = "The robot's path"    # default: the file's name ("Path")
 //! x = "body.x"                  # default: time
 //! y = ["body.y"]
 //!
@@ -202,6 +203,7 @@ pub fn parse(text: &str, path: &Path) -> Result<System, SystemError> {
             };
             Ok(Plot {
                 file: p.file.into(),
+                title: p.title,
                 x: x.iter().map(|x| endpoint(x, &location)).collect::<Result<_, _>>()?,
                 y: p.y.iter().map(|y| endpoint(y, &location)).collect::<Result<_, _>>()?,
                 equal_scale: p.equal_scale,

@@ -173,4 +173,18 @@ impl ModelDescription {
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
         self.model_variables.variables.iter().find(|v| v.name == name)
     }
+
+    /// The unit of the Real variable `name`: its own `unit`, else its
+    /// `declaredType`'s (FMI 2.0 ch. 2.2.7: the variable's attribute
+    /// overrides the type's).
+    pub fn unit_of(&self, name: &str) -> Option<&str> {
+        let real = self.variable(name)?.real.as_ref()?;
+        if let Some(unit) = &real.unit {
+            return Some(unit);
+        }
+        let declared = real.declared_type.as_deref()?;
+        let types = self.type_definitions.as_ref()?;
+        let simple = types.simple_types.iter().find(|t| t.name == declared)?;
+        simple.real.as_ref()?.unit.as_deref()
+    }
 }

@@ -9,7 +9,7 @@
 //!     <agvsim:Recording every="10" variables="listed">
 //!       <agvsim:Variable name="body.x"/>
 //!     </agvsim:Recording>
-//!     <agvsim:Plot file="path.svg" equalScale="true">
+//!     <agvsim:Plot file="path.svg" title="Paths" equalScale="true">
 //!       <agvsim:X name="traj.x"/>
 //!       <agvsim:Y name="traj.y"/>
 //!     </agvsim:Plot>
@@ -127,6 +127,7 @@ pub fn read(root: &Element, file: &Path) -> Result<Settings, SystemError> {
                 .attribute("file")
                 .ok_or_else(|| SystemError::at(&at(p), "Plot has no file"))?
                 .into(),
+            title: p.attribute("title").map(str::to_owned),
             x,
             y,
             equal_scale: p.attribute("equalScale") == Some("true"),
@@ -188,6 +189,9 @@ pub fn annotation(system: &System, shared: Option<&str>) -> Element {
     s = s.child(recording);
     for p in &system.plots {
         let mut plot = Element::new("agvsim:Plot").with("file", p.file.display());
+        if let Some(title) = &p.title {
+            plot = plot.with("title", title);
+        }
         if p.equal_scale {
             plot = plot.with("equalScale", "true");
         }

@@ -103,6 +103,7 @@ pub(super) struct RawRecording {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawPlot {
     pub(super) file: String,
+    pub(super) title: Option<String>,
     pub(super) x: Option<RawX>,
     pub(super) y: Vec<String>,
     #[serde(default)]

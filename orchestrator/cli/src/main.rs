@@ -3,14 +3,14 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 use agvsim::{design, envelope, fit, inverse, run};
 use agvsim_engine::load::{self, Overrides};
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
 #[command(
     name = "agvsim",
-    version,
+    version = agvsim_engine::VERSION,
     about = "Co-simulation of differential-drive AGVs with FMI 2.0 units"
 )]
 struct Cli {
@@ -108,6 +108,9 @@ enum Command {
     /// Transmission friction lines from lifted-wheel tests (ch. 6.1, eq.
     /// 6.4): DIR/friction.toml (robot-file tables) and DIR/friction.svg.
     Fit(fit::FitOptions),
+    /// Prints the shell's completion script for agvsim, e.g. `agvsim
+    /// completions bash > ~/.local/share/bash-completion/completions/agvsim`.
+    Completions { shell: clap_complete::Shell },
 }
 
 /// The system at `path` with `overrides`, its error as text.
@@ -116,6 +119,18 @@ fn load(
     overrides: &Overrides,
 ) -> Result<agvsim_engine::system::System, String> {
     load::load(path, overrides).map_err(|e| e.to_string())
+}
+
+/// Writes the completion script for `shell` to stdout; a reader that
+/// stops early (`| head`) is no error.
+fn completions(shell: clap_complete::Shell) -> Result<(), String> {
+    use std::io::Write;
+    let mut script = Vec::new();
+    clap_complete::generate(shell, &mut Cli::command(), "agvsim", &mut script);
+    match std::io::stdout().write_all(&script) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(format!("stdout: {e}")),
+        _ => Ok(()),
+    }
 }
 
 fn main() -> ExitCode {
@@ -145,6 +160,7 @@ fn main() -> ExitCode {
         }
         Command::Design(options) => design::run(&options),
         Command::Fit(options) => fit::run(&options),
+        Command::Completions { shell } => completions(shell),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -22,6 +22,13 @@
 //!
 //! [`inspect`] reports what a single FMU offers.
 pub mod algorithm;
+
+/// The version of agvsim and the git commit it was built from.
+pub const VERSION: &str = concat!(env!("CARGO_PKG_VERSION"), " (", env!("AGVSIM_COMMIT"), ")");
+
+/// The git commit alone (`unknown` outside a git checkout).
+pub const COMMIT: &str = env!("AGVSIM_COMMIT");
+
 pub mod coupling;
 pub mod execution;
 pub mod graph;

@@ -6,7 +6,7 @@
 //! time: above 1 is faster than real time), the stepping order and each
 //! component's share of the time spent in FMU calls, and the shared
 //! parameter file used (`shared_parameters`, the TOML form's `robot`; null
-//! without one).
+//! without one), and the `agvsim` that ran it (`version`, git `commit`).
 //!
 //! `files` lists every file the run writes into its directory, so the next
 //! run there can remove them ([`super::OutDir`]). [`Summary::start`] writes
@@ -100,6 +100,7 @@ impl Observer for Summary {
         let simulated = report.time - e.start;
         self.write(&json!({
             "system": self.source,
+            "agvsim": { "version": env!("CARGO_PKG_VERSION"), "commit": crate::COMMIT },
             "status": report.outcome.status(),
             "component": component,
             "time_reached": report.time,

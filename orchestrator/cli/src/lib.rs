@@ -16,4 +16,5 @@ pub mod fit;
 pub mod inverse;
 pub mod options;
 pub mod plot;
+pub mod report;
 pub mod run;

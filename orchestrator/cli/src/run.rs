@@ -1,6 +1,6 @@
 //! `agvsim run` and `agvsim check`: a system through the engine, with a
 //! progress bar and the plots its description asks for.
-use crate::plot;
+use crate::{plot, report};
 use agvsim_engine::execution::{Execution, Outcome, RunError, RunReport};
 use agvsim_engine::load::{self, Overrides};
 use agvsim_engine::observer::{CsvWriter, Observer, OutDir, PlotCollector, Summary};
@@ -66,7 +66,7 @@ pub fn run(
     let dir = OutDir::claim(out)?;
     let signal = Interrupt::register()?;
     let results = out.join(RESULTS);
-    let mut files = vec![RESULTS.to_owned()];
+    let mut files = vec![RESULTS.to_owned(), report::REPORT.to_owned()];
     files.extend(system.plots.iter().map(|p| p.file.to_string_lossy().into_owned()));
     let names = plan.column_names();
     let texts: Vec<usize> = (plan.recorded.iter().enumerate())
@@ -98,6 +98,7 @@ pub fn run(
         };
         plot::draw_plots(out, &system.plots, plots.names(), &rows, &unit_of)
     });
+    let written = written.and_then(|_| report::run_page(out, &system, &plan, &report, &[]));
     if let (Err(e), false) = (&written, matches!(report.outcome, Outcome::Failed(_))) {
         let error = RunError { component: None, time: report.time, message: e.clone() };
         report.outcome = Outcome::Failed(error);

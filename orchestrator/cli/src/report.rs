@@ -128,7 +128,6 @@ pub fn run_page(
     system: &System,
     plan: &Plan,
     report: &RunReport,
-    messages: &[String],
 ) -> Result<(), String> {
     let mut page = Page::new(&format!("agvsim run {}", system.source.display()));
     page.paragraph(&format!("agvsim {}", agvsim_engine::VERSION));
@@ -178,11 +177,17 @@ pub fn run_page(
     }
 
     page.heading("Messages of the FMUs");
-    if messages.is_empty() {
+    let messages = &report.messages;
+    if messages.kept.is_empty() {
         page.paragraph("None at warning level or above.");
     } else {
-        let rows: Vec<Vec<String>> = messages.iter().map(|m| vec![m.clone()]).collect();
-        page.table(&["message"], &rows);
+        let rows: Vec<Vec<String>> = (messages.kept.iter())
+            .map(|m| vec![m.component.clone(), m.status.to_owned(), m.text.clone()])
+            .collect();
+        page.table(&["component", "status", "message"], &rows);
+        if messages.dropped > 0 {
+            page.paragraph(&format!("… and {} more, not kept.", messages.dropped));
+        }
     }
 
     page.heading("Files");

@@ -98,7 +98,7 @@ pub fn run(
         };
         plot::draw_plots(out, &system.plots, plots.names(), &rows, &unit_of)
     });
-    let written = written.and_then(|_| report::run_page(out, &system, &plan, &report, &[]));
+    let written = written.and_then(|_| report::run_page(out, &system, &plan, &report));
     if let (Err(e), false) = (&written, matches!(report.outcome, Outcome::Failed(_))) {
         let error = RunError { component: None, time: report.time, message: e.clone() };
         report.outcome = Outcome::Failed(error);

@@ -113,11 +113,14 @@ fn a_rerun_into_the_same_directory_leaves_no_file_of_the_first() {
         .filter(|n| !n.starts_with('.'))
         .collect();
     files.sort();
-    assert_eq!(files, ["c.svg", "notes.txt", "results.csv", "summary.json"]);
+    assert_eq!(files, ["c.svg", "notes.txt", "report.html", "results.csv", "summary.json"]);
     let s = summary(&out);
     assert_eq!(s["status"], "completed");
     assert_eq!(s["time_reached"], 1.0);
-    assert_eq!(s["files"], serde_json::json!(["results.csv", "c.svg", "summary.json"]));
+    assert_eq!(
+        s["files"],
+        serde_json::json!(["results.csv", "report.html", "c.svg", "summary.json"])
+    );
 }
 
 #[test]

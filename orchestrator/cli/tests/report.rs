@@ -51,6 +51,8 @@ parameters = { t_fail = 0.35 }
     assert!(!out.status.success());
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     assert!(html.contains("<td>failed</td>") && html.contains("<td>error</td>"), "{html}");
+    // The FMU's own message at fmi2Error, as it logged it.
+    assert!(html.contains("<td>f</td><td>fmi2Error</td><td>fmi2DoStep at t = 0.3"), "{html}");
     // The failed step began at 0.3 s (three steps of 0.1 s, summed).
     assert!(html.contains("<td>0.3") && html.contains(" s of 1 s</td>"), "{html}");
 }

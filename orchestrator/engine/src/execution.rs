@@ -21,6 +21,7 @@ use crate::algorithm::{GaussSeidel, Jacobi, Master, MultiRate};
 use crate::coupling::{Coupling, Source, TextSource};
 use crate::graph;
 use crate::initialization::Initialization;
+use crate::messages::Messages;
 use crate::observer::Observer;
 use crate::plan::{Plan, VarRef};
 use crate::system::{Algorithm, Value};
@@ -117,6 +118,8 @@ pub struct RunReport {
     pub busy: Vec<(String, Duration)>,
     /// The Gauss-Seidel order (Jacobi: description order), by name.
     pub order: Vec<String>,
+    /// What the FMUs logged at warning level or above.
+    pub messages: Messages,
 }
 
 impl RunReport {
@@ -130,6 +133,7 @@ impl RunReport {
             wall: Duration::ZERO,
             busy: Vec::new(),
             order: Vec::new(),
+            messages: Messages::default(),
         }
     }
 
@@ -161,6 +165,8 @@ pub struct Execution {
     record_every: u64,
     /// Set from outside to stop the run at the end of the current step.
     interrupt: Arc<AtomicBool>,
+    /// What the FMUs logged at warning level or above, so far.
+    messages: Messages,
 }
 
 impl Execution {
@@ -193,6 +199,7 @@ impl Execution {
             },
             record_every: plan.record_every,
             interrupt: Arc::new(AtomicBool::new(false)),
+            messages: Messages::default(),
         })
     }
 
@@ -223,6 +230,7 @@ impl Execution {
             }
         }
         let units = &self.coupling.units;
+        self.messages.collect(units);
         RunReport {
             outcome,
             time,
@@ -230,6 +238,7 @@ impl Execution {
             wall: began.elapsed(),
             busy: units.iter().map(|u| (u.name.clone(), u.busy)).collect(),
             order: self.master.order().iter().map(|u| units[*u].name.clone()).collect(),
+            messages: std::mem::take(&mut self.messages),
         }
     }
 
@@ -279,6 +288,9 @@ impl Execution {
                     return (Outcome::Failed(e), done, self.time(done));
                 }
                 recorded = done;
+            }
+            if done.is_multiple_of(Messages::EVERY) {
+                self.messages.collect(&self.coupling.units);
             }
             if done.is_multiple_of(4096) {
                 progress(done);

@@ -35,6 +35,7 @@ pub mod graph;
 mod initialization;
 pub mod inspect;
 pub mod load;
+pub mod messages;
 pub mod observer;
 pub mod plan;
 pub mod shared;

@@ -168,7 +168,7 @@ fn finish<P: PlantModel>(
     print!("{text}");
     let path = o.out.join("report.md");
     std::fs::write(&path, &text).map_err(|e| format!("{}: {e}", path.display()))?;
-    plots(&o.out, report)?;
+    let mut files = plots(&o.out, report)?;
     let implementation = Implementation {
         Ts: Some(report.spec.Ts),
         method: Some(Discretisation::Tustin),
@@ -178,7 +178,8 @@ fn finish<P: PlantModel>(
     let path = o.out.join("controller.toml");
     std::fs::write(&path, toml).map_err(|e| format!("{}: {e}", path.display()))?;
     println!("report, plots and controller.toml in {}", o.out.display());
-    Ok(())
+    files.extend(["report.md", "controller.toml"].map(str::to_owned));
+    crate::report::command_page(&o.out, "agvsim design", &text, &files)
 }
 
 /// The controller `name` names: `eq7.29`, `eq7.30` or a TOML file.
@@ -252,7 +253,8 @@ every requirement at 50 ms, and one at about 21 ms.
 ";
 
 /// Bode, Nichols, step and ramp plots, continuous and sampled.
-fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
+fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<Vec<String>, String> {
+    let mut drawn = Vec::new();
     let both = [("continuous", &r.continuous), ("sampled", &r.sampled)];
     let series = |name: &str, points: Vec<(f64, f64)>| Series::line(name, points);
     // The loop function on the analysis grid, one series per loop.
@@ -262,36 +264,36 @@ fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
             .collect()
     };
     let magnitude = of_l("|L|", |b| (b.omega.log10(), b.magnitude_dB));
-    draw(
+    drawn.push(draw(
         dir,
         "bode_magnitude.svg",
         "Loop gain |L| of the speed loop",
         "log10 omega [rad/s]",
         "|L| [dB]",
         &magnitude,
-    )?;
+    )?);
     let phase = of_l("arg L", |b| (b.omega.log10(), b.phase_deg));
-    draw(
+    drawn.push(draw(
         dir,
         "bode_phase.svg",
         "Loop phase arg L of the speed loop",
         "log10 omega [rad/s]",
         "arg L [deg]",
         &phase,
-    )?;
+    )?);
     let [s_locus, t_locus] = r.loci(200)?;
     let mut nichols = of_l("L", |b| (b.phase_deg, b.magnitude_dB));
     for (name, locus) in [("|S| = S_p", s_locus), ("|T| = T_p", t_locus)] {
         nichols.push(series(name, locus.iter().map(|p| (p.phase_deg, p.magnitude_dB)).collect()));
     }
-    draw(
+    drawn.push(draw(
         dir,
         "nichols.svg",
         "Nichols chart: L and the S_p, T_p loci",
         "arg L [deg]",
         "|L| [dB]",
         &nichols,
-    )?;
+    )?);
     let responses = [("step.svg", "Step response", 0), ("ramp.svg", "Ramp response", 1)];
     for (file, title, pick) in responses {
         let mut lines = Vec::new();
@@ -304,9 +306,9 @@ fn plots<P: PlantModel>(dir: &Path, r: &LoopReport<P>) -> Result<(), String> {
                 lines.push(series("reference", fine().map(|p| (p.t, p.r)).collect()));
             }
         }
-        draw(dir, file, title, "time [s]", "motor speed [rad/s]", &lines)?;
+        drawn.push(draw(dir, file, title, "time [s]", "motor speed [rad/s]", &lines)?);
     }
-    Ok(())
+    Ok(drawn)
 }
 
 fn draw(
@@ -316,6 +318,7 @@ fn draw(
     x: &str,
     y: &str,
     series: &[Series],
-) -> Result<(), String> {
-    draw_chart(&dir.join(file), &Chart::new(title, x, y, series))
+) -> Result<String, String> {
+    draw_chart(&dir.join(file), &Chart::new(title, x, y, series))?;
+    Ok(file.to_owned())
 }

@@ -13,6 +13,7 @@ use agv_models::envelope::{
 use agv_models::environment::Slope;
 use agv_models::robot::Robot;
 use agvsim_engine::observer::write_number;
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -162,8 +163,9 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
         draw_region(&o.out.join(&file), &title, region, o.cruise)?;
         files.push(file);
     }
-    print_table(o, &robot_label(&o.model, &robot), &rows);
-    println!(
+    let mut text = table(o, &robot_label(&o.model, &robot), &rows);
+    let _ = writeln!(
+        text,
         "{} load cases x 3 headings, {solves} solves: searched in {:.1} ms, {:.1} ms in all; \
          envelope.csv and {} SVGs (envelope_cart*_slope*_mu*.svg) in {}",
         regions.len(),
@@ -172,7 +174,9 @@ pub fn run(o: &EnvelopeOptions) -> Result<(), String> {
         files.len(),
         o.out.display()
     );
-    Ok(())
+    print!("{text}");
+    files.push("envelope.csv".to_owned());
+    crate::report::command_page(&o.out, "agvsim envelope", &text, &files)
 }
 
 fn robot_label(m: &ModelOptions, robot: &Robot) -> String {
@@ -262,14 +266,18 @@ fn write_csv(path: &Path, rows: &[Row], tolerance: f64) -> Result<(), String> {
     csv.flush().map_err(|e| fail(&e))
 }
 
-fn print_table(o: &EnvelopeOptions, robot: &str, rows: &[Row]) {
+/// The table of limits `agvsim envelope` prints (and its report holds).
+fn table(o: &EnvelopeOptions, robot: &str, rows: &[Row]) -> String {
     let g = &o.cart;
-    println!(
+    let mut text = String::new();
+    let _ = writeln!(
+        text,
         "safe envelope: {robot}; cruise {} m/s, turn radius {} m; cart mass centre {} m ahead, \
          {} m left of the hitch, I_Lzz {} kg m^2",
         o.cruise, o.radius, g.cart_x, g.cart_y, g.cart_inertia
     );
-    println!(
+    let _ = writeln!(
+        text,
         "limits by bisection on the exact inverse model to {} (in each limit's unit); turns: the \
          smaller of left and right; 0* unsafe even at zero, >={CAP} capped",
         o.tolerance
@@ -279,8 +287,9 @@ fn print_table(o: &EnvelopeOptions, robot: &str, rows: &[Row]) {
         "v_turn",
     ];
     let units = ["kg", "deg", "", "", "m/s^2", "m/s^2", "m/s^2", "rad/s^2", "m/s^2", "m/s"];
-    let line = |cells: &[String]| {
-        println!(
+    let line = |text: &mut String, cells: &[String]| {
+        let _ = writeln!(
+            text,
             "{:>6} {:>5} {:>4}  {:<8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}",
             cells[0],
             cells[1],
@@ -292,28 +301,32 @@ fn print_table(o: &EnvelopeOptions, robot: &str, rows: &[Row]) {
             cells[7],
             cells[8],
             cells[9]
-        )
+        );
     };
-    line(&header.map(str::to_owned));
-    line(&units.map(str::to_owned));
+    line(&mut text, &header.map(str::to_owned));
+    line(&mut text, &units.map(str::to_owned));
     for (i, r) in rows.iter().enumerate() {
         if i > 0 && r.orientation == Orientation::ALL[0] {
-            println!();
+            text.push('\n');
         }
         let l = &r.limits;
-        line(&[
-            r.cart_mass.to_string(),
-            r.slope_deg.to_string(),
-            r.mu.to_string(),
-            r.orientation.name().to_owned(),
-            show(l.accel_rest),
-            show(l.accel_cruise),
-            show(l.braking),
-            show(l.yaw_accel[0].min(l.yaw_accel[1])),
-            show(l.lateral_accel[0].min(l.lateral_accel[1])),
-            show(l.turn_speed[0].min(l.turn_speed[1])),
-        ]);
+        line(
+            &mut text,
+            &[
+                r.cart_mass.to_string(),
+                r.slope_deg.to_string(),
+                r.mu.to_string(),
+                r.orientation.name().to_owned(),
+                show(l.accel_rest),
+                show(l.accel_cruise),
+                show(l.braking),
+                show(l.yaw_accel[0].min(l.yaw_accel[1])),
+                show(l.lateral_accel[0].min(l.lateral_accel[1])),
+                show(l.turn_speed[0].min(l.turn_speed[1])),
+            ],
+        );
     }
+    text
 }
 
 /// A limit for the table: `0*` unsafe at zero, `>=100` capped.

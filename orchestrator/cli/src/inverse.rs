@@ -201,17 +201,18 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
         }
     }
     writer.flush()?;
-    plot(&o.out, &rows, 1.0 - model.margin)?;
+    let mut files = plot(&o.out, &rows, 1.0 - model.margin)?;
 
     let verdict = match first_unsafe {
         None => "safe at every sample".to_owned(),
         Some(t) => format!("UNSAFE from t = {t:.3} s"),
     };
-    println!("robot {}: {}", o.model.robot, hitch_line(&robot));
-    println!(
-        "{}: {duration:.3} s, {} samples; worst friction use left {:.4} at {:.3} s, right {:.4} at \
+    let text = format!(
+        "robot {}: {}\n{}: {duration:.3} s, {} samples; worst friction use left {:.4} at {:.3} s, right {:.4} at \
          {:.3} s (limit {}); min normal force {:.2} N ({}) at {:.3} s; peak |tau_m| {:.4} N m ({}) \
-         at {:.3} s; {verdict}; results in {}",
+         at {:.3} s; {verdict}; results in {}\n",
+        o.model.robot,
+        hitch_line(&robot),
         o.profile,
         times.len(),
         left_use.value,
@@ -227,11 +228,19 @@ pub fn run(o: &InverseOptions) -> Result<(), String> {
         torque.time,
         o.out.display()
     );
-    Ok(())
+    print!("{text}");
+    files.push("inverse.csv".to_owned());
+    crate::report::command_page(
+        &o.out,
+        &format!("agvsim inverse --profile {}", o.profile),
+        &text,
+        &files,
+    )
 }
 
-/// The five plots of `agvsim inverse` from the rows of `inverse.csv`.
-fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
+/// The five plots of `agvsim inverse` from the rows of `inverse.csv`; their
+/// file names.
+fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<Vec<String>, String> {
     let column = |name: &str| {
         1 + COLUMNS.iter().position(|c| *c == name).expect("the plots name columns of inverse.csv")
     };
@@ -285,5 +294,5 @@ fn plot(dir: &Path, rows: &[Vec<f64>], use_limit: f64) -> Result<(), String> {
         let chart = if *file == "path.svg" { chart.paths() } else { chart };
         plot::draw_chart(&dir.join(file), &chart)?;
     }
-    Ok(())
+    Ok(charts.iter().map(|c| c.0.to_owned()).collect())
 }

@@ -32,6 +32,11 @@ impl Page {
         let _ = writeln!(self.body, "<p>{}</p>", escape(text));
     }
 
+    /// `text` as the terminal shows it (monospaced, lines kept).
+    pub fn preformatted(&mut self, text: &str) {
+        let _ = writeln!(self.body, "<pre>{}</pre>", escape(text));
+    }
+
     /// A table of `header` (none if empty) and `rows` (cells as text).
     pub fn table(&mut self, header: &[&str], rows: &[Vec<String>]) {
         self.body.push_str("<table>\n");
@@ -102,7 +107,7 @@ const STYLE: &str = "body{font-family:sans-serif;max-width:1150px;margin:2em aut
 table{border-collapse:collapse;margin:0.5em 0 1.5em}\
 td,th{border:1px solid #ccc;padding:0.25em 0.6em;text-align:left;vertical-align:top}\
 th{background:#f3f3f3}figure{margin:1em 0}figure svg{max-width:100%;height:auto}\
-figcaption{color:#555;font-size:0.9em}.failed{color:#b00}";
+figcaption{color:#555;font-size:0.9em}pre{background:#f7f7f7;padding:0.8em;overflow-x:auto}";
 
 /// `text` safe inside HTML elements and attribute values.
 pub fn escape(text: &str) -> String {
@@ -117,6 +122,33 @@ pub fn escape(text: &str) -> String {
         }
     }
     out
+}
+
+/// A domain command's page (`agvsim inverse`, `envelope`, `design`): what
+/// it printed, then each SVG among `files` (names in `out`) inline and
+/// links to the others.
+pub fn command_page(
+    out: &Path,
+    title: &str,
+    printed: &str,
+    files: &[String],
+) -> Result<(), String> {
+    let mut page = Page::new(title);
+    page.paragraph(&format!("agvsim {}", agvsim_engine::VERSION));
+    page.heading("Summary");
+    page.preformatted(printed);
+    let (svgs, others): (Vec<&String>, Vec<&String>) =
+        files.iter().partition(|f| f.ends_with(".svg"));
+    if !svgs.is_empty() {
+        page.heading("Plots");
+        for f in svgs {
+            page.svg(&out.join(f), f)?;
+        }
+    }
+    page.heading("Files");
+    let others: Vec<&str> = others.iter().map(|f| f.as_str()).collect();
+    page.links(&others);
+    page.write(&out.join(REPORT))
 }
 
 /// `agvsim run`'s page: the system (components with the parameters it

@@ -56,3 +56,25 @@ parameters = { t_fail = 0.35 }
     // The failed step began at 0.3 s (three steps of 0.1 s, summed).
     assert!(html.contains("<td>0.3") && html.contains(" s of 1 s</td>"), "{html}");
 }
+
+#[test]
+fn the_domain_commands_write_their_report_too() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, svgs, file) in [
+        (vec!["inverse", "--profile", "test4"], 5, "inverse.csv"),
+        (vec!["design"], 5, "controller.toml"),
+    ] {
+        let out = dir.path().join(args[0]);
+        let mut all = args.clone();
+        all.extend(["--out", out.to_str().unwrap()]);
+        let o = common::agvsim(&all);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+        assert_eq!(html.matches("<svg").count(), svgs, "{args:?}");
+        assert!(html.contains(&format!("<a href=\"{file}\">")), "{args:?}");
+        // What the command printed is the page's summary.
+        let printed = String::from_utf8_lossy(&o.stdout).lines().next().unwrap().to_owned();
+        let escaped = printed.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+        assert!(html.contains(&escaped.replace('"', "&quot;")), "{args:?}: {printed}");
+    }
+}

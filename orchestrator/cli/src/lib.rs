@@ -3,7 +3,9 @@
 //!
 //! - [`run`]: `agvsim run` and `agvsim check`, through the engine, with
 //!   the progress bar; [`plot`] draws the plots (the engine hands it the
-//!   rows it collected) and the domain commands' charts;
+//!   rows it collected) and the domain commands' charts; [`sweep`]:
+//!   `agvsim sweep`, families of runs in parallel; [`interrupt`]: the
+//!   signals both stop on;
 //! - the domain commands, on [`agv_models`] directly, without FMUs:
 //!   [`inverse`] (`agvsim inverse`, the inverse dynamics along a profile),
 //!   [`envelope`] (`agvsim envelope`, the safe limits), [`design`]
@@ -13,7 +15,9 @@
 pub mod design;
 pub mod envelope;
 pub mod fit;
+pub mod interrupt;
 pub mod inverse;
 pub mod options;
 pub mod plot;
 pub mod run;
+pub mod sweep;

@@ -1,7 +1,7 @@
 //! `agvsim`: the command line, parsed by clap and handed to the commands.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use agvsim::{design, envelope, fit, inverse, run};
+use agvsim::{design, envelope, fit, inverse, run, sweep};
 use agvsim_engine::load::{self, Overrides};
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -108,6 +108,9 @@ enum Command {
     /// Transmission friction lines from lifted-wheel tests (ch. 6.1, eq.
     /// 6.4): DIR/friction.toml (robot-file tables) and DIR/friction.svg.
     Fit(fit::FitOptions),
+    /// Runs the cases of a sweep file in parallel: DIR/runs.csv (one row
+    /// per run: swept values, metrics, verdict), DIR/sweep.json, plots.
+    Sweep(sweep::SweepOptions),
 }
 
 /// The system at `path` with `overrides`, its error as text.
@@ -145,6 +148,10 @@ fn main() -> ExitCode {
         }
         Command::Design(options) => design::run(&options),
         Command::Fit(options) => fit::run(&options),
+        Command::Sweep(options) => match sweep::command(&options) {
+            Ok(code) => return code,
+            Err(e) => Err(e),
+        },
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,6 @@
 //! `agvsim run` and `agvsim check`: a system through the engine, with a
 //! progress bar and the plots its description asks for.
+use crate::interrupt::Interrupt;
 use crate::plot;
 use agvsim_engine::execution::{Execution, Outcome, RunError, RunReport};
 use agvsim_engine::load::{self, Overrides};
@@ -10,8 +11,6 @@ use agvsim_engine::validate;
 use fmi2::schema::VariableType;
 use std::path::Path;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// The results' name in the output directory.
@@ -135,36 +134,6 @@ pub fn run(
             }
             Ok(ExitCode::SUCCESS)
         }
-    }
-}
-
-/// SIGINT and SIGTERM, caught for a run: the first sets `flag` (the
-/// execution stops at the end of its step) and records which it was; a
-/// second one, while the first is being handled, ends the process at once.
-struct Interrupt {
-    flag: Arc<AtomicBool>,
-    signal: Arc<AtomicUsize>,
-}
-
-impl Interrupt {
-    fn register() -> Result<Self, String> {
-        use signal_hook::{consts, flag};
-        let this = Self { flag: Arc::default(), signal: Arc::default() };
-        let fail = |e: std::io::Error| format!("catching signals: {e}");
-        for sig in [consts::SIGINT, consts::SIGTERM] {
-            // In this order: the shutdown sees the flag as the signal before set it.
-            flag::register_conditional_shutdown(sig, 128 + sig, this.flag.clone()).map_err(fail)?;
-            flag::register_usize(sig, this.signal.clone(), sig as usize).map_err(fail)?;
-            flag::register(sig, this.flag.clone()).map_err(fail)?;
-        }
-        Ok(this)
-    }
-
-    /// The signal that interrupted the run, and the exit code it gives.
-    fn received(&self) -> (&'static str, u8) {
-        let sig = self.signal.load(Ordering::Relaxed) as i32;
-        let name = if sig == signal_hook::consts::SIGTERM { "SIGTERM" } else { "SIGINT" };
-        (name, u8::try_from(128 + sig).unwrap_or(1))
     }
 }
 

@@ -88,19 +88,6 @@ pub fn apply(sweep: &Sweep, base: &System, values: &[Value]) -> Result<System, S
     Ok(system)
 }
 
-/// Whether a component's FMU says it can be instantiated only once per
-/// process (the case must then run in a worker process).
-pub fn needs_own_process(sweep: &Sweep, base: &System, case: &Case) -> Result<bool, String> {
-    let system = apply(sweep, base, &case.values)?;
-    let plan = validate::plan(&system).map_err(|e| e.to_string())?;
-    Ok((0..plan.components.len()).any(|i| {
-        plan.description(i)
-            .co_simulation
-            .as_ref()
-            .is_some_and(|cs| cs.can_be_instantiated_only_once_per_process)
-    }))
-}
-
 /// Where a kept case's results.csv goes.
 pub fn results_path(out: &Path, index: usize) -> PathBuf {
     out.join("runs").join(index.to_string()).join("results.csv")

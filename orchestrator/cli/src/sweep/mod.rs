@@ -123,31 +123,43 @@ pub fn command(options: &SweepOptions) -> Result<ExitCode, String> {
         println!("{}", serde_json::to_string(&outcome).map_err(|e| e.to_string())?);
         return Ok(ExitCode::SUCCESS);
     }
-    check_first(&sweep, &base, &all)?;
+    let once = check_first(&sweep, &base, &all)?;
     let jobs =
         options.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if jobs == 0 {
         return Err("--jobs must be at least 1".to_owned());
     }
-    let isolate = options.processes || case::needs_own_process(&sweep, &base, &all[0])?;
+    let isolate = match (options.processes, once) {
+        (true, _) => true,
+        (false, Some(fmu)) => {
+            eprintln!("agvsim: each case runs in a worker process: {fmu} can be instantiated only once per process");
+            true
+        }
+        (false, None) => false,
+    };
     let settings = pool::Settings { jobs, isolate, resume: options.resume, quiet: options.quiet };
     let shard_text = shard.map(|(i, n)| format!("{i}/{n}"));
     pool::run(&sweep, &base, &all, &mine, &options.out, shard_text, &settings)
 }
 
 /// The first case planned, so that a dimension or a metric naming what the
-/// system does not have is refused before any case runs.
+/// system does not have is refused before any case runs; and the FMU (its
+/// model identifier) of a component that can be instantiated only once per
+/// process, if there is one: the cases must then run in worker processes.
 fn check_first(
     sweep: &Sweep,
     base: &agvsim_engine::system::System,
     all: &[Case],
-) -> Result<(), String> {
+) -> Result<Option<String>, String> {
     let first =
         all.first().ok_or_else(|| format!("{}: the sweep has no case", sweep.file.display()))?;
     let system = case::apply(sweep, base, &first.values)?;
     let plan = agvsim_engine::validate::plan(&system).map_err(|e| e.to_string())?;
     metrics::MetricObserver::new(&sweep.metrics, &plan.column_names())?;
-    Ok(())
+    Ok((0..plan.components.len()).find_map(|i| {
+        let cs = plan.description(i).co_simulation.as_ref()?;
+        cs.can_be_instantiated_only_once_per_process.then(|| cs.model_identifier.clone())
+    }))
 }
 
 /// A case as `--list` prints it: index, hash and the settings by

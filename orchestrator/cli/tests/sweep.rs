@@ -1,0 +1,510 @@
+//! `agvsim sweep` on the test units: the swept values reach the runs
+//! (final values against the analytic solution), the samplers draw what
+//! they promise, failures are recorded and the sweep goes on, and resume,
+//! shards, merge, worker processes and Ctrl-C keep runs.csv whole.
+mod common;
+
+use common::{agvsim, fmu, stderr};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// FirstOrder alone (x' = -k x, y = x), 1 s in steps of 10 ms.
+const FIRST_ORDER: &str = r#"[experiment]
+stop = 1.0
+step = 0.01
+[components.src]
+fmu = "{FirstOrder}"
+"#;
+
+/// A temporary directory with `system.toml` (`{Name}` replaced by the FMU's
+/// path) and `sweep.toml`.
+fn sweep_dir(system: &str, sweep: &str) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = system.to_owned();
+    for id in ["FirstOrder", "Gain", "Failing"] {
+        text = text.replace(&format!("{{{id}}}"), &fmu(id));
+    }
+    std::fs::write(dir.path().join("system.toml"), text).unwrap();
+    let path = dir.path().join("sweep.toml");
+    std::fs::write(&path, sweep).unwrap();
+    (dir, path)
+}
+
+/// `agvsim sweep FILE --out DIR --quiet` plus `extra`.
+fn sweep(file: &Path, out: &Path, extra: &[&str]) -> Output {
+    let mut args = vec!["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"];
+    args.extend_from_slice(extra);
+    agvsim(&args)
+}
+
+/// runs.csv as rows of fields by column name.
+fn runs(out: &Path) -> Vec<HashMap<String, String>> {
+    let mut reader = csv::Reader::from_path(out.join("runs.csv")).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(str::to_owned).collect();
+    (reader.records())
+        .map(|r| header.iter().cloned().zip(r.unwrap().iter().map(str::to_owned)).collect())
+        .collect()
+}
+
+fn number(row: &HashMap<String, String>, key: &str) -> f64 {
+    row[key].parse().unwrap_or_else(|_| panic!("{key} = {:?} in {row:?}", row[key]))
+}
+
+fn json(out: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap()
+}
+
+/// The `--list` lines as JSON.
+fn list(file: &Path, extra: &[&str]) -> Vec<serde_json::Value> {
+    let mut args = vec!["sweep", file.to_str().unwrap(), "--list"];
+    args.extend_from_slice(extra);
+    let out = agvsim(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+/// The `value`s of dimension `i` over the listed cases.
+fn listed(cases: &[serde_json::Value], i: usize) -> Vec<f64> {
+    cases.iter().map(|c| c["settings"][i]["value"].as_f64().unwrap()).collect()
+}
+
+/// A file's text without the column `wall_s` (runs.csv) or key `wall_s`.
+fn without_timing(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    if path.extension().unwrap() == "json" {
+        return text.lines().filter(|l| !l.contains("\"wall_s\"")).collect::<Vec<_>>().join("\n");
+    }
+    // wall_s is the last column and never quoted.
+    text.lines().map(|l| &l[..l.rfind(',').unwrap()]).collect::<Vec<_>>().join("\n")
+}
+
+const GRID: &str = r#"system = "system.toml"
+require = ["y_end < 0.3"]
+
+[[dimension]]
+variable = "src.k"
+values = [0.5, 1.0, 2.5]
+
+[[dimension]]
+variable = "src.x0"
+values = [1, 3]
+
+[[dimension]]
+experiment = "stop"
+values = [0.5, 1.2]
+
+[[metric]]
+name = "y_end"
+final = "src.y"
+
+[[metric]]
+name = "y_min"
+min = "src.y"
+
+[[metric]]
+name = "above"
+holds = "src.y > 0.4"
+"#;
+
+#[test]
+fn a_grid_crosses_its_dimensions_and_the_final_values_are_the_analytic_ones() {
+    let (dir, file) = sweep_dir(FIRST_ORDER, GRID);
+    let out = dir.path().join("out");
+    let o = sweep(&file, &out, &["--jobs", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = runs(&out);
+    assert_eq!(rows.len(), 12);
+    let mut seen = Vec::new();
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(number(r, "index"), i as f64);
+        let (k, x0, stop) = (number(r, "src.k"), number(r, "src.x0"), number(r, "stop"));
+        seen.push((k, x0, stop));
+        // x(t) = x0 exp(-k t), integrated exactly by the unit.
+        let end = x0 * (-k * stop).exp();
+        assert!((number(r, "y_end") - end).abs() < 1e-12, "{r:?}");
+        assert_eq!(number(r, "y_min"), number(r, "y_end"), "a decay is least at its end");
+        assert!((number(r, "y_min.t") - stop).abs() < 1e-9, "{r:?}");
+        // y > 0.4 until ln(x0 / 0.4) / k, counted per 10 ms interval.
+        let holds = ((x0 / 0.4_f64).ln() / k).clamp(0.0, stop);
+        assert!((number(r, "above") - holds).abs() <= 0.01 + 1e-9, "{r:?}: {holds}");
+        assert_eq!(r["status"], "completed");
+        assert_eq!(r["verdict"], if end < 0.3 { "pass" } else { "fail" }, "{r:?}");
+        assert_eq!(r["violated"], if end < 0.3 { "" } else { "y_end < 0.3" });
+        assert_eq!(r["hash"].len(), 16);
+    }
+    // The first dimension varies slowest.
+    assert_eq!(seen[0], (0.5, 1.0, 0.5));
+    assert_eq!(seen[1], (0.5, 1.0, 1.2));
+    assert_eq!(seen[2], (0.5, 3.0, 0.5));
+    assert_eq!(seen[11], (2.5, 3.0, 1.2));
+    let s = json(&out);
+    let passed = rows.iter().filter(|r| r["verdict"] == "pass").count();
+    assert_eq!(s["passed"], passed);
+    assert_eq!(s["failed"], 12 - passed);
+    assert_eq!(
+        (s["errored"].as_u64(), s["cases"].as_u64(), s["runs"].as_u64()),
+        (Some(0), Some(12), Some(12))
+    );
+    assert_eq!(s["agvsim"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(s["sweep"]["text"], GRID);
+    // Zipped, k and x0 vary together: 3 pairs.
+    let zipped = GRID
+        .replace("values = [1, 3]", "values = [1, 3, 5]\nzip = \"a\"")
+        .replace("values = [0.5, 1.0, 2.5]", "values = [0.5, 1.0, 2.5]\nzip = \"a\"");
+    let (_d, file) = sweep_dir(FIRST_ORDER, &zipped);
+    let cases = list(&file, &[]);
+    assert_eq!(cases.len(), 6);
+    assert_eq!(
+        (listed(&cases, 0), listed(&cases, 1)),
+        (vec![0.5, 0.5, 1.0, 1.0, 2.5, 2.5], vec![1.0, 1.0, 3.0, 3.0, 5.0, 5.0])
+    );
+}
+
+#[test]
+fn a_latin_hypercube_has_one_sample_per_stratum_in_each_dimension() {
+    let n = 20;
+    let text = format!(
+        "system = \"system.toml\"\nseed = 3\n[[dimension]]\nvariable = \"src.k\"\nuniform = [2.0, 4.0]\nsamples = {n}\nlatin = true\nzip = \"l\"\n\
+         [[dimension]]\nvariable = \"src.x0\"\nlog_uniform = [1.0, 100.0]\nsamples = {n}\nlatin = true\nzip = \"l\"\n\
+         [[dimension]]\nvariable = \"src.g\"\nnormal = [0.0, 1.0]\nsamples = {n}\nlatin = true\nzip = \"l\"\n"
+    );
+    let (_d, file) = sweep_dir(FIRST_ORDER, &text);
+    let cases = list(&file, &[]);
+    assert_eq!(cases.len(), n);
+    let strata = |values: Vec<f64>, to_unit: &dyn Fn(f64) -> f64| {
+        let mut s: Vec<usize> =
+            values.iter().map(|&v| (to_unit(v) * n as f64).floor() as usize).collect();
+        s.sort();
+        s
+    };
+    let all: Vec<usize> = (0..n).collect();
+    assert_eq!(strata(listed(&cases, 0), &|k| (k - 2.0) / 2.0), all);
+    assert_eq!(strata(listed(&cases, 1), &|x| x.log10() / 2.0), all);
+    // The normal's strata through its CDF, Phi(z) = (1 + erf(z / sqrt 2)) / 2;
+    // erf by Abramowitz & Stegun 7.1.26 (|error| < 1.5e-7).
+    let phi = |z: f64| {
+        let x = z.abs() / 2f64.sqrt();
+        let t = 1.0 / (1.0 + 0.3275911 * x);
+        let poly = t
+            * (0.254829592
+                + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
+        let erf = 1.0 - poly * (-x * x).exp();
+        0.5 * (1.0 + erf.copysign(z))
+    };
+    assert_eq!(strata(listed(&cases, 2), &phi), all);
+    // Not the identity pairing: the strata are shuffled apart per dimension.
+    let pairs: Vec<(usize, usize)> = (listed(&cases, 0).iter().zip(listed(&cases, 1)))
+        .map(|(k, x)| {
+            (((k - 2.0) / 2.0 * n as f64) as usize, (x.log10() / 2.0 * n as f64) as usize)
+        })
+        .collect();
+    assert!(pairs.iter().any(|(a, b)| a != b), "{pairs:?}");
+}
+
+#[test]
+fn seeded_random_samples_are_reproducible_and_have_the_right_moments() {
+    let text = |seed: u64| {
+        format!(
+            "system = \"system.toml\"\nseed = {seed}\n[[dimension]]\nvariable = \"src.k\"\nnormal = [3.0, 2.0]\nsamples = 4000\nzip = \"r\"\n\
+             [[dimension]]\nvariable = \"src.x0\"\nuniform = [2.0, 4.0]\nsamples = 4000\nzip = \"r\"\n"
+        )
+    };
+    let (_d, file) = sweep_dir(FIRST_ORDER, &text(11));
+    let first = list(&file, &[]);
+    assert_eq!(first, list(&file, &[]), "the same seed gives the same cases");
+    let moments = |v: &[f64]| {
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (v.len() - 1) as f64;
+        (mean, var.sqrt())
+    };
+    // Standard errors over 4000 samples: normal mean 0.032, sd 0.022;
+    // uniform mean 0.009 (sd 2/sqrt 12 = 0.577).
+    let (mean, sd) = moments(&listed(&first, 0));
+    assert!((mean - 3.0).abs() < 0.13 && (sd - 2.0).abs() < 0.09, "{mean} {sd}");
+    let u = listed(&first, 1);
+    let (mean, sd) = moments(&u);
+    assert!((mean - 3.0).abs() < 0.04 && (sd - 0.5774).abs() < 0.02, "{mean} {sd}");
+    assert!(u.iter().all(|x| (2.0..4.0).contains(x)));
+    let (_d2, other) = sweep_dir(FIRST_ORDER, &text(12));
+    assert_ne!(listed(&list(&other, &[]), 0), listed(&first, 0), "another seed, other samples");
+}
+
+/// FirstOrder into Failing, which fails on the first step past t_fail.
+const FAILING: &str = r#"[experiment]
+stop = 1.0
+step = 0.1
+[components.src]
+fmu = "{FirstOrder}"
+[components.fail]
+fmu = "{Failing}"
+connections = ["src.y -> fail.u"]
+"#;
+
+#[test]
+fn a_failing_case_is_recorded_with_its_error_and_the_others_complete() {
+    let text = "system = \"system.toml\"\nkeep = \"failed\"\n[[dimension]]\nvariable = \"fail.t_fail\"\nvalues = [5.0, 0.45, 2.0]\n[[metric]]\nname = \"u_end\"\nfinal = \"fail.y\"\n";
+    let (dir, file) = sweep_dir(FAILING, text);
+    let out = dir.path().join("out");
+    let o = sweep(&file, &out, &["--jobs", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = runs(&out);
+    assert_eq!(rows.len(), 3);
+    assert_eq!(
+        [&rows[0]["status"], &rows[1]["status"], &rows[2]["status"]],
+        ["completed", "failed", "completed"]
+    );
+    assert_eq!(rows[1]["verdict"], "error");
+    assert!(rows[1]["error"].contains("component 'fail' failed at t = 0.4 s"), "{:?}", rows[1]);
+    // The rows up to the failure are the metric's: y = exp(-t) at 0.4 s.
+    assert!((number(&rows[1], "u_end") - (-0.4f64).exp()).abs() < 1e-12, "{:?}", rows[1]);
+    assert!((number(&rows[0], "u_end") - (-1.0f64).exp()).abs() < 1e-12);
+    let s = json(&out);
+    assert_eq!((s["passed"].as_u64(), s["errored"].as_u64()), (Some(2), Some(1)));
+    // keep = "failed": only the failed case's results.csv stays.
+    assert!(out.join("runs/1/results.csv").exists());
+    assert!(!out.join("runs/0").exists() && !out.join("runs/2").exists());
+}
+
+#[test]
+fn resume_runs_only_the_cases_missing_from_runs_csv() {
+    let (dir, file) = sweep_dir(FIRST_ORDER, GRID);
+    let out = dir.path().join("out");
+    assert!(sweep(&file, &out, &[]).status.success());
+    let full = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    let lines: Vec<&str> = full.lines().collect();
+    // Keep cases 0-4, case 2 with a stale hash (an edited input).
+    let mut partial: Vec<String> = lines[..6].iter().map(|l| l.to_string()).collect();
+    let hash = runs(&out)[2]["hash"].clone();
+    partial[3] = partial[3].replace(&hash, "0000000000000000");
+    let mut marked: Vec<String> =
+        partial.iter().map(|l| format!("{},9.999", &l[..l.rfind(',').unwrap()])).collect();
+    marked[0] = partial[0].clone();
+    std::fs::write(out.join("runs.csv"), marked[..].join("\n") + "\n").unwrap();
+    let refused = sweep(&file, &out, &[]);
+    assert!(
+        !refused.status.success() && stderr(&refused).contains("--resume"),
+        "{}",
+        stderr(&refused)
+    );
+    let o = sweep(&file, &out, &["--resume"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = runs(&out);
+    assert_eq!(rows.len(), 12);
+    // The kept rows are the marked ones, the stale one was run again.
+    let wall: Vec<&str> = rows.iter().map(|r| r["wall_s"].as_str()).collect();
+    assert_eq!(wall[..5].iter().filter(|w| **w == "9.999").count(), 4, "{wall:?}");
+    assert_ne!(wall[2], "9.999");
+    assert!(wall[5..].iter().all(|w| *w != "9.999"));
+    assert_eq!(rows[2]["hash"], hash);
+    assert_eq!(without_timing(&out.join("runs.csv")), {
+        let tmp = dir.path().join("full.csv");
+        std::fs::write(&tmp, &full).unwrap();
+        without_timing(&tmp)
+    });
+}
+
+#[test]
+fn shards_merged_equal_the_whole_sweep_apart_from_timing() {
+    let (dir, file) = sweep_dir(FIRST_ORDER, GRID);
+    let d = dir.path();
+    for (extra, name) in
+        [(vec![], "whole"), (vec!["--shard", "0/2"], "s0"), (vec!["--shard", "1/2"], "s1")]
+    {
+        let o = sweep(&file, &d.join(name), &extra);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let indices: Vec<f64> = runs(&d.join("s1")).iter().map(|r| number(r, "index")).collect();
+    assert_eq!(indices, [1.0, 3.0, 5.0, 7.0, 9.0, 11.0]);
+    let listed: Vec<u64> =
+        list(&file, &["--shard", "1/2"]).iter().map(|c| c["index"].as_u64().unwrap()).collect();
+    assert_eq!(listed, [1, 3, 5, 7, 9, 11]);
+    let merged = d.join("merged");
+    let o = agvsim(&[
+        "sweep",
+        "merge",
+        d.join("s1").to_str().unwrap(),
+        d.join("s0").to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["runs.csv", "sweep.json"] {
+        assert_eq!(
+            without_timing(&merged.join(f)),
+            without_timing(&d.join("whole").join(f)),
+            "{f}"
+        );
+    }
+    // Another sweep's shard is refused, naming both directories.
+    let other = file.with_file_name("other.toml");
+    std::fs::write(&other, GRID.replace("[0.5, 1.2]", "[0.5, 1.3]")).unwrap();
+    assert!(sweep(&other, &d.join("o1"), &["--shard", "1/2"]).status.success());
+    let o = agvsim(&[
+        "sweep",
+        "merge",
+        d.join("s0").to_str().unwrap(),
+        d.join("o1").to_str().unwrap(),
+        "--out",
+        d.join("bad").to_str().unwrap(),
+    ]);
+    let e = stderr(&o);
+    assert!(!o.status.success());
+    assert!(e.contains(&format!("{} holds sweep", d.join("s0").display())), "{e}");
+    assert!(e.contains(&format!("but {} holds sweep", d.join("o1").display())), "{e}");
+}
+
+#[test]
+fn worker_processes_give_the_rows_of_in_process_cases() {
+    let (dir, file) = sweep_dir(FIRST_ORDER, GRID);
+    let d = dir.path();
+    assert!(sweep(&file, &d.join("threads"), &[]).status.success());
+    let o = sweep(&file, &d.join("processes"), &["--processes", "--jobs", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        without_timing(&d.join("processes/runs.csv")),
+        without_timing(&d.join("threads/runs.csv"))
+    );
+    // An FMU that says it can be instantiated once per process sends every case to a worker.
+    let once = d.join("OnceFirstOrder.fmu");
+    common::zipped::repackage(&fmu("FirstOrder"), &once, |md| {
+        md.replace(
+            "canBeInstantiatedOnlyOncePerProcess=\"false\"",
+            "canBeInstantiatedOnlyOncePerProcess=\"true\"",
+        )
+    });
+    let system = std::fs::read_to_string(d.join("system.toml"))
+        .unwrap()
+        .replace(&fmu("FirstOrder"), once.to_str().unwrap());
+    std::fs::write(d.join("system.toml"), system).unwrap();
+    let o = sweep(&file, &d.join("once"), &["--jobs", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("each case runs in a worker process: FirstOrder can be instantiated only once per process"), "{}", stderr(&o));
+    assert_eq!(
+        without_timing(&d.join("once/runs.csv")),
+        without_timing(&d.join("threads/runs.csv"))
+    );
+}
+
+/// `sweep` refuses `text` with an error containing each of `needles`.
+fn refused(text: &str, needles: &[&str]) {
+    let (dir, file) = sweep_dir(FIRST_ORDER, text);
+    let o = sweep(&file, &dir.path().join("out"), &[]);
+    assert!(!o.status.success());
+    for n in needles {
+        assert!(stderr(&o).contains(n), "{n:?} not in {}", stderr(&o));
+    }
+    assert!(!dir.path().join("out/runs.csv").exists());
+}
+
+#[test]
+fn bad_sweep_files_are_refused_naming_the_file_the_line_and_the_key() {
+    let head = "system = \"system.toml\"\n[[dimension]]\n";
+    refused(
+        &format!("{head}variable = \"src.k\"\nvalues = [1.0]\nstep = 3\n"),
+        &["sweep.toml:5:", "unknown field `step`"],
+    );
+    refused(
+        &format!("{head}variable = \"src.kk\"\nvalues = [1.0]\n"),
+        &["sweep.toml:2:", "src.kk"],
+    );
+    refused(
+        &format!("{head}variable = \"nope.k\"\nvalues = [1.0]\n"),
+        &["sweep.toml:2:", "dimension 'nope.k'", "no component 'nope'"],
+    );
+    refused(
+        &format!("{head}variable = \"src.k\"\nvalues = [1.0, 2.0]\nzip = \"z\"\n[[dimension]]\nvariable = \"src.x0\"\nvalues = [1.0]\nzip = \"z\"\n"),
+        &["sweep.toml:6:", "dimension 'src.x0' (zip = \"z\") has 1 values, 'src.k' of the same zip has 2"],
+    );
+    refused(
+        &format!("{head}variable = \"src.k\"\nuniform = [1.0, 2.0]\n"),
+        &["sweep.toml:2:", "samples = N"],
+    );
+    refused(&format!("{head}variable = \"src.k\"\nvalues = [1.0]\n[[metric]]\nname = \"m\"\nfinal = \"src.z\"\n"), &["sweep.toml:5:", "metric 'm'", "'src.z' is not a recorded variable"]);
+    refused(
+        &format!("require = [\"q < 1\"]\n{head}variable = \"src.k\"\nvalues = [1.0]\n"),
+        &["sweep.toml:1:", "no metric 'q'"],
+    );
+    refused(
+        &format!("keep = \"some\"\n{head}variable = \"src.k\"\nvalues = [1.0]\n"),
+        &["sweep.toml:1:", "keep = \"some\""],
+    );
+}
+
+#[test]
+fn sigint_stops_after_the_cases_in_flight_keeping_every_row_and_resume_finishes() {
+    // Eight cases of about 0.3 s each (1e-4 s steps over 30 s), one at a time.
+    let system = FIRST_ORDER.replace("stop = 1.0\nstep = 0.01", "stop = 30.0\nstep = 1e-4");
+    let text = "system = \"system.toml\"\n[[dimension]]\nvariable = \"src.k\"\nvalues = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]\n[[metric]]\nname = \"y_end\"\nfinal = \"src.y\"\n";
+    let (dir, file) = sweep_dir(&system, text);
+    let out = dir.path().join("out");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_agvsim"))
+        .args([
+            "sweep",
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+            "--jobs",
+            "1",
+        ])
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let began = Instant::now();
+    while std::fs::read_to_string(out.join("runs.csv")).map_or(0, |t| t.lines().count()) < 2 {
+        assert!(began.elapsed() < Duration::from_secs(60), "no row");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    assert!(Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let rows = runs(&out);
+    assert!((1..8).contains(&rows.len()), "{} rows", rows.len());
+    for r in &rows {
+        let k = number(r, "src.k");
+        assert!((number(r, "y_end") - (-k * 30.0).exp()).abs() < 1e-12, "{r:?}");
+    }
+    assert_eq!(json(&out)["not_run"].as_u64(), Some(8 - rows.len() as u64));
+    let o = sweep(&file, &out, &["--resume"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(runs(&out).len(), 8);
+    assert_eq!(json(&out)["not_run"].as_u64(), Some(0));
+}
+
+#[test]
+fn a_robot_quantity_is_swept_in_every_unit_that_has_it() {
+    // FirstOrder and Gain both have output.bias; the robot file binds it to both.
+    let system = format!("robot = \"robot.toml\"\n{FIRST_ORDER}[components.gain]\nfmu = \"{{Gain}}\"\nparameters = {{ K = 2.0 }}\nconnections = [\"src.y -> gain.u\"]\n");
+    let text = "system = \"system.toml\"\n[[dimension]]\nrobot = \"output.bias\"\nvalues = [0.5, -2.0]\n[[metric]]\nname = \"src_end\"\nfinal = \"src.y\"\n[[metric]]\nname = \"gain_end\"\nfinal = \"gain.y\"\n";
+    let (dir, file) = sweep_dir(&system, text);
+    std::fs::write(dir.path().join("robot.toml"), "[output]\nbias = 0.0\n").unwrap();
+    let out = dir.path().join("out");
+    let o = sweep(&file, &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = runs(&out);
+    for (r, bias) in rows.iter().zip([0.5, -2.0]) {
+        assert_eq!(number(r, "robot.output.bias"), bias);
+        let y = (-1.0f64).exp() + bias;
+        assert!((number(r, "src_end") - y).abs() < 1e-12, "{r:?}");
+        assert!((number(r, "gain_end") - (2.0 * y + bias)).abs() < 1e-12, "{r:?}");
+    }
+    let missing = text.replace("output.bias", "output.gain");
+    std::fs::write(&file, missing).unwrap();
+    let o = sweep(&file, &dir.path().join("out2"), &[]);
+    assert!(
+        stderr(&o).contains("sweep.toml:2: dimension 'robot.output.gain': the robot file"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stderr(&o).contains("has no quantity 'output.gain'"), "{}", stderr(&o));
+}

@@ -508,3 +508,31 @@ fn a_robot_quantity_is_swept_in_every_unit_that_has_it() {
     );
     assert!(stderr(&o).contains("has no quantity 'output.gain'"), "{}", stderr(&o));
 }
+
+#[test]
+fn the_declared_plots_are_drawn_and_a_plot_of_an_unknown_column_is_refused() {
+    let text = format!(
+        "{GRID}[[plot]]\nfile = \"scatter.svg\"\nscatter = [\"src.k\", \"y_end\"]\n[[plot]]\nfile = \"lines.svg\"\nscatter = [\"src.k\", \"y_end\", \"stop\"]\n\
+         [[plot]]\nfile = \"map.svg\"\nheatmap = [\"src.k\", \"stop\", \"y_end\"]\n[[plot]]\nfile = \"hist/y.svg\"\nhistogram = \"y_end\"\n"
+    );
+    // Only the map's two dimensions vary.
+    let text = text.replace("values = [1, 3]", "values = [3]");
+    let (dir, file) = sweep_dir(FIRST_ORDER, &text);
+    let out = dir.path().join("out");
+    let o = sweep(&file, &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("warning"), "{}", stderr(&o));
+    for f in ["scatter.svg", "lines.svg", "map.svg", "hist/y.svg"] {
+        let svg = std::fs::read_to_string(out.join(f)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{f}");
+    }
+    // The heat map: 3 x 2 cells, each failed one framed in red (4 px).
+    let map = std::fs::read_to_string(out.join("map.svg")).unwrap();
+    let failed = runs(&out).iter().filter(|r| r["verdict"] == "fail").count();
+    assert!(failed > 0 && failed < 6, "{failed} failed");
+    assert_eq!(map.matches("stroke=\"#D22828\"").count(), failed);
+    refused(
+        &text.replace("histogram = \"y_end\"", "histogram = \"y_end2\""),
+        &["plot hist/y.svg: no column 'y_end2'"],
+    );
+}

@@ -11,10 +11,68 @@
 //! - `histogram = column`: Sturges' number of bins over the runs that have
 //!   a value, stacked by verdict.
 use super::output::Row;
-use super::spec::{PlotKind, Sweep, SweepPlot};
+use super::spec::Sweep;
 use crate::plot::{draw_chart, Chart, Series};
+use agvsim_engine::system::Location;
 use plotters::prelude::*;
+use serde::Deserialize;
 use std::path::Path;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlotKind {
+    Scatter,
+    Heatmap,
+    Histogram,
+}
+
+/// A plot of runs.csv's columns, drawn into DIR when the sweep ends.
+#[derive(Debug, Clone)]
+pub struct SweepPlot {
+    pub file: String,
+    pub kind: PlotKind,
+    /// Column names: scatter x, y (and an optional series column); heat
+    /// map x, y, value; histogram the column.
+    pub columns: Vec<String>,
+    pub at: Location,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawPlot {
+    file: String,
+    scatter: Option<Vec<String>>,
+    heatmap: Option<[String; 3]>,
+    histogram: Option<String>,
+}
+
+/// Checks a `[[plot]]` table against runs.csv's `columns`.
+pub(super) fn parse(p: RawPlot, columns: &[String], at: Location) -> Result<SweepPlot, String> {
+    let (kind, names) = match (p.scatter, p.heatmap, p.histogram) {
+        (Some(s), None, None) if (2..=3).contains(&s.len()) => (PlotKind::Scatter, s),
+        (Some(_), None, None) => {
+            return Err(format!("plot {}: scatter = [x, y] or [x, y, series]", p.file))
+        }
+        (None, Some(h), None) => (PlotKind::Heatmap, h.to_vec()),
+        (None, None, Some(h)) => (PlotKind::Histogram, vec![h]),
+        _ => {
+            return Err(format!(
+                "plot {}: give exactly one of scatter, heatmap or histogram",
+                p.file
+            ))
+        }
+    };
+    if let Some(unknown) = names.iter().find(|n| !columns.contains(n)) {
+        return Err(format!(
+            "plot {}: no column '{unknown}' (dimensions and metrics: {})",
+            p.file,
+            columns.join(", ")
+        ));
+    }
+    if !p.file.ends_with(".svg") || p.file.contains("..") || Path::new(&p.file).is_absolute() {
+        return Err(format!("plot {}: expected a .svg file inside the output directory", p.file));
+    }
+    Ok(SweepPlot { file: p.file, kind, columns: names, at })
+}
 
 const SIZE: (u32, u32) = (900, 540);
 const PASS: RGBColor = RGBColor(30, 150, 60);

@@ -7,6 +7,7 @@
 //! are checked against the system later, when it is planned
 //! ([`super::case`]); the [`Location`]s kept here name the file's lines.
 use super::metrics::{Condition, Metric, MetricKind};
+use super::plots::{self, SweepPlot};
 use agvsim_engine::system::{Location, Value};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -102,24 +103,6 @@ pub struct Requirement {
     pub at: Location,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PlotKind {
-    Scatter,
-    Heatmap,
-    Histogram,
-}
-
-/// A plot of runs.csv's columns, drawn into DIR when the sweep ends.
-#[derive(Debug, Clone)]
-pub struct SweepPlot {
-    pub file: String,
-    pub kind: PlotKind,
-    /// Column names: scatter x, y (and an optional series column); heat
-    /// map x, y, value; histogram the column.
-    pub columns: Vec<String>,
-    pub at: Location,
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSweep {
@@ -137,7 +120,7 @@ struct RawSweep {
     #[serde(default)]
     require: Vec<Spanned<String>>,
     #[serde(default)]
-    plot: Vec<Spanned<RawPlot>>,
+    plot: Vec<Spanned<plots::RawPlot>>,
 }
 
 #[derive(Deserialize)]
@@ -172,15 +155,6 @@ struct RawMetric {
     end_error: Option<[String; 2]>,
     heading_error: Option<String>,
     reference: Option<toml::Value>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawPlot {
-    file: String,
-    scatter: Option<Vec<String>>,
-    heatmap: Option<[String; 3]>,
-    histogram: Option<String>,
 }
 
 /// Reads and checks the sweep file at `path`.
@@ -259,7 +233,7 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
     let plots = (raw.plot.into_iter())
         .map(|p| {
             let start = p.span().start;
-            plot(p.into_inner(), &columns, at(start)).map_err(|m| fail(start, m))
+            plots::parse(p.into_inner(), &columns, at(start)).map_err(|m| fail(start, m))
         })
         .collect::<Result<_, _>>()?;
     Ok(Sweep {
@@ -410,32 +384,4 @@ fn metric(m: RawMetric, at: Location) -> Result<Metric, String> {
         Condition::parse(c).map_err(|e| format!("holds = {c:?}: {e}"))?;
     }
     Ok(Metric { name: m.name, kind, at })
-}
-
-fn plot(p: RawPlot, columns: &[String], at: Location) -> Result<SweepPlot, String> {
-    let (kind, names) = match (p.scatter, p.heatmap, p.histogram) {
-        (Some(s), None, None) if (2..=3).contains(&s.len()) => (PlotKind::Scatter, s),
-        (Some(_), None, None) => {
-            return Err(format!("plot {}: scatter = [x, y] or [x, y, series]", p.file))
-        }
-        (None, Some(h), None) => (PlotKind::Heatmap, h.to_vec()),
-        (None, None, Some(h)) => (PlotKind::Histogram, vec![h]),
-        _ => {
-            return Err(format!(
-                "plot {}: give exactly one of scatter, heatmap or histogram",
-                p.file
-            ))
-        }
-    };
-    if let Some(unknown) = names.iter().find(|n| !columns.contains(n)) {
-        return Err(format!(
-            "plot {}: no column '{unknown}' (dimensions and metrics: {})",
-            p.file,
-            columns.join(", ")
-        ));
-    }
-    if !p.file.ends_with(".svg") || p.file.contains("..") || Path::new(&p.file).is_absolute() {
-        return Err(format!("plot {}: expected a .svg file inside the output directory", p.file));
-    }
-    Ok(SweepPlot { file: p.file, kind, columns: names, at })
 }

@@ -123,7 +123,7 @@ pub fn command(options: &SweepOptions) -> Result<ExitCode, String> {
         println!("{}", serde_json::to_string(&outcome).map_err(|e| e.to_string())?);
         return Ok(ExitCode::SUCCESS);
     }
-    let once = check_first(&sweep, &base, &all)?;
+    let (once, _pinned) = check_first(&sweep, &base, &all)?;
     let jobs =
         options.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if jobs == 0 {
@@ -143,23 +143,34 @@ pub fn command(options: &SweepOptions) -> Result<ExitCode, String> {
 }
 
 /// The first case planned, so that a dimension or a metric naming what the
-/// system does not have is refused before any case runs; and the FMU (its
-/// model identifier) of a component that can be instantiated only once per
-/// process, if there is one: the cases must then run in worker processes.
+/// system does not have is refused before any case runs. Returns the FMU
+/// (its model identifier) of a component that can be instantiated only
+/// once per process, if there is one (the cases then run in worker
+/// processes), and the case's FMUs loaded, to be held while the sweep runs:
+/// a library whose last handle is dropped is unloaded and loaded again by
+/// the next case, and what its statics allocated on the heap (the units'
+/// variable tables) is lost each time, about 24 kB per case for AgvBody.
 fn check_first(
     sweep: &Sweep,
     base: &agvsim_engine::system::System,
     all: &[Case],
-) -> Result<Option<String>, String> {
+) -> Result<(Option<String>, Vec<fmi2::import::Fmu>), String> {
     let first =
         all.first().ok_or_else(|| format!("{}: the sweep has no case", sweep.file.display()))?;
     let system = case::apply(sweep, base, &first.values)?;
     let plan = agvsim_engine::validate::plan(&system).map_err(|e| e.to_string())?;
     metrics::MetricObserver::new(&sweep.metrics, &plan.column_names())?;
-    Ok((0..plan.components.len()).find_map(|i| {
+    let once = (0..plan.components.len()).find_map(|i| {
         let cs = plan.description(i).co_simulation.as_ref()?;
         cs.can_be_instantiated_only_once_per_process.then(|| cs.model_identifier.clone())
-    }))
+    });
+    let pinned = match once {
+        Some(_) => Vec::new(),
+        None => (plan.components.iter())
+            .map(|c| c.fmu.load().map_err(|e| format!("{}: {e}", c.name)))
+            .collect::<Result<_, _>>()?,
+    };
+    Ok((once, pinned))
 }
 
 /// A case as `--list` prints it: index, hash and the settings by

@@ -92,8 +92,10 @@ pub fn command(options: &SweepOptions) -> Result<ExitCode, String> {
     if let Some(SweepCommand::Merge { dirs, out }) = &options.command {
         return merge::merge(dirs, out).map(|()| ExitCode::SUCCESS);
     }
-    let file =
-        options.file.as_deref().ok_or("agvsim sweep: give a sweep file (or `merge DIR...`)")?;
+    let file = options
+        .file
+        .as_deref()
+        .ok_or("sweep: give a sweep file, or `sweep merge DIR... --out DIR`")?;
     let sweep = spec::read(file)?;
     let all = cases::cases(&sweep)?;
     let shard = options.shard.as_deref().map(parse_shard).transpose()?;

@@ -18,12 +18,17 @@ pub const SWEEP_JSON: &str = "sweep.json";
 /// A row of runs.csv, its fields as written.
 pub type Row = Vec<String>;
 
+/// runs.csv's columns before the dimensions and the metrics…
+pub const LEADING: [&str; 2] = ["index", "hash"];
+/// …and after them.
+pub const TRAILING: [&str; 5] = ["status", "verdict", "violated", "error", "wall_s"];
+
 /// The columns of runs.csv.
 pub fn header(sweep: &Sweep) -> Vec<String> {
-    let mut h = vec!["index".to_owned(), "hash".to_owned()];
+    let mut h: Vec<String> = LEADING.map(str::to_owned).to_vec();
     h.extend(sweep.dimensions.iter().map(|d| d.name.clone()));
     h.extend(sweep.metrics.iter().flat_map(|m| m.columns()));
-    h.extend(["status", "verdict", "violated", "error", "wall_s"].map(str::to_owned));
+    h.extend(TRAILING.map(str::to_owned));
     h
 }
 

@@ -7,6 +7,7 @@
 //! are checked against the system later, when it is planned
 //! ([`super::case`]); the [`Location`]s kept here name the file's lines.
 use super::metrics::{Condition, Metric, MetricKind};
+use super::output;
 use super::plots::{self, SweepPlot};
 use agvsim_engine::system::{Location, Value};
 use serde::Deserialize;
@@ -188,6 +189,12 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
         let start = d.span().start;
         let dimension = dimension(d.into_inner(), at(start))
             .map_err(|(o, m)| fail(o.unwrap_or(start), format!("dimension {}: {m}", i + 1)))?;
+        if reserved(&dimension.name) {
+            return Err(fail(
+                start,
+                format!("'{}' is a column of every sweep: name the dimension", dimension.name),
+            ));
+        }
         if dimensions.iter().any(|o: &Dimension| o.name == dimension.name) {
             return Err(fail(start, format!("two dimensions are named '{}'", dimension.name)));
         }
@@ -200,11 +207,11 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
         let name = m.name.clone();
         let metric =
             metric(m, at(start)).map_err(|e| fail(start, format!("metric '{name}': {e}")))?;
-        let taken = metrics
-            .iter()
-            .flat_map(|o| o.columns())
-            .chain(dimensions.iter().map(|d| d.name.clone()));
-        if let Some(clash) = taken.into_iter().find(|c| metric.columns().contains(c)) {
+        let taken: Vec<String> = (metrics.iter().flat_map(|o| o.columns()))
+            .chain(dimensions.iter().map(|d| d.name.clone()))
+            .collect();
+        if let Some(clash) = metric.columns().into_iter().find(|c| reserved(c) || taken.contains(c))
+        {
             return Err(fail(start, format!("metric '{name}': the column '{clash}' is taken")));
         }
         metrics.push(metric);
@@ -251,6 +258,11 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
         plots,
         text,
     })
+}
+
+/// Whether `name` is one of the columns every runs.csv has.
+fn reserved(name: &str) -> bool {
+    output::LEADING.contains(&name) || output::TRAILING.contains(&name)
 }
 
 /// The 1-based line of byte `offset` in `text`.

@@ -203,6 +203,14 @@ fn bad_sweep_files_are_refused_naming_the_file_the_line_and_the_key() {
         &["sweep.toml:1:", "no metric 'q'"],
     );
     refused(
+        &format!("{head}variable = \"src.k\"\nname = \"status\"\nvalues = [1.0]\n"),
+        &["sweep.toml:2:", "'status' is a column of every sweep"],
+    );
+    refused(
+        &format!("{head}variable = \"src.k\"\nvalues = [1.0]\n[[metric]]\nname = \"src.k\"\nfinal = \"src.y\"\n"),
+        &["sweep.toml:5:", "metric 'src.k': the column 'src.k' is taken"],
+    );
+    refused(
         &format!("keep = \"some\"\n{head}variable = \"src.k\"\nvalues = [1.0]\n"),
         &["sweep.toml:1:", "keep = \"some\""],
     );

@@ -95,7 +95,12 @@ pub fn results_path(out: &Path, index: usize) -> PathBuf {
 
 /// Runs `case` in this process: a panic anywhere in it is its error.
 pub fn run(sweep: &Sweep, base: &System, case: &Case, results: Option<&Path>) -> CaseOutcome {
-    match catch_unwind(AssertUnwindSafe(|| run_unguarded(sweep, base, case, results))) {
+    guarded(|| run_unguarded(sweep, base, case, results))
+}
+
+/// `f`'s outcome, or a panic in it as a `panicked` outcome with its message.
+fn guarded(f: impl FnOnce() -> CaseOutcome) -> CaseOutcome {
+    match catch_unwind(AssertUnwindSafe(f)) {
         Ok(outcome) => outcome,
         Err(payload) => {
             let message = (payload.downcast_ref::<&str>().map(|s| s.to_string()))
@@ -165,4 +170,23 @@ fn run_unguarded(sweep: &Sweep, base: &System, case: &Case, results: Option<&Pat
     };
     let values = metrics.values().into_iter().map(|v| (!v.is_nan()).then_some(v)).collect();
     CaseOutcome { metrics: values, status: report.outcome.status().to_owned(), error }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_in_a_case_is_its_error() {
+        let outcome = guarded(|| panic!("index {} out of range", 7));
+        assert_eq!(outcome.status, "panicked");
+        assert_eq!(outcome.error, "index 7 out of range");
+        assert!(!outcome.ran());
+        let fine = CaseOutcome {
+            metrics: vec![Some(1.0)],
+            status: "completed".to_owned(),
+            error: String::new(),
+        };
+        assert_eq!(guarded(|| fine.clone()), fine);
+    }
 }

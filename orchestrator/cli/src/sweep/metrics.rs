@@ -320,6 +320,52 @@ impl Observer for MetricObserver {
 mod tests {
     use super::*;
 
+    fn metric(name: &str, kind: MetricKind) -> Metric {
+        Metric { name: name.to_owned(), kind, at: Location { file: "s.toml".into(), line: 1 } }
+    }
+
+    #[test]
+    fn each_kind_accumulates_what_it_says_over_the_rows() {
+        let s = |v: &str| v.to_owned();
+        let metrics = [
+            metric("peak", MetricKind::Peak(s("a"))),
+            metric("max", MetricKind::Max(s("a"))),
+            metric("rms", MetricKind::RmsDiff(s("a"), s("b"))),
+            metric("maxd", MetricKind::MaxDiff(s("a"), s("b"))),
+            metric("end", MetricKind::EndError([s("a"), s("b")], [s("x"), s("y")])),
+            metric("psi", MetricKind::HeadingError(s("a"), s("b"))),
+        ];
+        let names = [s("a"), s("b"), s("x"), s("y")];
+        let mut m = MetricObserver::new(&metrics, &names).unwrap();
+        // a: 1, -3, 2, NaN; b: 0, 1, 2, 0.5 (the NaN row is skipped).
+        let rows = [
+            [1.0, 0.0, 0.0, 0.0],
+            [-3.0, 1.0, 0.0, 0.0],
+            [2.0, 2.0, 0.0, 0.0],
+            [f64::NAN, 0.5, 0.0, 0.0],
+        ];
+        for (i, r) in rows.iter().enumerate() {
+            m.row(i as f64 * 0.5, r, &[]).unwrap();
+        }
+        let v = m.values();
+        let rms = ((1.0 + 16.0 + 0.0) / 3.0f64).sqrt();
+        // The last row's a is NaN: the end and heading metrics keep the row before (a = 2, b = 2).
+        let expected = [3.0, 0.5, 2.0, 1.0, rms, 4.0, 0.5, 8f64.sqrt(), 0.0];
+        assert_eq!(v.len(), expected.len());
+        for (got, want) in v.iter().zip(expected) {
+            assert!((got - want).abs() < 1e-12, "{v:?}");
+        }
+        // Headings 3 rad apart and -3 rad apart are 2 pi - 3 = 0.283 apart round the circle.
+        let mut h = MetricObserver::new(&metrics[5..], &names).unwrap();
+        h.row(0.0, &[3.0, -3.0, 0.0, 0.0], &[]).unwrap();
+        assert!((h.values()[0] - (std::f64::consts::TAU - 6.0)).abs() < 1e-12);
+        let unknown = MetricObserver::new(&[metric("f", MetricKind::Final(s("q")))], &names);
+        assert_eq!(
+            unknown.err().unwrap(),
+            "s.toml:1: metric 'f': 'q' is not a recorded variable of the system"
+        );
+    }
+
     #[test]
     fn conditions_parse_their_operator_and_number() {
         let (name, c) = Condition::parse("body.use_L >= 0.9").unwrap();

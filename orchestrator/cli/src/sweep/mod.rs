@@ -166,12 +166,12 @@ fn check_first(
         let cs = plan.description(i).co_simulation.as_ref()?;
         cs.can_be_instantiated_only_once_per_process.then(|| cs.model_identifier.clone())
     });
-    let pinned = match once {
-        Some(_) => Vec::new(),
-        None => (plan.components.iter())
-            .map(|c| c.fmu.load().map_err(|e| format!("{}: {e}", c.name)))
-            .collect::<Result<_, _>>()?,
-    };
+    let mut pinned: Vec<fmi2::import::Fmu> = Vec::new();
+    for c in plan.components.iter().filter(|_| once.is_none()) {
+        if !pinned.iter().any(|f| f.path() == c.fmu.path()) {
+            pinned.push(c.fmu.load().map_err(|e| format!("{}: {e}", c.name))?);
+        }
+    }
     Ok((once, pinned))
 }
 

@@ -306,7 +306,12 @@ fn histogram(path: &Path, p: &SweepPlot, x: &[f64], verdicts: &[&str]) -> DrawRe
         .x_label_area_size(40)
         .y_label_area_size(70)
         .build_cartesian_2d(lo..hi, 0.0..top as f64 * 1.05)?;
-    chart.configure_mesh().x_desc(p.columns[0].as_str()).y_desc("runs").draw()?;
+    chart
+        .configure_mesh()
+        .x_desc(p.columns[0].as_str())
+        .y_desc("runs")
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .draw()?;
     for (k, (name, c)) in [("pass", PASS), ("fail", FAIL), ("error", ERROR)].into_iter().enumerate()
     {
         let bars: Vec<Rectangle<(f64, f64)>> = (counts.iter().enumerate())

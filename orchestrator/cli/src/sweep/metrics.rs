@@ -37,7 +37,7 @@ pub enum MetricKind {
     Holds(String),
     /// The position and the reference position.
     EndError([String; 2], [String; 2]),
-    /// The heading and the reference heading [rad].
+    /// The heading and the reference heading \[rad\].
     HeadingError(String, String),
 }
 

@@ -36,7 +36,7 @@ pub struct SweepOptions {
     pub command: Option<SweepCommand>,
     /// The sweep file.
     pub file: Option<PathBuf>,
-    /// Output directory: runs.csv, sweep.json, plots, runs/<index>/.
+    /// Output directory: runs.csv, sweep.json, plots, runs/INDEX/.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
     /// Cases run at once (default: the cores).

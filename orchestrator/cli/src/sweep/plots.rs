@@ -109,6 +109,22 @@ pub fn draw(out: &Path, sweep: &Sweep, header: &[String], rows: &[Row]) -> Resul
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
+/// The picture at `path`, white, with the plot's title (its file's name in
+/// words) above what is drawn in the area returned.
+fn titled<'a>(
+    path: &'a Path,
+    p: &SweepPlot,
+) -> Result<DrawingArea<SVGBackend<'a>, plotters::coord::Shift>, Box<dyn std::error::Error>> {
+    let root = SVGBackend::new(path, SIZE).into_drawing_area();
+    root.fill(&WHITE)?;
+    let title = crate::plot::humanised(Path::new(&p.file));
+    let title = match p.kind {
+        PlotKind::Heatmap => format!("{title} (a red frame: the run fails a requirement)"),
+        _ => title,
+    };
+    Ok(root.titled(&title, ("sans-serif", 22))?)
+}
+
 fn colour(verdict: &str) -> RGBColor {
     match verdict {
         "pass" => PASS,
@@ -132,8 +148,7 @@ fn range(v: &[f64]) -> (f64, f64) {
 }
 
 fn scatter(path: &Path, p: &SweepPlot, x: &[f64], y: &[f64], verdicts: &[&str]) -> DrawResult {
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE)?;
+    let root = titled(path, p)?;
     let ((x0, x1), (y0, y1)) = (range(x), range(y));
     let mut chart = ChartBuilder::on(&root)
         .margin(12)
@@ -196,9 +211,8 @@ fn heatmap(
 ) -> DrawResult {
     let (xs, ys) = (levels(x), levels(y));
     let (z0, z1) = range(z);
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (main, bar) = root.split_horizontally(SIZE.0 - 130);
+    let root = titled(path, p)?;
+    let (main, bar) = root.split_horizontally(SIZE.0 - 170);
     let label = |l: &[f64], k: usize| l.get(k).map_or(String::new(), |v| format!("{v}"));
     let mut chart = ChartBuilder::on(&main)
         .margin(12)
@@ -254,7 +268,7 @@ fn heatmap(
         .margin(12)
         .margin_left(0)
         .x_label_area_size(40)
-        .y_label_area_size(70)
+        .y_label_area_size(90)
         .caption(p.columns[2].as_str(), ("sans-serif", 14))
         .build_cartesian_2d(0.0..1.0, z0..z1)?;
     scale
@@ -295,8 +309,7 @@ fn histogram(path: &Path, p: &SweepPlot, x: &[f64], verdicts: &[&str]) -> DrawRe
         }] += 1;
     }
     let top = counts.iter().map(|c| c.iter().sum::<usize>()).max().unwrap_or(1).max(1);
-    let root = SVGBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE)?;
+    let root = titled(path, p)?;
     let mut chart = ChartBuilder::on(&root)
         .margin(12)
         .x_label_area_size(40)

@@ -103,7 +103,10 @@ pub fn get_version() -> fmi2String {
 }
 
 /// `fmi2Instantiate`: null (after a logged reason) unless a Co-Simulation
-/// instance of this very model is asked for.
+/// instance of this very model is asked for. No unit reads resources, so
+/// the resource location only goes to the debug log, as the folder it
+/// names (or why it names none): what a user checks when a host passes a
+/// location of its own.
 ///
 /// # Safety
 /// The pointers are null or valid as the standard requires.
@@ -111,6 +114,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
+    resources: fmi2String,
     functions: *const fmi2CallbackFunctions,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
@@ -135,7 +139,17 @@ pub unsafe fn instantiate<M: CoSimModel>(
                 log.error(&reason);
                 std::ptr::null_mut()
             }
-            None => Box::into_raw(Box::new(Instance::<M>::new(log, ours))) as fmi2Component,
+            None => {
+                let folder = match text(resources) {
+                    None => "no resource location given".to_owned(),
+                    Some(uri) => match crate::resource_uri::to_path(&uri) {
+                        Ok(path) => format!("resources in {}", path.display()),
+                        Err(why) => why,
+                    },
+                };
+                log.emit(fmi2Status::OK, "logCalls", &format!("fmi2Instantiate: {folder}"));
+                Box::into_raw(Box::new(Instance::<M>::new(log, ours))) as fmi2Component
+            }
         }
     })
     .unwrap_or(std::ptr::null_mut())

@@ -16,6 +16,8 @@ pub mod import;
 pub mod instance;
 pub mod model;
 pub mod package;
+pub mod platform;
+pub mod resource_uri;
 pub mod schema;
 pub mod units;
 
@@ -75,12 +77,12 @@ macro_rules! export_fmu {
                 name: fmi2String,
                 fmu_type: fmi2Type,
                 guid: fmi2String,
-                _resources: fmi2String,
+                resources: fmi2String,
                 functions: *const fmi2CallbackFunctions,
                 _visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                x::instantiate::<$m>(name, fmu_type, guid, functions, logging_on)
+                x::instantiate::<$m>(name, fmu_type, guid, resources, functions, logging_on)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {

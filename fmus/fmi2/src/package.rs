@@ -1,6 +1,7 @@
 //! The `.fmu` packager behind `cargo xtask fmus` (FMI 2.0 ch. 2.3): a zip
-//! with `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so` and
-//! `documentation/index.html`.
+//! with `modelDescription.xml`, the library of the platform it is built on
+//! (`binaries/linux64/<modelIdentifier>.so`, `win64/….dll`,
+//! `darwin64/….dylib`: [`crate::platform`]) and `documentation/index.html`.
 //!
 //! The description and the documentation are read from the built library
 //! itself (the two describing exports of [`crate::export_fmu!`]), so an
@@ -10,9 +11,6 @@ use crate::schema::{Causality, ModelDescription};
 use std::ffi::{c_char, CStr};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-
-/// The platform folder under `binaries/` this build targets.
-pub const PLATFORM: &str = "linux64";
 
 /// Packages the unit library at `library` (a `cdylib` built with
 /// [`crate::export_fmu!`]) as `out_dir/<modelIdentifier>.fmu`.
@@ -34,7 +32,7 @@ pub fn package_library(library: &Path, out_dir: &Path) -> Result<PathBuf, String
         &fmu,
         &[
             ("modelDescription.xml", xml.as_bytes()),
-            (&format!("binaries/{PLATFORM}/{id}.so"), &binary),
+            (&crate::platform::this().library_entry(&id), &binary),
             ("documentation/index.html", html.as_bytes()),
         ],
     )
@@ -66,7 +64,7 @@ fn describe_library(library: &Path) -> Result<(String, String), String> {
 
 /// Writes the archive under a temporary name and renames it into place, so
 /// a reader (or a concurrent packager) never sees half an `.fmu`.
-fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::error::Error>> {
+pub fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::error::Error>> {
     let dir = path.parent().ok_or("the .fmu path has no directory")?;
     let file = tempfile::NamedTempFile::new_in(dir)?;
     let mut zip = zip::ZipWriter::new(file);
@@ -79,6 +77,7 @@ fn write_fmu(path: &Path, entries: &[(&str, &[u8])]) -> Result<(), Box<dyn std::
     }
     let file = zip.finish()?;
     // A temporary file is private (0600); an .fmu is for everyone to read.
+    #[cfg(unix)]
     file.as_file().set_permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644))?;
     file.persist(path)?;
     Ok(())
@@ -93,7 +92,7 @@ pub fn package_built_unit(crate_name: &str) -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| e.to_string())?;
     let deps = exe.parent().ok_or_else(|| format!("{} has no directory", exe.display()))?;
     let profile_dir = deps.parent().unwrap_or(deps);
-    let name = format!("lib{crate_name}.so");
+    let name = crate::platform::cargo_library_name(crate_name);
     let library = [deps.join(&name), profile_dir.join(&name)]
         .into_iter()
         .find(|l| l.exists())

@@ -86,6 +86,7 @@ fn items_are_set_and_got_by_value_and_others_refused() {
             c"w".as_ptr(),
             fmi2CoSimulation,
             guid.as_ptr(),
+            std::ptr::null(),
             &callbacks,
             0,
         );
@@ -112,6 +113,7 @@ fn items_are_set_and_got_by_value_and_others_refused() {
             c"w2".as_ptr(),
             fmi2CoSimulation,
             guid.as_ptr(),
+            std::ptr::null(),
             &callbacks,
             0,
         );

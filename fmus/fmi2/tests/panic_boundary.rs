@@ -64,6 +64,7 @@ fn a_panicking_step_is_an_error_not_a_crash() {
                 name.as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),
+                std::ptr::null(),
                 &callbacks,
                 0,
             );

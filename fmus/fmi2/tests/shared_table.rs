@@ -84,6 +84,7 @@ fn a_set_through_the_c_interface_reaches_the_row_and_calls_the_hook() {
             c"t".as_ptr(),
             fmi2CoSimulation,
             guid.as_ptr(),
+            std::ptr::null(),
             &callbacks,
             0,
         );

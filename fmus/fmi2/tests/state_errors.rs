@@ -41,6 +41,7 @@ fn each_state_function_names_itself() {
             c"hold".as_ptr(),
             fmi2CoSimulation,
             guid.as_ptr(),
+            std::ptr::null(),
             &callbacks,
             0,
         );

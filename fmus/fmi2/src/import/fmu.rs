@@ -66,10 +66,10 @@ impl FmuArchive {
             .as_ref()
             .ok_or_else(|| at(&"not a Co-Simulation FMU (no <CoSimulation> element)"))?
             .model_identifier;
-        let platform = crate::package::PLATFORM;
-        let binary = format!("binaries/{platform}/{id}.so");
+        let platform = crate::platform::this();
+        let binary = platform.library_entry(id);
         if !has_entry(path, &binary).map_err(|e| at(&e))? {
-            return Err(at(&format!("no binary for {platform} (expected {binary})")));
+            return Err(at(&format!("no binary for {} (expected {binary})", platform.name)));
         }
         Ok(Self { path: path.to_owned(), model_description: Arc::new(model_description) })
     }
@@ -93,15 +93,17 @@ impl FmuArchive {
             .as_ref()
             .expect("read checks it")
             .model_identifier;
-        let binary = dir.join("binaries").join(crate::package::PLATFORM).join(format!("{id}.so"));
+        let platform = crate::platform::this();
+        let binary = dir.join("binaries").join(platform.name).join(platform.library_file(id));
         // SAFETY: opening a shared library runs its initialisers; an FMU's
         // are the FMU author's responsibility, as in every FMI host.
         let library =
             unsafe { libloading::Library::new(&binary) }.map_err(|e| at(&with_causes(&e)))?;
         // SAFETY: these symbols are the FMI 2.0 functions of that name.
         let functions = unsafe { Functions::resolve(&library) }
-            .map_err(|missing| at(&format!("{id}.so lacks {}", missing.join(", "))))?;
-        let resources_uri = CString::new(file_uri(&dir.join("resources"))).map_err(|e| at(&e))?;
+            .map_err(|missing| at(&format!("{} lacks {}", binary.display(), missing.join(", "))))?;
+        let resources_uri = CString::new(crate::resource_uri::from_path(&dir.join("resources")))
+            .map_err(|e| at(&e))?;
         Ok(Fmu(Arc::new(Loaded {
             functions,
             path: self.path.clone(),
@@ -176,19 +178,4 @@ impl Fmu {
             log: sink,
         })
     }
-}
-
-/// `file://` URI of a path, percent-encoding what a URI may not hold.
-fn file_uri(path: &Path) -> String {
-    let mut uri = String::from("file://");
-    for byte in path.to_string_lossy().bytes() {
-        match byte {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'/' | b'-' | b'_' | b'.' | b'~' => {
-                uri.push(byte as char)
-            }
-            _ => uri.push_str(&format!("%{byte:02X}")),
-        }
-    }
-    uri.push('/');
-    uri
 }

@@ -9,7 +9,8 @@
 //! archive into a cache directory named by the SHA-256 of its bytes (reused
 //! across runs; bounded in size, and renamed into place whole, so runs that
 //! start at once never see half of one: see `unpack`), opens
-//! `binaries/linux64/<modelIdentifier>.so` with libloading and resolves
+//! the platform's `binaries/linux64/<modelIdentifier>.so` (`win64/….dll`,
+//! `darwin64/….dylib`) with libloading and resolves
 //! every common and Co-Simulation `fmi2*` function up front, naming all that
 //! are missing.
 //!

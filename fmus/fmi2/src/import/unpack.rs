@@ -128,6 +128,7 @@ fn extract<R: Read + std::io::Seek>(
         }
         written += n;
         file.flush().map_err(io)?;
+        #[cfg(unix)]
         if let Some(mode) = entry.unix_mode() {
             use std::os::unix::fs::PermissionsExt;
             // The owner keeps reading and writing what it unpacked.

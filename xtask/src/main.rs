@@ -1,7 +1,10 @@
 //! `cargo xtask`: the project's build, demo and test commands.
 //!
 //! - `cargo xtask fmus`: build every unit in release mode and package it as
-//!   `target/fmus/<ModelIdentifier>.fmu`;
+//!   `target/fmus/<ModelIdentifier>.fmu` with this platform's binary;
+//!   `cargo xtask fmus --merge DIR... [--out DIR]` merges such folders,
+//!   built on several platforms, into FMUs holding all their binaries
+//!   (`merge`, default `target/fmus-merged`);
 //! - `cargo xtask demo`: the main job, the closed-loop robot on test 4;
 //! - `cargo xtask truck`: the closed loop pulling a loaded truck, with the
 //!   bisections over its mass (`truck`), into `target/truck/report.md`;
@@ -18,6 +21,7 @@
 //!   `robots/prototype.toml` ([`SSP_SOURCES`]).
 mod bench;
 mod demo;
+mod merge;
 mod results;
 mod truck;
 
@@ -44,7 +48,11 @@ const UNITS: &[&str] = &[
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmus") => build_fmus().map(|_| ()),
+        Some("fmus") => match args.get(1).map(String::as_str) {
+            None => build_fmus().map(|_| ()),
+            Some("--merge") => merge::run(&args[2..], &target_dir().join("fmus-merged")),
+            Some(other) => Err(format!("fmus: unknown argument {other}; {USAGE}")),
+        },
         Some("demo") => build_fmus().and_then(|fmus| {
             run(Command::new(cargo()).args(["build", "--release", "--quiet", "-p", "agvsim"]))?;
             let agvsim = target_dir().join("release").join("agvsim");
@@ -61,9 +69,7 @@ fn main() -> ExitCode {
         }
         Some("ssp") => build_fmus().and_then(|fmus| pack_ssps(&fmus)),
         Some("ssp-sources") => build_fmus().and_then(|_| ssp_sources()),
-        _ => {
-            Err("usage: cargo xtask <fmus|demo|truck|test|bench [--peers]|ssp|ssp-sources>".into())
-        }
+        _ => Err(USAGE.into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -73,6 +79,9 @@ fn main() -> ExitCode {
         }
     }
 }
+
+const USAGE: &str = "usage: cargo xtask <fmus [--merge DIR... [--out DIR]]|demo|truck|test|\
+                     bench [--peers]|ssp|ssp-sources>";
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -104,7 +113,7 @@ fn build_fmus() -> Result<PathBuf, String> {
     run(&mut build)?;
     let out = target_dir().join("fmus");
     for unit in UNITS {
-        let library = target_dir().join("release").join(format!("lib{unit}.so"));
+        let library = target_dir().join("release").join(fmi2::platform::cargo_library_name(unit));
         let fmu = fmi2::package::package_library(&library, &out)?;
         let size = std::fs::metadata(&fmu).map_err(|e| e.to_string())?.len();
         println!("packaged {} ({} kB)", fmu.display(), size.div_ceil(1024));
@@ -122,7 +131,9 @@ fn test() -> Result<(), String> {
     run(Command::new(&python)
         .args(["-m", "pytest", "-q", "tests"])
         .env("AGVSIM_FMU_DIR", &fmus)
-        .env("AGVSIM_BIN", target_dir().join("debug").join("agvsim")))
+        .env("AGVSIM_BIN", target_dir().join("debug").join("agvsim"))
+        // tests/test_merge.py runs this very binary's `fmus --merge`.
+        .env("AGVSIM_XTASK", std::env::current_exe().map_err(|e| e.to_string())?))
 }
 
 /// The Python of `target/venv`, made if missing, with the packages of

@@ -167,7 +167,6 @@ fn merge_unit(
         .and_then(|c| c.attribute("modelIdentifier"))
         .ok_or_else(|| format!("{}: no CoSimulation modelIdentifier", first_dir.display()))?;
 
-    let mut shared: Vec<(String, Vec<u8>)> = Vec::new();
     let mut platforms: BTreeMap<&str, &PathBuf> = BTreeMap::new();
     let mut binaries: Vec<(String, Vec<u8>)> = Vec::new();
     for (dir, entries) in &archives {
@@ -228,9 +227,11 @@ fn merge_unit(
             binaries.push((name.clone(), bytes.clone()));
         }
     }
-    for (name, bytes) in first.iter().filter(|(n, _)| platform_of(n).is_none()) {
-        shared.push((name.clone(), bytes.clone()));
-    }
+    let mut shared: Vec<(String, Vec<u8>)> = first
+        .iter()
+        .filter(|(n, _)| platform_of(n).is_none())
+        .map(|(n, b)| (n.clone(), b.clone()))
+        .collect();
     // The description first, as the packager writes it.
     shared.sort_by_key(|(name, _)| name != "modelDescription.xml");
     shared.extend(binaries);

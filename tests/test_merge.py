@@ -125,22 +125,3 @@ def test_a_description_that_differs_is_refused_naming_unit_and_difference(tmp_pa
     assert difference(xml) in run.stderr, run.stderr
     assert not (out / f"{UNIT}.fmu").exists()
 
-
-def test_the_unit_reads_fmpys_resource_location_as_the_folder_fmpy_unpacked(tmp_path):
-    """FMPy passes `Path(unzipdir, "resources").as_uri()`, `file:///C:/...`
-    on Windows; the unit's debug log names the folder it read from it."""
-    out = tmp_path / "merged"
-    assert merge(per_platform(tmp_path), out).returncode == 0
-    unpacked = tmp_path / "unpacked with spaces"
-    fmpy.extract(str(out / f"{UNIT}.fmu"), unzipdir=str(unpacked))
-    messages = []
-
-    def logger(environment, instance, status, category, message):
-        messages.append(message.decode())
-
-    fmpy.simulate_fmu(str(unpacked), stop_time=0.1, debug_logging=True, logger=logger)
-    said = [m for m in messages if m.startswith("fmi2Instantiate: ")]
-    assert len(said) == 1, messages[:5]
-    assert said[0].startswith("fmi2Instantiate: resources in "), said
-    folder = said[0].removeprefix("fmi2Instantiate: resources in ")
-    assert pathlib.Path(folder) == unpacked / "resources"

@@ -105,21 +105,27 @@ pub fn run(
     };
     output::write_json(out, &id, &header, &rows)?;
     plots::draw(out, sweep, &header, &rows)?;
+    let verdict = header.iter().position(|h| h == "verdict").unwrap_or(0);
+    let count = |v: &str| rows.iter().filter(|r| r[verdict] == v).count();
+    let summary = format!(
+        "{} of {} cases run: {} passed, {} failed, {} errored; {} in {}",
+        rows.len(),
+        mine.len(),
+        count("pass"),
+        count("fail"),
+        count("error"),
+        output::RUNS,
+        out.display()
+    );
+    let mut files: Vec<String> = sweep.plots.iter().map(|p| p.file.clone()).collect();
+    files.extend([output::RUNS.to_owned(), "sweep.json".to_owned()]);
+    let printed = format!("{summary}\n\n{}:\n{}", sweep.file.display(), sweep.text);
+    let title = format!("agvsim sweep {}", sweep.file.display());
+    crate::report::command_page(out, &title, &printed, &files)?;
     drop(dir);
     let interrupted = signal.flag.load(Ordering::Relaxed);
     if !settings.quiet || interrupted {
-        let verdict = header.iter().position(|h| h == "verdict").unwrap_or(0);
-        let count = |v: &str| rows.iter().filter(|r| r[verdict] == v).count();
-        eprintln!(
-            "agvsim: {} of {} cases run: {} passed, {} failed, {} errored; {} in {}",
-            rows.len(),
-            mine.len(),
-            count("pass"),
-            count("fail"),
-            count("error"),
-            output::RUNS,
-            out.display()
-        );
+        eprintln!("agvsim: {summary}");
     }
     if interrupted {
         let (name, code) = signal.received();

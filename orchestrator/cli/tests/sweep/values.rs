@@ -266,6 +266,12 @@ fn the_declared_plots_are_drawn_and_a_plot_of_an_unknown_column_is_refused() {
     let failed = runs(&out).iter().filter(|r| r["verdict"] == "fail").count();
     assert!(failed > 0 && failed < 6, "{failed} failed");
     assert_eq!(map.matches("stroke=\"#D22828\"").count(), failed);
+    // report.html: the counts, the sweep file, every plot inline, the links.
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(html.contains(&format!("6 of 6 cases run: {} passed, {failed} failed", 6 - failed)));
+    assert!(html.contains("heatmap = [&quot;src.k&quot;, &quot;stop&quot;, &quot;y_end&quot;]"));
+    assert_eq!(html.matches("<svg").count(), 4);
+    assert!(html.contains("<a href=\"runs.csv\">") && html.contains("<a href=\"sweep.json\">"));
     refused(
         &text.replace("histogram = \"y_end\"", "histogram = \"y_end2\""),
         &["plot hist/y.svg: no column 'y_end2'"],

@@ -83,7 +83,8 @@ def test_a_local_cluster_gives_the_rows_of_a_local_sweep(client, sweep_file, tmp
                                     progress_bar=False)
     assert summary["runs"] == 12 and summary["errored"] == 0
     assert without_timing(tmp_path / "dask") == without_timing(local)
-    # 3 of the 12 pass `y_end < 0.3`: x0 = 1 with k t > ln(1/0.3) = 1.20.
+    # 3 of the 12 pass `y_end = x0 exp(-k t) < 0.3`: x0 = 1 needs k t > ln(1/0.3) = 1.204
+    # (k t = 1.25 and 3), x0 = 3 needs k t > ln(10) = 2.303 (k t = 3).
     rows = without_timing(local)[0]
     assert sum(1 for r in rows[1:] if r[rows[0].index("verdict")] == "pass") == 3
 

@@ -15,6 +15,7 @@
 //! analysis      the figures of a loop: frequency, step, ramp
 //! frequency     crossover, margins, |S| and |T| peaks, Bode data
 //! response      exact time responses and their figures
+//! measured      the same figures read off a recorded run (a co-simulation's rows)
 //! nichols       the |S| = S_p and |T| = T_p loci
 //! report        continuous and sampled side by side, pass/fail, margins, Markdown table
 //! synthesis     the controller of widest worst margin when sampled, or the Ts that allows one
@@ -95,6 +96,7 @@ pub mod analysis;
 mod bracket;
 pub mod continuous;
 pub mod frequency;
+pub mod measured;
 pub mod nichols;
 pub mod plant;
 pub mod plant_model;

@@ -23,6 +23,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
 
+use agv_models::loop_design::measured::{ramp_figures, RampFigures};
 use agv_models::loop_design::Specification;
 use agv_models::robot::Robot;
 
@@ -140,16 +141,6 @@ struct Metrics {
     use_max: f64,
     slip_max: f64,
     ramp: Option<RampFigures>,
-}
-
-/// The speed loop's figures on the first acceleration ramp (ch. 7.3).
-struct RampFigures {
-    /// Largest held error during the ramp \[rad/s\].
-    error: f64,
-    /// Overshoot of the cruise reference after the ramp \[%\].
-    overshoot_pct: f64,
-    /// Time after the ramp until the motor speed stays within 2 % \[s\].
-    settling: f64,
 }
 
 impl Study<'_> {
@@ -432,30 +423,7 @@ fn measure(r: &Results) -> Result<Metrics, String> {
             &e,
             &col("gear_L.omega_m")?,
             &col("traj.omega_mL_ref")?,
+            Specification::default().alpha,
         ),
-    })
-}
-
-/// The first acceleration ramp's figures, if the run has one: the held
-/// error during it, then, against the reference it reaches, the overshoot
-/// and the time until the speed stays within 2 % (until the next ramp).
-fn ramp_figures(
-    t: &[f64],
-    v_dot: &[f64],
-    e: &[f64],
-    w: &[f64],
-    w_ref: &[f64],
-) -> Option<RampFigures> {
-    let start = v_dot.iter().position(|&a| a > 0.0)?;
-    let end = start + v_dot[start..].iter().position(|&a| a <= 0.0)?;
-    let next = end + v_dot[end..].iter().position(|&a| a != 0.0).unwrap_or(t.len() - end);
-    let target = w_ref[end];
-    let error = e[start..end].iter().fold(0.0f64, |m, e| m.max(e.abs()));
-    let overshoot = w[end..next].iter().fold(0.0f64, |m, w| m.max(w - target));
-    let last_out = (end..next).rev().find(|&i| (w[i] - target).abs() > 0.02 * target.abs());
-    Some(RampFigures {
-        error,
-        overshoot_pct: 100.0 * overshoot / target,
-        settling: last_out.map_or(0.0, |i| t[i] - t[end]),
     })
 }

@@ -35,8 +35,12 @@ impl CaseOutcome {
 /// The sweep's system with its `robot` and `set` (loaded once; each case
 /// starts from a copy).
 pub fn base_system(sweep: &Sweep) -> Result<System, String> {
-    let overrides =
-        Overrides { robot: sweep.robot.clone(), set: sweep.set.clone(), ..Default::default() };
+    let overrides = Overrides {
+        robot: sweep.robot.clone(),
+        set: sweep.set.clone(),
+        stop: sweep.stop,
+        ..Default::default()
+    };
     load::load(&sweep.system, &overrides)
         .map_err(|e| format!("{}: system {}: {e}", sweep.file.display(), sweep.system.display()))
 }

@@ -14,7 +14,7 @@
 //! inverse CDF; zipped Latin dimensions make one joint design.
 //!
 //! A case's hash is the first 16 hex digits of the SHA-256 of its canonical
-//! text: the system, robot and `set` lines as the sweep file writes them,
+//! text: the system, robot, `set` and `stop` lines as the sweep file writes them,
 //! then `target=value` per dimension, numbers in Rust's shortest
 //! round-trip form. It does not depend on the metrics or the file's other
 //! contents, so `--resume` after changing a metric keeps the finished runs.
@@ -89,6 +89,9 @@ pub fn canonical(sweep: &Sweep, values: &[Value]) -> String {
     }
     for s in &sweep.set {
         text += &format!("set={s}\n");
+    }
+    if let Some(stop) = sweep.stop {
+        text += &format!("stop={stop}\n");
     }
     for (d, v) in sweep.dimensions.iter().zip(values) {
         text += &format!("{}={}\n", d.target.key(), v);

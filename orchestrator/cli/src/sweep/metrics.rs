@@ -11,9 +11,15 @@
 //! - `holds`: the time a condition `variable OP number` holds, each
 //!   interval between rows counted when it holds at the interval's start;
 //! - `end_error`: the distance of `(x, y)` from `(x_ref, y_ref)` at the
-//!   last row; `heading_error`: |psi - psi_ref| wrapped into [0, pi] there.
+//!   last row; `heading_error`: |psi - psi_ref| wrapped into [0, pi] there;
+//! - `ramp_response`: the speed loop's figures on the first acceleration
+//!   ramp (thesis ch. 7.3-7.4, `agv_models::loop_design::measured`): the
+//!   error during it, the overshoot and the settling time after it. The
+//!   one accumulator that keeps rows (its four variables'), since the ramp's
+//!   end, and so the window, is known only once it has passed.
 //!
 //! NaN values (a unit that ended the run early) are skipped.
+use agv_models::loop_design::measured;
 use agvsim_engine::execution::RunReport;
 use agvsim_engine::observer::Observer;
 use agvsim_engine::system::Location;
@@ -39,7 +45,24 @@ pub enum MetricKind {
     EndError([String; 2], [String; 2]),
     /// The heading and the reference heading \[rad\].
     HeadingError(String, String),
+    RampResponse(Ramp),
 }
+
+/// The variables of a `ramp_response` metric and its settling band.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ramp {
+    /// The speed, its reference and the acceleration whose sign marks the ramp.
+    pub speed: String,
+    pub reference: String,
+    pub acceleration: String,
+    /// The error read during the ramp (`reference − speed` if none).
+    pub error: Option<String>,
+    /// The settling band `α` \[1\] of the reference.
+    pub band: f64,
+}
+
+/// The columns of a `ramp_response` metric after its name.
+const RAMP_COLUMNS: [&str; 3] = ["error", "overshoot_pct", "settling"];
 
 impl Metric {
     /// Its columns in runs.csv: the name, and `NAME.t` for the kinds that
@@ -51,6 +74,9 @@ impl Metric {
             | MetricKind::Peak(_)
             | MetricKind::MaxDiff(..) => {
                 vec![self.name.clone(), format!("{}.t", self.name)]
+            }
+            MetricKind::RampResponse(_) => {
+                RAMP_COLUMNS.iter().map(|c| format!("{}.{c}", self.name)).collect()
             }
             _ => vec![self.name.clone()],
         }
@@ -73,6 +99,11 @@ impl Metric {
             // Parsed when the sweep was read: the name is before the operator.
             MetricKind::Holds(c) => vec![c.split(['<', '>']).next().unwrap_or_default().trim()],
             MetricKind::EndError([x, y], [xr, yr]) => vec![x, y, xr, yr],
+            MetricKind::RampResponse(r) => {
+                let mut v = vec![r.speed.as_str(), &r.reference, &r.acceleration];
+                v.extend(r.error.as_deref());
+                v
+            }
         }
     }
 }
@@ -166,6 +197,15 @@ enum Accumulator {
         b: usize,
         value: f64,
     },
+    /// The columns of the speed, the reference, the acceleration and the
+    /// error (the reference's again, with `subtract`, if the error is
+    /// `reference − speed`), and the rows `[t, a, e, w, w_ref]` so far.
+    Ramp {
+        columns: [usize; 4],
+        subtract: bool,
+        band: f64,
+        rows: Vec<[f64; 5]>,
+    },
 }
 
 /// The metrics of one run, fed by the run's rows.
@@ -224,6 +264,17 @@ impl MetricObserver {
                 MetricKind::HeadingError(..) => {
                     Accumulator::HeadingError { a: columns[0], b: columns[1], value: f64::NAN }
                 }
+                MetricKind::RampResponse(r) => Accumulator::Ramp {
+                    columns: [
+                        columns[0],
+                        columns[1],
+                        columns[2],
+                        *columns.get(3).unwrap_or(&columns[1]),
+                    ],
+                    subtract: r.error.is_none(),
+                    band: r.band,
+                    rows: Vec::new(),
+                },
             });
         }
         Ok(Self { accumulators })
@@ -253,6 +304,14 @@ impl MetricObserver {
                     out.push(if *n == 0 { f64::NAN } else { (sum / *n as f64).sqrt() });
                 }
                 Accumulator::Holds { total, .. } => out.push(*total),
+                Accumulator::Ramp { band, rows, .. } => {
+                    let column = |k: usize| rows.iter().map(|r| r[k]).collect::<Vec<f64>>();
+                    let (t, a, e, w, r) = (column(0), column(1), column(2), column(3), column(4));
+                    out.extend(match measured::ramp_figures(&t, &a, &e, &w, &r, *band) {
+                        Some(f) => [f.error, f.overshoot_pct, f.settling],
+                        None => [f64::NAN; 3],
+                    });
+                }
             }
         }
         out
@@ -304,6 +363,13 @@ impl Observer for MetricObserver {
                     let d = (values[*a] - values[*b]).rem_euclid(std::f64::consts::TAU);
                     if !d.is_nan() {
                         *value = d.min(std::f64::consts::TAU - d);
+                    }
+                }
+                Accumulator::Ramp { columns: [w, r, a, e], subtract, rows, .. } => {
+                    let e = if *subtract { values[*r] - values[*w] } else { values[*e] };
+                    let row = [t, values[*a], e, values[*w], values[*r]];
+                    if row.iter().all(|x| !x.is_nan()) {
+                        rows.push(row);
                     }
                 }
             }
@@ -364,6 +430,43 @@ mod tests {
             unknown.err().unwrap(),
             "s.toml:1: metric 'f': 'q' is not a recorded variable of the system"
         );
+    }
+
+    #[test]
+    fn a_ramp_response_reads_its_window_and_takes_reference_minus_speed_without_an_error() {
+        let s = |v: &str| v.to_owned();
+        let ramp = |error: Option<&str>| {
+            let r = Ramp {
+                speed: s("w"),
+                reference: s("r"),
+                acceleration: s("a"),
+                error: error.map(s),
+                band: 0.02,
+            };
+            metric("ramp", MetricKind::RampResponse(r))
+        };
+        let names = [s("a"), s("w"), s("r"), s("e")];
+        // Ramp to -10 until 0.2 s; past it by 1 at 0.3 s (10 %), within 2 % from 0.4 s.
+        // `e` is 5 during the ramp, where r - w is at most 1.
+        let rows = [
+            [1.0, 0.0, 0.0, 5.0],
+            [1.0, -4.0, -5.0, 5.0],
+            [0.0, -9.0, -10.0, 0.0],
+            [0.0, -11.0, -10.0, 0.0],
+            [0.0, -10.1, -10.0, 0.0],
+        ];
+        for (error, expected) in [(None, [1.0, 10.0, 0.2]), (Some("e"), [5.0, 10.0, 0.2])] {
+            let metrics = [ramp(error)];
+            assert_eq!(metrics[0].columns(), ["ramp.error", "ramp.overshoot_pct", "ramp.settling"]);
+            let mut m = MetricObserver::new(&metrics, &names).unwrap();
+            for (i, r) in rows.iter().enumerate() {
+                m.row(i as f64 * 0.1, r, &[]).unwrap();
+            }
+            let v = m.values();
+            for (got, want) in v.iter().zip(expected) {
+                assert!((got - want).abs() < 1e-12, "{error:?}: {v:?}");
+            }
+        }
     }
 
     #[test]

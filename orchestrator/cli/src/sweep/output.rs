@@ -38,17 +38,9 @@ pub fn verdict(sweep: &Sweep, outcome: &CaseOutcome) -> (&'static str, Vec<Strin
     if !outcome.ran() {
         return ("error", Vec::new());
     }
-    // A requirement reads the metric's first column.
-    let first: Vec<usize> = (sweep.metrics.iter())
-        .scan(0, |at, m| {
-            let here = *at;
-            *at += m.columns().len();
-            Some(here)
-        })
-        .collect();
     let violated: Vec<String> = (sweep.requirements.iter())
         .filter(|r| {
-            let x = outcome.metrics.get(first[r.metric]).copied().flatten().unwrap_or(f64::NAN);
+            let x = outcome.metrics.get(r.column).copied().flatten().unwrap_or(f64::NAN);
             !r.condition.holds(x)
         })
         .map(|r| r.text.clone())

@@ -6,9 +6,10 @@
 //! refused, spans kept), then checked into a [`Sweep`]. Names of variables
 //! are checked against the system later, when it is planned
 //! ([`super::case`]); the [`Location`]s kept here name the file's lines.
-use super::metrics::{Condition, Metric, MetricKind};
+use super::metrics::{Condition, Metric, MetricKind, Ramp};
 use super::output;
 use super::plots::{self, SweepPlot};
+use agv_models::loop_design::Specification;
 use agvsim_engine::system::{Location, Value};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -29,6 +30,8 @@ pub struct Sweep {
     /// The robot as written.
     pub robot_written: Option<String>,
     pub set: Vec<String>,
+    /// The experiment's stop time for every run (the system's if none) \[s\].
+    pub stop: Option<f64>,
     /// The seed of the random dimensions (each draws from its own stream).
     pub seed: u64,
     pub keep: Keep,
@@ -95,11 +98,12 @@ pub struct Dimension {
     pub at: Location,
 }
 
-/// `metric OP number`: a run violates it when it does not hold.
+/// `column OP number`, `column` one of the metrics' columns (its index
+/// among them): a run violates it when it does not hold.
 #[derive(Debug, Clone)]
 pub struct Requirement {
     pub text: String,
-    pub metric: usize,
+    pub column: usize,
     pub condition: Condition,
     pub at: Location,
 }
@@ -111,6 +115,7 @@ struct RawSweep {
     robot: Option<Spanned<String>>,
     #[serde(default)]
     set: Vec<String>,
+    stop: Option<Spanned<f64>>,
     #[serde(default)]
     seed: u64,
     keep: Option<Spanned<String>>,
@@ -155,7 +160,19 @@ struct RawMetric {
     holds: Option<String>,
     end_error: Option<[String; 2]>,
     heading_error: Option<String>,
+    ramp_response: Option<RawRamp>,
     reference: Option<toml::Value>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRamp {
+    speed: String,
+    reference: String,
+    acceleration: String,
+    error: Option<String>,
+    /// The specification's band `α` (thesis eq. 7.23) by default.
+    band: Option<f64>,
 }
 
 /// Reads and checks the sweep file at `path`.
@@ -182,6 +199,15 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
                 format!("keep = {other:?}: expected \"none\", \"failed\" or \"all\""),
             ))
         }
+    };
+    let stop = match raw.stop {
+        Some(s) if !(s.get_ref().is_finite() && *s.get_ref() > 0.0) => {
+            return Err(fail(
+                s.span().start,
+                format!("stop = {}: expected a time > 0 s", s.get_ref()),
+            ))
+        }
+        s => s.map(Spanned::into_inner),
     };
     let base = path.parent().unwrap_or(Path::new(""));
     let mut dimensions = Vec::new();
@@ -220,19 +246,19 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
     for r in raw.require {
         let start = r.span().start;
         let text = r.into_inner();
-        let (metric_name, condition) =
+        let (name, condition) =
             Condition::parse(&text).map_err(|e| fail(start, format!("require {text:?}: {e}")))?;
-        let metric = metrics.iter().position(|m| m.name == metric_name).ok_or_else(|| {
-            let names: Vec<&str> = metrics.iter().map(|m| m.name.as_str()).collect();
+        let columns: Vec<String> = metrics.iter().flat_map(|m| m.columns()).collect();
+        let column = columns.iter().position(|c| *c == name).ok_or_else(|| {
             fail(
                 start,
                 format!(
-                    "require {text:?}: no metric '{metric_name}' (metrics: {})",
-                    names.join(", ")
+                    "require {text:?}: no metric column '{name}' (metric columns: {})",
+                    columns.join(", ")
                 ),
             )
         })?;
-        requirements.push(Requirement { text, metric, condition, at: at(start) });
+        requirements.push(Requirement { text, column, condition, at: at(start) });
     }
     let columns: Vec<String> = (dimensions.iter().map(|d| d.name.clone()))
         .chain(metrics.iter().flat_map(|m| m.columns()))
@@ -250,6 +276,7 @@ pub fn parse(text: String, path: &Path) -> Result<Sweep, String> {
         robot: raw.robot.as_ref().map(|r| base.join(r.get_ref())),
         robot_written: raw.robot.map(Spanned::into_inner),
         set: raw.set,
+        stop,
         seed: raw.seed,
         keep,
         dimensions,
@@ -374,11 +401,20 @@ fn metric(m: RawMetric, at: Location) -> Result<Metric, String> {
         m.holds.map(MetricKind::Holds),
         m.end_error.map(|[x, y]| MetricKind::EndError([x, y], [String::new(), String::new()])),
         m.heading_error.map(|p| MetricKind::HeadingError(p, String::new())),
+        m.ramp_response.map(|r| {
+            MetricKind::RampResponse(Ramp {
+                speed: r.speed,
+                reference: r.reference,
+                acceleration: r.acceleration,
+                error: r.error,
+                band: r.band.unwrap_or(Specification::default().alpha),
+            })
+        }),
     ];
     let mut given = kinds.into_iter().flatten();
     let kind = match (given.next(), given.next()) {
         (Some(k), None) => k,
-        _ => return Err("give exactly one of final, max, min, peak, rms_diff, max_diff, holds, end_error, heading_error".to_owned()),
+        _ => return Err("give exactly one of final, max, min, peak, rms_diff, max_diff, holds, end_error, heading_error, ramp_response".to_owned()),
     };
     let kind = match (kind, reference.as_slice()) {
         (MetricKind::EndError(p, _), [x, y]) => MetricKind::EndError(p, [x.clone(), y.clone()]),
@@ -394,6 +430,11 @@ fn metric(m: RawMetric, at: Location) -> Result<Metric, String> {
     };
     if let MetricKind::Holds(c) = &kind {
         Condition::parse(c).map_err(|e| format!("holds = {c:?}: {e}"))?;
+    }
+    if let MetricKind::RampResponse(Ramp { band, .. }) = &kind {
+        if !(*band > 0.0 && *band < 1.0) {
+            return Err(format!("ramp_response: band = {band}: expected a fraction in (0, 1)"));
+        }
     }
     Ok(Metric { name: m.name, kind, at })
 }

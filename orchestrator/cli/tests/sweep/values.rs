@@ -200,7 +200,7 @@ fn bad_sweep_files_are_refused_naming_the_file_the_line_and_the_key() {
     refused(&format!("{head}variable = \"src.k\"\nvalues = [1.0]\n[[metric]]\nname = \"m\"\nfinal = \"src.z\"\n"), &["sweep.toml:5:", "metric 'm'", "'src.z' is not a recorded variable"]);
     refused(
         &format!("require = [\"q < 1\"]\n{head}variable = \"src.k\"\nvalues = [1.0]\n"),
-        &["sweep.toml:1:", "no metric 'q'"],
+        &["sweep.toml:1:", "no metric column 'q'"],
     );
     refused(
         &format!("{head}variable = \"src.k\"\nname = \"status\"\nvalues = [1.0]\n"),
@@ -276,4 +276,42 @@ fn the_declared_plots_are_drawn_and_a_plot_of_an_unknown_column_is_refused() {
         &text.replace("histogram = \"y_end\"", "histogram = \"y_end2\""),
         &["plot hist/y.svg: no column 'y_end2'"],
     );
+}
+
+/// `sweeps/controller.toml` at 10 and 60 ms: the ramp's figures reach
+/// runs.csv and the requirements read their columns.
+#[test]
+fn the_controller_sweep_measures_eq_7_30_on_the_ch_7_4_ramp() {
+    let (dir, system) = crate::common::project_system("closed_loop.toml", &[]);
+    let project = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/controller.toml");
+    let text = std::fs::read_to_string(project).unwrap();
+    let values = "values = [0.01, 0.015, 0.02, 0.025, 0.03, 0.035, 0.04, 0.045, 0.05, 0.055, 0.06]";
+    assert_eq!(text.matches(values).count(), 2, "both drives' Ts");
+    let text = text
+        .replace("../systems/closed_loop.toml", system.file_name().unwrap().to_str().unwrap())
+        .replace(values, "values = [0.01, 0.06]");
+    let file = dir.path().join("controller.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.path().join("out");
+    let o = sweep(&file, &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = runs(&out);
+    assert_eq!(rows.len(), 2);
+    // Eq. 7.22 sets K so that the loop's velocity constant gives e_bar =
+    // 1 rad/s on the 250 rad/s2 ramp; eq. 7.30's two lags (z/p = 4 each,
+    // zeros at 0.004 and 0.0004 rad/s, far slower than the 0.5 s ramp)
+    // divide that gain by 16 over the ramp, so the error nears 16 rad/s
+    // when the sampling adds little (10 ms).
+    let e = number(&rows[0], "ramp_L.error");
+    assert!((e - 16.0).abs() < 0.05 * 16.0, "{e}");
+    // Sampling six times slower costs phase: more overshoot, later settling.
+    let (fine, coarse) = (&rows[0], &rows[1]);
+    assert!(number(coarse, "ramp_L.overshoot_pct") > 2.0 * number(fine, "ramp_L.overshoot_pct"));
+    assert!(number(coarse, "ramp_L.settling") > number(fine, "ramp_L.settling"));
+    for r in &rows {
+        assert_eq!(r["verdict"], "fail", "the ramp error misses e_bar: {r:?}");
+        assert!(r["violated"].contains("ramp_L.error <= 1"), "{r:?}");
+        let settled = number(r, "ramp_L.settling");
+        assert!(settled.is_finite() && settled < 0.5, "{r:?}");
+    }
 }

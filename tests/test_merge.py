@@ -4,12 +4,16 @@ for the other two platforms' builds) are merged into one FMU. FMPy's
 validator accepts it, and FMPy simulates it on this platform to exactly the
 result of the unmerged FMU (and to y = exp(-t), the unit's defaults x0 = 1,
 k = 1, g = 0). A description that differs between the folders in one
-variable, or in the GUID, is refused naming the unit and the difference."""
+variable, or in the GUID, is refused naming the unit and the difference.
+Unpacked into a folder with a space, the unit names in its debug log the
+resource folder FMPy passed (as a file URI) as the folder FMPy unpacked."""
+import json
 import math
 import os
 import pathlib
 import re
 import subprocess
+import sys
 import zipfile
 
 import fmpy
@@ -125,3 +129,47 @@ def test_a_description_that_differs_is_refused_naming_unit_and_difference(tmp_pa
     assert difference(xml) in run.stderr, run.stderr
     assert not (out / f"{UNIT}.fmu").exists()
 
+
+
+# FMPy (0.3.30) routes every FMI 2.0 logger through a C proxy that keeps the
+# Python logger in one process-wide static, s_logger (fmpy/logging,
+# native/src/logging/logging.c: `addLoggerProxy` overwrites it, `logMessage`
+# calls it). FMPy's default callbacks also go through the proxy, so after
+# `simulate_fmu(..., logger=f)` returns and FMPy frees f's ctypes closure,
+# the next FMU simulated without a logger that logs anything calls freed
+# memory: the segfault that made commit 7e6aea3 drop this test (gdb: frame
+# #1 logMessage in FMPy's logging.so, frame #0 the freed closure). A run
+# with a logger of its own therefore runs in a Python process of its own.
+LOGGED_RUN = """
+import json, sys, fmpy
+messages = []
+def logger(environment, instance, status, category, message):
+    messages.append(message.decode())
+fmpy.simulate_fmu(sys.argv[1], stop_time=0.1, debug_logging=True, logger=logger)
+print(json.dumps(messages))
+"""
+
+
+def messages_of_a_logged_run(path) -> list[str]:
+    """What the unit at `path` logs to a Python logger in FMPy with debug
+    logging on, run in a child process (see LOGGED_RUN)."""
+    run = subprocess.run(
+        [sys.executable, "-c", LOGGED_RUN, str(path)], capture_output=True, text=True, timeout=60
+    )
+    assert run.returncode == 0, run.stderr
+    return json.loads(run.stdout.splitlines()[-1])
+
+
+def test_the_unit_reads_fmpys_resource_location_as_the_folder_fmpy_unpacked(tmp_path):
+    """FMPy passes `Path(unzipdir, "resources").as_uri()`, `file:///C:/...`
+    on Windows; the unit's debug log names the folder it read from it."""
+    out = tmp_path / "merged"
+    assert merge(per_platform(tmp_path), out).returncode == 0
+    unpacked = tmp_path / "unpacked with spaces"
+    fmpy.extract(str(out / f"{UNIT}.fmu"), unzipdir=str(unpacked))
+    messages = messages_of_a_logged_run(unpacked)
+    said = [m for m in messages if m.startswith("fmi2Instantiate: ")]
+    assert len(said) == 1, messages[:5]
+    assert said[0].startswith("fmi2Instantiate: resources in "), said
+    folder = said[0].removeprefix("fmi2Instantiate: resources in ")
+    assert pathlib.Path(folder) == unpacked / "resources"

@@ -1,7 +1,8 @@
 //! `agvsim`: the command line, parsed by clap and handed to the commands.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use agvsim::{design, envelope, fit, inverse, run, sweep};
+use agvsim::options::OpenReport;
+use agvsim::{design, envelope, fit, inverse, report, run, sweep};
 use agvsim_engine::load::{self, Overrides};
 use clap::{CommandFactory, Parser, Subcommand};
 use std::path::PathBuf;
@@ -55,7 +56,8 @@ impl From<Changes> for Overrides {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Runs a system: DIR/results.csv, DIR/summary.json and its plots.
+    /// Runs a system: DIR/results.csv, DIR/summary.json, its plots and
+    /// DIR/report.html.
     Run {
         system: PathBuf,
         /// Output directory.
@@ -66,6 +68,8 @@ enum Command {
         quiet: bool,
         #[command(flatten)]
         changes: Changes,
+        #[command(flatten)]
+        open: OpenReport,
     },
     /// Validates a system and lists its unconnected inputs.
     Check {
@@ -78,10 +82,20 @@ enum Command {
     Inspect { fmu: PathBuf },
     /// Inverse dynamics along a profile: DIR/inverse.csv (forces, torques,
     /// friction use, safety per sample) and five plots.
-    Inverse(inverse::InverseOptions),
+    Inverse {
+        #[command(flatten)]
+        options: inverse::InverseOptions,
+        #[command(flatten)]
+        open: OpenReport,
+    },
     /// Safe acceleration and speed limits per load case and heading on the
     /// slope: DIR/envelope.csv, a table, and the safe region per load case.
-    Envelope(envelope::EnvelopeOptions),
+    Envelope {
+        #[command(flatten)]
+        options: envelope::EnvelopeOptions,
+        #[command(flatten)]
+        open: OpenReport,
+    },
     /// Writes a system (TOML or SSP) as an SSP 1.0 archive or as an SSP
     /// source directory, or packs an SSP source directory with its FMUs.
     ExportSsp {
@@ -104,13 +118,23 @@ enum Command {
     },
     /// Speed-controller design (ch. 7.3-7.4): requirements, continuous and
     /// sampled loop analysis or synthesis; DIR/report.md, plots, controller.toml.
-    Design(design::DesignOptions),
+    Design {
+        #[command(flatten)]
+        options: design::DesignOptions,
+        #[command(flatten)]
+        open: OpenReport,
+    },
     /// Transmission friction lines from lifted-wheel tests (ch. 6.1, eq.
     /// 6.4): DIR/friction.toml (robot-file tables) and DIR/friction.svg.
     Fit(fit::FitOptions),
     /// Runs the cases of a sweep file in parallel: DIR/runs.csv (one row
     /// per run: swept values, metrics, verdict), DIR/sweep.json, plots.
-    Sweep(sweep::SweepOptions),
+    Sweep {
+        #[command(flatten)]
+        options: sweep::SweepOptions,
+        #[command(flatten)]
+        open: OpenReport,
+    },
     /// Prints the shell's completion script for agvsim, e.g. `agvsim
     /// completions bash > ~/.local/share/bash-completion/completions/agvsim`.
     Completions { shell: clap_complete::Shell },
@@ -137,19 +161,42 @@ fn completions(shell: clap_complete::Shell) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let result = match Cli::parse().command {
-        Command::Run { system, out, quiet, changes } => {
-            match run::run(&system, &out, &changes.into(), quiet) {
-                Ok(code) => return code,
-                Err(e) => Err(e),
-            }
+    let command = Cli::parse().command;
+    // `--open` opens the report the command wrote, however it ended: a
+    // failed run's report says why it failed.
+    let open = match &command {
+        Command::Run { open, .. }
+        | Command::Inverse { open, .. }
+        | Command::Envelope { open, .. }
+        | Command::Design { open, .. }
+        | Command::Sweep { open, .. } => open.open,
+        _ => false,
+    };
+    let code = match dispatch(command) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("agvsim: {e}");
+            ExitCode::FAILURE
+        }
+    };
+    if open {
+        report::open_written();
+    }
+    code
+}
+
+/// Runs `command`: the exit code, or the error to print.
+fn dispatch(command: Command) -> Result<ExitCode, String> {
+    let result = match command {
+        Command::Run { system, out, quiet, changes, open: _ } => {
+            return run::run(&system, &out, &changes.into(), quiet);
         }
         Command::Check { system, changes } => run::check(&system, &changes.into()),
         Command::Inspect { fmu } => {
             agvsim_engine::inspect::inspect(&fmu).map(|report| print!("{report}"))
         }
-        Command::Inverse(options) => inverse::run(&options),
-        Command::Envelope(options) => envelope::run(&options),
+        Command::Inverse { options, .. } => inverse::run(&options),
+        Command::Envelope { options, .. } => envelope::run(&options),
         Command::ExportSsp { system, out, source_dir, ssd, fmus, robot } => {
             let overrides = Overrides { robot, ..Default::default() };
             match (out, source_dir) {
@@ -161,19 +208,10 @@ fn main() -> ExitCode {
                 (None, None) => unreachable!("clap requires --out or --source-dir"),
             }
         }
-        Command::Design(options) => design::run(&options),
+        Command::Design { options, .. } => design::run(&options),
         Command::Fit(options) => fit::run(&options),
-        Command::Sweep(options) => match sweep::command(&options) {
-            Ok(code) => return code,
-            Err(e) => Err(e),
-        },
+        Command::Sweep { options, .. } => return sweep::command(&options),
         Command::Completions { shell } => completions(shell),
     };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("agvsim: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    result.map(|()| ExitCode::SUCCESS)
 }

@@ -1,6 +1,7 @@
 //! What the domain commands (`inverse`, `envelope`, `design`) share from
 //! the command line: the robot set, the profile, the cart and the safety
-//! settings of the inverse model.
+//! settings of the inverse model; and `--open`, which every command that
+//! writes a report.html has.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
 use agv_models::cart::Cart;
@@ -9,6 +10,15 @@ use agv_models::inverse::InverseModel;
 use agv_models::robot::Robot;
 use agv_models::trajectory::Profile;
 use std::path::Path;
+
+/// `--open`, flattened into each command that writes a report.html.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct OpenReport {
+    /// Open the report.html written into --out in the browser (a browser
+    /// that cannot be started is a warning: the files are all written).
+    #[arg(long)]
+    pub open: bool,
+}
 
 /// A constructor of a named profile.
 pub type NamedProfile = (&'static str, fn() -> Profile);

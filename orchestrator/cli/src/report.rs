@@ -2,14 +2,53 @@
 //! `--out` (no network, no script, no external file: the plots' SVG markup
 //! is inlined), readable in any browser. [`Page`] builds it from headings,
 //! tables, paragraphs, plots and links; [`run_page`] is `agvsim run`'s.
+//!
+//! `--open` opens the report the process wrote ([`open_written`]), kept
+//! by [`Page::write`]: so a command opens nothing stale when it ends
+//! before its report or runs in a mode that writes none (`sweep --list`),
+//! and the commands need not hand the path back.
 use agvsim_engine::execution::{Outcome, RunReport};
 use agvsim_engine::plan::Plan;
 use agvsim_engine::system::{Number, System, Value};
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 /// The report's name in a run's directory.
 pub const REPORT: &str = "report.html";
+
+/// The report this process wrote last.
+static WRITTEN: Mutex<Option<PathBuf>> = Mutex::new(None);
+
+/// `--open`: the report this process wrote, in the user's browser through
+/// the system's handler of the file (the desktop's launcher on Linux:
+/// xdg-open, then gio, gnome-open, kde-open; `open` on macOS; the shell on
+/// Windows). What cannot be opened is a warning, never a failure: the
+/// files are written, and the warning says where.
+pub fn open_written() {
+    let written = WRITTEN.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    let Some(path) = written else {
+        eprintln!("agvsim: warning: --open: no {REPORT} was written");
+        return;
+    };
+    // Absolute, so the launcher and the user see the same file.
+    let path = std::path::absolute(&path).unwrap_or(path);
+    // Waits a moment for a launcher that fails at once (xdg-open without a
+    // browser), then leaves the browser running beyond this process.
+    match open::that_detached(&path) {
+        Ok(()) => eprintln!("agvsim: opening {} in the browser", path.display()),
+        Err(e) => {
+            let why = match e.kind() {
+                std::io::ErrorKind::NotFound => "found no program to open it with".to_owned(),
+                _ => e.to_string(),
+            };
+            eprintln!(
+                "agvsim: warning: could not open {} in a browser ({why}); it is written, open it yourself",
+                path.display()
+            );
+        }
+    }
+}
 
 /// A page being written: its title and its body's HTML so far.
 pub struct Page {
@@ -97,9 +136,11 @@ impl Page {
         )
     }
 
-    /// Writes the page to `path`.
+    /// Writes the page to `path`, the report [`open_written`] opens.
     pub fn write(&self, path: &Path) -> Result<(), String> {
-        std::fs::write(path, self.html()).map_err(|e| format!("{}: {e}", path.display()))
+        std::fs::write(path, self.html()).map_err(|e| format!("{}: {e}", path.display()))?;
+        *WRITTEN.lock().unwrap_or_else(|e| e.into_inner()) = Some(path.to_owned());
+        Ok(())
     }
 }
 

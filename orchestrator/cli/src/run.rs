@@ -131,10 +131,11 @@ pub fn run(
         Outcome::Completed => {
             if !quiet {
                 println!(
-                    "{} steps in {wall:.3} s (real-time factor {:.1}); results in {}",
+                    "{} steps in {wall:.3} s (real-time factor {:.1}); results in {}, report {}",
                     report.steps,
                     (report.time - system.experiment.start) / wall,
-                    out.display()
+                    out.display(),
+                    out.join(report::REPORT).display()
                 );
             }
             Ok(ExitCode::SUCCESS)

@@ -20,6 +20,13 @@ def agvsim_bin() -> str:
     return str(path)
 
 
+def toml_path(path) -> str:
+    """`path` for a TOML basic string: with forward slashes, which Windows
+    takes too, so a Windows path's backslashes are not read as escapes
+    (a quoted `D:` path with backslashes is no valid TOML)."""
+    return pathlib.Path(path).as_posix()
+
+
 def fmu_path(model_identifier: str) -> str:
     path = FMU_DIR / f"{model_identifier}.fmu"
     if not path.exists():

@@ -16,7 +16,9 @@ pytest) it uses the host's interpreter and needs nothing. Its
 binaries/linux64/*.so is not linked against libpython, though, so a non-Python
 host such as the `agvsim` binary cannot even dlopen it ("undefined symbol:
 _Py_NoneStruct") unless libpython is preloaded: pass `runtime_env()` to that
-subprocess (pythonfmu's README documents the LD_PRELOAD).
+subprocess (pythonfmu's README documents the LD_PRELOAD). pythonfmu 0.7.0
+ships binaries for linux64 and win64 only: `skip_where_it_cannot_run` skips
+a test that runs the FMUs on another platform (macOS), saying so.
 """
 from __future__ import annotations
 
@@ -29,6 +31,9 @@ import sysconfig
 import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
+
+import fmpy
+import pytest
 
 SLAVES = pathlib.Path(__file__).parent / "pythonfmu_slaves"
 
@@ -63,6 +68,17 @@ def build(dest_dir: str | os.PathLike, *, can_get_and_set_state: bool = False) -
         paths[name] = str(fmu)
     add_vendor_annotations(paths["PyScale"], variable="u")
     return paths
+
+
+def skip_where_it_cannot_run(fmu: str | os.PathLike) -> None:
+    """pytest.skip, naming the platform, unless `fmu` holds a binary for
+    the platform FMPy names this machine (binaries/<platform>/)."""
+    with zipfile.ZipFile(fmu) as z:
+        platforms = sorted({n.split("/")[1] for n in z.namelist()
+                            if n.startswith("binaries/") and n.count("/") > 1})
+    if fmpy.platform not in platforms:
+        pytest.skip(f"pythonfmu built {pathlib.Path(fmu).name} for {', '.join(platforms)} "
+                    f"only: no binaries/{fmpy.platform} to run here")
 
 
 def add_vendor_annotations(fmu: str | os.PathLike, variable: str) -> None:

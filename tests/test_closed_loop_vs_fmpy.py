@@ -10,7 +10,7 @@ import json
 import pathlib
 import subprocess
 
-from conftest import FMU_DIR, agvsim_bin
+from conftest import FMU_DIR, agvsim_bin, toml_path
 from test_orchestrator_vs_fmpy import fmpy_master, read_results
 
 SYSTEM = pathlib.Path(__file__).parent.parent / "systems" / "closed_loop.toml"
@@ -18,8 +18,8 @@ ROBOTS = (pathlib.Path(__file__).parent.parent / "robots").resolve()
 
 def scenario_file(tmp_path, system=SYSTEM) -> pathlib.Path:
     """`system` (a closed loop) on the ch. 7.4 test cut at 3 s, FMUs from FMU_DIR."""
-    text = system.read_text().replace('"../target/fmus/', f'"{FMU_DIR}/')
-    text = text.replace('"../robots/', f'"{ROBOTS}/')
+    text = system.read_text().replace('"../target/fmus/', f'"{toml_path(FMU_DIR)}/')
+    text = text.replace('"../robots/', f'"{toml_path(ROBOTS)}/')
     text = text.replace("stop = 24.5", "stop = 3.0")
     text = text.replace('[components.traj]\nfmu = "', '[components.traj]\nparameters = '
                         '{ turn_angle = 0.0, v_max = 0.5, a_max = 1.0 }\nfmu = "')

@@ -14,7 +14,7 @@ import pytest
 from distributed import Client, LocalCluster
 
 import agvsim_dask
-from conftest import agvsim_bin, fmu_path
+from conftest import agvsim_bin, fmu_path, toml_path
 
 # The workers unpickle this module's task by value (they cannot import it).
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
@@ -57,7 +57,7 @@ def client():
 
 @pytest.fixture
 def sweep_file(tmp_path):
-    (tmp_path / "system.toml").write_text(SYSTEM.format(fmu=fmu_path("FirstOrder")))
+    (tmp_path / "system.toml").write_text(SYSTEM.format(fmu=toml_path(fmu_path("FirstOrder"))))
     path = tmp_path / "sweep.toml"
     path.write_text(SWEEP)
     return path

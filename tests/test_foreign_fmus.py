@@ -29,6 +29,8 @@ def agvsim(*args: str) -> subprocess.CompletedProcess:
 
 def test_pythonfmu_units_around_ours_run_without_lag(tmp_path):
     fmus = pythonfmu_units.build(tmp_path / "fmus")
+    for fmu in fmus.values():
+        pythonfmu_units.skip_where_it_cannot_run(fmu)
     system = tmp_path / "chain.toml"
     # json.dumps: a TOML basic string for any path.
     system.write_text(f"""\

@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import agvsim_bin, fmu_path
+from conftest import agvsim_bin, fmu_path, toml_path
 
 
 def agvsim_run(toml: str) -> tuple[list[dict], dict, str]:
     """Runs `toml` (`{Foreign}` replaced by the FMU): rows, summary, stderr."""
     tmp = pathlib.Path(tempfile.mkdtemp())
-    (tmp / "system.toml").write_text(toml.replace("{Foreign}", fmu_path("Foreign")))
+    (tmp / "system.toml").write_text(toml.replace("{Foreign}", toml_path(fmu_path("Foreign"))))
     out = tmp / "out"
     done = subprocess.run(
         [agvsim_bin(), "run", str(tmp / "system.toml"), "--out", str(out), "--quiet"],

@@ -13,7 +13,7 @@ import subprocess
 import pytest
 from PIL import Image
 
-from conftest import FMU_DIR, agvsim_bin
+from conftest import FMU_DIR, agvsim_bin, toml_path
 
 ROOT = pathlib.Path(__file__).parent.parent
 PLOTS = 7  # systems/closed_loop.toml's [[plots]]
@@ -38,7 +38,8 @@ def browser(exe, *args):
 def test_the_demo_report_renders_in_chromium(tmp_path):
     exe = chromium()
     text = (ROOT / "systems" / "closed_loop.toml").read_text()
-    text = text.replace('"../target/fmus/', f'"{FMU_DIR}/').replace('"../robots/', f'"{ROOT}/robots/')
+    text = text.replace('"../target/fmus/', f'"{toml_path(FMU_DIR)}/')
+    text = text.replace('"../robots/', f'"{toml_path(ROOT / "robots")}/')
     system = tmp_path / "closed_loop.toml"
     system.write_text(text)
     out = tmp_path / "out"

@@ -22,7 +22,7 @@ import tempfile
 
 from fmpy.ssp.simulation import simulate_ssp
 
-from conftest import FMU_DIR, agvsim_bin
+from conftest import FMU_DIR, agvsim_bin, toml_path
 
 SYSTEM = pathlib.Path(__file__).parent.parent / "systems" / "validation_ch5.toml"
 ROBOTS = (pathlib.Path(__file__).parent.parent / "robots").resolve()
@@ -33,8 +33,8 @@ COLUMNS = ["traj.v", "traj.psi", "inv.tau_L", "inv.tau_R", "body.x", "body.y", "
 
 def test_fmpy_runs_the_exported_ssp_as_agvsim_does_in_jacobi_mode():
     text = SYSTEM.read_text()
-    text = text.replace('"../target/fmus/', f'"{FMU_DIR.resolve()}/')
-    text = text.replace('"../robots/', f'"{ROBOTS}/')
+    text = text.replace('"../target/fmus/', f'"{toml_path(FMU_DIR.resolve())}/')
+    text = text.replace('"../robots/', f'"{toml_path(ROBOTS)}/')
     text = text.replace('algorithm = "gauss-seidel"', 'algorithm = "jacobi"')
     text = text.replace("stop = 24.5", f"stop = {STOP}").replace("step = 1e-3", f"step = {STEP}")
     text = text.replace("every = 10", "every = 1")

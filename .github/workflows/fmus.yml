@@ -71,10 +71,12 @@ jobs:
       - uses: actions/setup-python@v5
         with:
           python-version: "3.12"
+      # Where `cargo xtask fmus` puts them: the systems/*.toml the tests
+      # run name their FMUs as ../target/fmus/<ModelIdentifier>.fmu.
       - uses: actions/download-artifact@v4
         with:
           name: fmus
-          path: target/fmus-merged
+          path: target/fmus
       # The orchestrator the tests compare FMPy with, and the merge they test.
       - name: Build agvsim and xtask
         run: cargo build --quiet -p agvsim -p xtask
@@ -82,7 +84,7 @@ jobs:
         run: python -m pip install --disable-pip-version-check -r tests/requirements.txt
       - name: FMPy tests against the merged FMUs
         env:
-          AGVSIM_FMU_DIR: ${{ github.workspace }}/target/fmus-merged
+          AGVSIM_FMU_DIR: ${{ github.workspace }}/target/fmus
           AGVSIM_BIN: ${{ github.workspace }}/target/debug/agvsim${{ runner.os == 'Windows' && '.exe' || '' }}
           AGVSIM_XTASK: ${{ github.workspace }}/target/debug/xtask${{ runner.os == 'Windows' && '.exe' || '' }}
         run: python -m pytest -q tests

@@ -173,3 +173,25 @@ def test_the_unit_reads_fmpys_resource_location_as_the_folder_fmpy_unpacked(tmp_
     assert said[0].startswith("fmi2Instantiate: resources in "), said
     folder = said[0].removeprefix("fmi2Instantiate: resources in ")
     assert pathlib.Path(folder) == unpacked / "resources"
+
+
+def test_fmpys_default_callbacks_call_the_last_logger_a_simulation_was_given():
+    """Why a logged run runs apart (LOGGED_RUN): after a logger went
+    through FMPy's proxy, a message to FMPy's default callbacks reaches
+    that logger, not FMPy's printer. Run apart itself, the logger kept
+    alive. Should this fail, FMPy keeps loggers per instance and
+    `messages_of_a_logged_run` may run in this process again."""
+    script = """
+import ctypes
+from fmpy.fmi2 import defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.logging import addLoggerProxy
+got = []
+callbacks = fmi2CallbackFunctions()
+callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, message: got.append(message))
+addLoggerProxy(ctypes.byref(callbacks))
+defaultCallbacks.logger(None, b"unit", 0, b"logCalls", b"to the default callbacks")
+print(got)
+"""
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[b'to the default callbacks']"

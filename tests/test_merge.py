@@ -187,7 +187,7 @@ from fmpy.fmi2 import defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLogge
 from fmpy.logging import addLoggerProxy
 got = []
 callbacks = fmi2CallbackFunctions()
-callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, message: got.append(message))
+callbacks.logger = fmi2CallbackLoggerTYPE(lambda *args: got.append(args[4]))
 addLoggerProxy(ctypes.byref(callbacks))
 defaultCallbacks.logger(None, b"unit", 0, b"logCalls", b"to the default callbacks")
 print(got)

@@ -29,8 +29,11 @@ fn main() {
     if let Some(dir) = git(&["rev-parse", "--absolute-git-dir"]) {
         println!("cargo:rerun-if-changed={dir}/HEAD");
         println!("cargo:rerun-if-changed={dir}/index");
-        if let Some(branch) = git(&["symbolic-ref", "-q", "HEAD"]) {
-            println!("cargo:rerun-if-changed={dir}/{branch}");
+        // Branch refs live in the common directory (the main checkout's
+        // `.git` when this is a `git worktree`).
+        let common = git(&["rev-parse", "--path-format=absolute", "--git-common-dir"]);
+        if let (Some(branch), Some(common)) = (git(&["symbolic-ref", "-q", "HEAD"]), common) {
+            println!("cargo:rerun-if-changed={common}/{branch}");
         }
     }
 }

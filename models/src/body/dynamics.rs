@@ -149,6 +149,7 @@ impl Model {
 
     /// Forces, torques and rates at state `y` under inputs `u`: the
     /// right-hand side. No allocation.
+    #[inline(always)]
     pub(super) fn evaluate<const S: usize, const T: bool>(
         &self,
         y: &SVector<f64, S>,
@@ -158,7 +159,10 @@ impl Model {
     }
 
     /// [`Self::evaluate`], with the wheels' and the castors' loads given
-    /// where they are known at this state (`ground_loads` module).
+    /// where they are known at this state (`ground_loads` module). Inlined,
+    /// so that its `Eval` is built where the caller keeps it (as a call it
+    /// is returned and copied, 2 % of test 4's instructions).
+    #[inline(always)]
     pub(super) fn evaluate_reusing<const S: usize, const T: bool>(
         &self,
         y: &SVector<f64, S>,

@@ -230,8 +230,9 @@ pub struct State {
 
 impl State {
     /// Reads the named state from the flat vector `y` of `blocks`
-    /// (`y.len() == blocks.len()`).
-    #[inline]
+    /// (`y.len() == blocks.len()`). Always inlined, so that the layout's
+    /// constant `blocks` sizes the copies (as a call they are `memcpy`s).
+    #[inline(always)]
     pub fn from_slice(y: &[f64], blocks: Blocks) -> Self {
         let (c, castors) = (CHASSIS_AND_WHEELS, blocks.castors);
         let mut swivel = [0.0; MAX_CASTORS];
@@ -266,8 +267,8 @@ impl State {
     }
 
     /// Writes the flat vector of `blocks` into `y` (`y.len() ==
-    /// blocks.len()`).
-    #[inline]
+    /// blocks.len()`). Always inlined, as [`Self::from_slice`].
+    #[inline(always)]
     pub fn write(&self, y: &mut [f64], blocks: Blocks) {
         let (q, c, castors) = (&self.q, CHASSIS_AND_WHEELS, blocks.castors);
         y[..c].copy_from_slice(&[

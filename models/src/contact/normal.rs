@@ -78,7 +78,12 @@ impl Contact {
         if delta <= 0.0 {
             return 0.0;
         }
-        let F = self.k * delta.powf(self.e) + self.damping(delta) * delta_dot;
+        // `δ^e` as `exp(e ln δ)`: libm's `pow` (extra-precise, with its
+        // special cases) costs about twice `ln` and `exp`, and this force is
+        // the body's hottest call (5 per evaluation). `exp` turns `ln`'s
+        // rounding into a relative error of `|e ln δ|` ulps, about 10 at
+        // these penetrations (2e-15).
+        let F = self.k * (self.e * delta.ln()).exp() + self.damping(delta) * delta_dot;
         // `F < 0.0` is false for NaN, which passes through.
         if F < 0.0 {
             0.0
@@ -130,7 +135,8 @@ mod tests {
     fn spring_force_at_rest_and_damping_ramp() {
         let c = Contact::driving_wheel();
         for delta in [1e-6, 5e-5, 1e-4, 4e-4, 2e-3] {
-            assert_rel(c.normal_force(delta, 0.0), c.k * delta.powf(c.e), 1e-15);
+            // `exp(e ln δ)` against `pow`: |e ln δ| <= 15.2 ulps apart (at 1e-6 m).
+            assert_rel(c.normal_force(delta, 0.0), c.k * delta.powf(c.e), 16.0 * f64::EPSILON);
         }
         // The damping part k δ^e aside: 0 → c_max over d, then flat.
         let part = |delta: f64| (c.normal_force(delta, 0.01) - c.normal_force(delta, 0.0)) / 0.01;

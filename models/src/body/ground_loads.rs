@@ -15,6 +15,7 @@
 #![allow(non_snake_case)]
 
 use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
 use super::castor::{trailing_heading, MAX_CASTORS};
 use super::chassis::ChassisMotion;
@@ -23,7 +24,7 @@ use super::wheel_contact::{driving_wheel, normal, Rim, WheelLoad};
 use super::State;
 
 /// The ground's loads on the two driving wheels.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub(super) struct WheelLoads {
     /// Left, right.
     pub(super) wheel: [WheelLoad; 2],
@@ -38,7 +39,7 @@ pub(super) struct WheelLoads {
 }
 
 /// The ground's loads on the castors.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub(super) struct CastorLoads {
     /// Their sum \[N\] and moment about the mass centre \[N·m\], world axes;
     /// with castor friction, without the swivels' moments (those turn the

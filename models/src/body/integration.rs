@@ -103,7 +103,7 @@ impl BodyInputs {
 /// castor friction on, where nothing turns them but the integration). Any
 /// other change of the state (a set state, a restored snapshot) fails the
 /// comparison, and the loads are computed anew.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub(super) struct LastLoads {
     /// The state they were computed at, its quaternion normalised.
     at: State,

@@ -250,9 +250,10 @@ pub struct Body {
     /// Step size to try first in the next communication step \[s\].
     h_next: f64,
     out: Outputs,
-    /// The ground loads at the end of the last step (`integration`); not
-    /// part of a snapshot's data, which recomputes them.
-    #[serde(skip)]
+    /// The ground loads at the end of the last step (`integration`). Part
+    /// of a snapshot: loads computed anew at the restored state differ from
+    /// them in the last bits (the state's quaternion is normalised once
+    /// more), and a restored snapshot steps as the original, bit for bit.
     last: Option<integration::LastLoads>,
     stats: BodyStats,
     lift_off_time: Option<f64>,

@@ -71,6 +71,7 @@
 #![allow(non_snake_case)]
 
 use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
 
 use crate::contact::{Contact, VerticalFriction};
 
@@ -147,7 +148,7 @@ pub struct Patch {
 }
 
 /// The ground's action on a driving wheel.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WheelLoad {
     /// Contact force (normal + friction) \[N\], world, acting at `point`.
     pub force: Vector3<f64>,

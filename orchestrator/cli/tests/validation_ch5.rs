@@ -203,10 +203,11 @@ fn test_7_spins_in_place() {
     );
 }
 
-/// Convergence: halving AgvBody's solver tolerances changes the final pose
-/// of test 4 by under 1 mm.
+/// Convergence: halving AgvBody's solver tolerances (1e-6, 1e-8) changes
+/// the final pose of test 4 by under 1e-9 m (the bound the body's speed-ups
+/// must keep).
 #[test]
-fn halving_the_solver_tolerances_moves_the_test_4_end_by_under_a_millimetre() {
+fn halving_the_solver_tolerances_moves_the_test_4_end_by_under_a_nanometre() {
     let default = scenario("test 4", &[]);
     let tight = scenario(
         "test 4, tolerances halved",
@@ -214,8 +215,8 @@ fn halving_the_solver_tolerances_moves_the_test_4_end_by_under_a_millimetre() {
     );
     let moved = (default.real[0] - tight.real[0]).hypot(default.real[1] - tight.real[1]);
     println!("test 4: halving rtol and atol moves the end by {moved:.3e} m");
-    assert!(moved < 1e-3, "{moved}");
-    assert!((default.real[2] - tight.real[2]).abs() < 1e-4);
+    assert!(moved < 1e-9, "{moved}");
+    assert!((default.real[2] - tight.real[2]).abs() < 1e-9);
 }
 
 /// The along-track, across-track \[m\] and heading \[deg\] error of an end.

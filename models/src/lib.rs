@@ -16,6 +16,7 @@ pub mod joint_inertia;
 pub mod kinematics;
 pub mod loop_design;
 pub mod motor;
+pub mod path;
 pub mod robot;
 pub mod speed_controller;
 pub mod trajectory;

@@ -22,6 +22,7 @@ mod scenarios;
 mod testing;
 
 pub use family::{nine_phase_profile, ReferenceStep};
+pub(crate) use pose::GAUSS_LEGENDRE_8;
 pub use profile::{Phase, Profile};
 pub use scenarios::{Lap, StraightTest, TurnTest};
 

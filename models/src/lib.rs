@@ -17,6 +17,7 @@ pub mod kinematics;
 pub mod loop_design;
 pub mod motor;
 pub mod path;
+pub mod plan;
 pub mod robot;
 pub mod speed_controller;
 pub mod trajectory;

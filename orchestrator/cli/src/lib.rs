@@ -10,7 +10,8 @@
 //!   [`inverse`] (`agvsim inverse`, the inverse dynamics along a profile),
 //!   [`envelope`] (`agvsim envelope`, the safe limits), [`design`]
 //!   (`agvsim design`, the speed controller of ch. 7) and [`fit`] (`agvsim
-//!   fit`, the friction lines of ch. 6.1), with the options they share in
+//!   fit`, the friction lines of ch. 6.1), [`plan`] (`agvsim plan`, the
+//!   fastest safe speed along a path), with the options they share in
 //!   [`options`].
 pub mod design;
 pub mod envelope;
@@ -18,6 +19,7 @@ pub mod fit;
 pub mod interrupt;
 pub mod inverse;
 pub mod options;
+pub mod plan;
 pub mod plot;
 pub mod report;
 pub mod run;

@@ -1,7 +1,7 @@
 //! `agvsim`: the command line, parsed by clap and handed to the commands.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use agvsim::{design, envelope, fit, inverse, run, sweep};
+use agvsim::{design, envelope, fit, inverse, plan, run, sweep};
 use agvsim_engine::load::{self, Overrides};
 use clap::{CommandFactory, Parser, Subcommand};
 use std::path::PathBuf;
@@ -82,6 +82,9 @@ enum Command {
     /// Safe acceleration and speed limits per load case and heading on the
     /// slope: DIR/envelope.csv, a table, and the safe region per load case.
     Envelope(envelope::EnvelopeOptions),
+    /// The fastest safe speed along a path (test4, lap or a path file):
+    /// DIR/plan.csv, summary.json, three plots and report.html.
+    Plan(plan::PlanOptions),
     /// Writes a system (TOML or SSP) as an SSP 1.0 archive or as an SSP
     /// source directory, or packs an SSP source directory with its FMUs.
     ExportSsp {
@@ -150,6 +153,7 @@ fn main() -> ExitCode {
         }
         Command::Inverse(options) => inverse::run(&options),
         Command::Envelope(options) => envelope::run(&options),
+        Command::Plan(options) => plan::run(&options),
         Command::ExportSsp { system, out, source_dir, ssd, fmus, robot } => {
             let overrides = Overrides { robot, ..Default::default() };
             match (out, source_dir) {

@@ -86,7 +86,7 @@ pub struct ModelOptions {
     #[arg(long, default_value_t = 0.1)]
     pub margin: f64,
     /// Motor torque limit [N m] of the safety check; 0: none.
-    #[arg(long, default_value_t = 0.0, value_name = "NM")]
+    #[arg(long, default_value_t = 0.0, value_name = "NM", visible_alias = "tau-max")]
     pub tau_m_max: f64,
     /// Resolve the wheel-bearing friction of eq. 4.4-4.5 in the solve (off
     /// by default: the Gearbox unit carries the transmission losses).

@@ -71,6 +71,10 @@ fn seconds(ns: f64) -> f64 {
     ns * 1e-9
 }
 
+fn milliseconds(ns: f64) -> f64 {
+    ns * 1e-6
+}
+
 /// A row of the body bench's `function`, in us per communication step.
 const fn body_row(name: &'static str, function: &'static str, target: Target) -> Row {
     row(name, Source::Criterion("body", function, body), "us/step", target)
@@ -148,6 +152,12 @@ const ROWS: &[Row] = &[
         Source::Criterion("envelope", "3 carts x 3 slopes x 3 mu, 3 headings", seconds),
         "s",
         Target::AtMost(1.0),
+    ),
+    row(
+        "plan, test 4 at ds = 0.01 m",
+        Source::Criterion("plan", "test 4, ds = 0.01 m", milliseconds),
+        "ms",
+        Target::AtMost(50.0),
     ),
     row(
         "SSP load, 100 units, 1000 connections",

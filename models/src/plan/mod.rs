@@ -13,7 +13,8 @@
 //! - each driving wheel inside its friction circle by the margin (eq. 4.3),
 //!   `|f_c| <= (1 − margin) mu_s f_cz`, as an inscribed polygon of
 //!   [`Vehicle::sides`] sides (exact for pure traction and pure side force,
-//!   `cos(π/K)` of the circle in between: 0.5 % for 32 sides);
+//!   `cos(π/K)` of the circle in between: 0.9 % for the default 24 sides,
+//!   so a plan at the polygon is within 1 % of the circle);
 //! - both wheels loaded (`f_cz >= 0`); the castor in contact is loaded by
 //!   the inverse model's switch (`rows.rs`);
 //! - the motor torques within [`InverseModel::tau_m_max`] and the motor
@@ -33,7 +34,7 @@
 //!   castor penetrations, a cart's rolling friction; see `rows.rs`) are
 //!   linearised at a reference profile and the plan repeated with itself
 //!   as the reference until its time changes by less than 1e-7 (at most
-//!   [`MAX_ITERATIONS`]); the first reference is rest. (Where a steep
+//!   [`MAX_ITERATIONS`]); the first reference is `ṡ = 1 m/s`, `s̈ = 0`. (Where a steep
 //!   clothoid makes the limit curve climb, the discrete profile can
 //!   alternate between two equally fast chatters from one repetition to
 //!   the next, so the profile itself is not the convergence measure.)
@@ -113,7 +114,7 @@ pub struct Vehicle {
 
 impl Vehicle {
     pub fn new(model: InverseModel, slope: Slope, cart: Option<Cart>) -> Self {
-        Self { model, slope, cart, speed_max: 0.0, sides: 32 }
+        Self { model, slope, cart, speed_max: 0.0, sides: 24 }
     }
 
     /// The inverse model's answer at `p` for `(u, x) = (s̈, ṡ²)`.
@@ -254,8 +255,8 @@ pub fn plan(path: &Path, vehicle: &Vehicle, options: &Options) -> Result<Plan, S
     vehicle.model.validate()?;
     let points = grid(path, options.ds);
     let s: Vec<f64> = points.iter().map(|p| p[0].s).collect();
-    let mut reference = vec![(0.0, 0.0); points.len()];
-    let mut rows = Vec::new();
+    let mut reference = vec![(0.0, 1.0); points.len()];
+    let (mut rows, mut spare) = (Vec::new(), Vec::new());
     let (mut iterations, mut change, mut last_time) = (0, f64::INFINITY, f64::INFINITY);
     let mut polygons = Vec::with_capacity(points.len());
     while iterations < MAX_ITERATIONS && change > 1e-7 {
@@ -266,8 +267,10 @@ pub fn plan(path: &Path, vehicle: &Vehicle, options: &Options) -> Result<Plan, S
             for p in ps {
                 rows::rows(vehicle, p, u_r, x_r, &mut rows);
             }
-            let poly =
-                rows.iter().fold(Polygon::bounding(CAP, CAP * CAP), |poly, (h, _)| poly.clip(h));
+            let mut poly = Polygon::bounding(CAP, CAP * CAP);
+            for (h, _) in &rows {
+                poly.cut(h, &mut spare);
+            }
             polygons.push(poly);
         }
         let sets =

@@ -41,8 +41,25 @@ impl Polygon {
 
     /// The polygon cut by `h` (Sutherland–Hodgman against one line).
     pub fn clip(&self, h: &HalfPlane) -> Self {
+        let mut out = Self::default();
+        self.clip_into(h, &mut out.vertices);
+        out
+    }
+
+    /// Cuts the polygon by `h` in place, with `spare` as scratch, so a
+    /// point's few dozen cuts allocate nothing; most cuts miss (every
+    /// vertex inside) and cost one pass.
+    pub fn cut(&mut self, h: &HalfPlane, spare: &mut Vec<[f64; 2]>) {
+        if self.vertices.iter().all(|v| h.slack(v[0], v[1]) >= 0.0) {
+            return;
+        }
+        spare.clear();
+        self.clip_into(h, spare);
+        std::mem::swap(&mut self.vertices, spare);
+    }
+
+    fn clip_into(&self, h: &HalfPlane, out: &mut Vec<[f64; 2]>) {
         let n = self.vertices.len();
-        let mut out = Vec::with_capacity(n + 1);
         for k in 0..n {
             let (p, q) = (self.vertices[k], self.vertices[(k + 1) % n]);
             let (sp, sq) = (h.slack(p[0], p[1]), h.slack(q[0], q[1]));
@@ -54,7 +71,6 @@ impl Polygon {
                 out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
             }
         }
-        Self { vertices: out }
     }
 
     /// Smallest and largest `x` over the vertices (`None` when empty).

@@ -116,10 +116,17 @@ impl Affine {
     /// contact is the front one), from solves on that sub-model's side:
     /// when the reference is on the other side, the nearest `u` on this
     /// side at the same `x` (`None` when there is none within the box).
-    fn fit(vehicle: &Vehicle, p: &Point, u_r: f64, x_r: f64, front: bool) -> Option<Self> {
+    fn fit(
+        vehicle: &Vehicle,
+        p: &Point,
+        u_r: f64,
+        x_r: f64,
+        front: Option<bool>,
+    ) -> Option<(Self, bool)> {
         let solve = |u, x| vehicle.solve(p, u, x);
         let mut u0 = u_r;
         let mut base = solve(u0, x_r);
+        let front = front.unwrap_or(base.castor_front);
         let mut step = 1e-2;
         while base.castor_front != front {
             if step > CAP {
@@ -150,14 +157,23 @@ impl Affine {
         let dx = if x_r < X_FLOOR { X_FLOOR } else { 1e-4 * (1.0 + x_r) };
         let (sx, _, dx) = side(0.0, dx)?;
         let (qa, qb) = (quantities(&su, n), quantities(&sx, n));
-        Some(Self {
+        let fit = Self {
             q0,
             qu: std::array::from_fn(|k| (qa[k] - q0[k]) / du),
             qx: std::array::from_fn(|k| (qb[k] - q0[k]) / dx),
             u_r: u0,
             x_r,
             friction: friction(vehicle, p, x_r),
-        })
+        };
+        Some((fit, front))
+    }
+
+    /// Where the other sub-model likely starts: a little past the `u` where
+    /// this one's castor load reaches 0 (the switch), or `None`.
+    fn beyond_switch(&self) -> Option<f64> {
+        let (load, slope) = (self.q0[6], self.qu[6]);
+        let u = self.u_r - load / slope;
+        u.is_finite().then(|| u + (u - self.u_r).signum() * (0.01 + 0.01 * u.abs()))
     }
 
     /// The half-plane `w · q(u, x) <= bound`.
@@ -177,9 +193,13 @@ pub fn rows(
     x_r: f64,
     out: &mut Vec<(HalfPlane, Constraint)>,
 ) {
-    for front in [true, false] {
-        if let Some(fit) = Affine::fit(vehicle, p, u_r, x_r, front) {
-            sub_model_rows(vehicle, &fit, out);
+    // The reference's sub-model, then the other, searched from past the
+    // switch the first one's castor load points to.
+    if let Some((own, front)) = Affine::fit(vehicle, p, u_r, x_r, None) {
+        sub_model_rows(vehicle, &own, out);
+        let start = own.beyond_switch().unwrap_or(u_r);
+        if let Some((other, _)) = Affine::fit(vehicle, p, start, x_r, Some(!front)) {
+            sub_model_rows(vehicle, &other, out);
         }
     }
     if vehicle.speed_max > 0.0 {

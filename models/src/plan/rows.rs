@@ -12,14 +12,15 @@
 //! penetrations (Hertz, `e = 1.1`), and a cart's rolling friction (which
 //! starts with motion). The fit is a tangent at the reference (one-sided
 //! differences; below 0.1 m/s the secant to 0.1 m/s, exact at rest), so
-//! those parts are exact at the reference; `mod.rs` iterates until the plan is its own
-//! reference.
+//! those parts are exact at the reference; `mod.rs` repeats the plan until
+//! it is its own reference.
 //!
 //! The castor sub-model switches where the castor in contact would unload
 //! (ch. 4.4): the forces are affine on each side of the switch, not across
-//! it. Each sub-model is fitted from solves on its own side (the nearest
-//! `u` there when the reference is on the other) and the rows of both are
-//! kept: the intersection is conservative, and hardly so, because the
+//! it. Each sub-model is fitted from solves on its own side (for the one
+//! not at the reference, at a `u` just past the switch that the first
+//! fit's castor load points to, else the nearest found by doubling steps)
+//! and the rows of both are kept: the intersection is conservative, and hardly so, because the
 //! sub-model not in contact has the castor pulling (a negative load), which
 //! puts more load on the driving wheels, so its friction and lift rows are
 //! the slack ones. No castor-load row is needed: the castor in contact

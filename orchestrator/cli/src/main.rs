@@ -2,7 +2,7 @@
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
 use agvsim::options::OpenReport;
-use agvsim::{design, envelope, fit, inverse, report, run, sweep};
+use agvsim::{design, envelope, fit, inverse, plan, report, run, sweep};
 use agvsim_engine::load::{self, Overrides};
 use clap::{CommandFactory, Parser, Subcommand};
 use std::path::PathBuf;
@@ -96,6 +96,14 @@ enum Command {
         #[command(flatten)]
         open: OpenReport,
     },
+    /// The fastest safe speed along a path (test4, lap or a path file):
+    /// DIR/plan.csv, summary.json, three plots and report.html.
+    Plan {
+        #[command(flatten)]
+        options: plan::PlanOptions,
+        #[command(flatten)]
+        open: OpenReport,
+    },
     /// Writes a system (TOML or SSP) as an SSP 1.0 archive or as an SSP
     /// source directory, or packs an SSP source directory with its FMUs.
     ExportSsp {
@@ -168,6 +176,7 @@ fn main() -> ExitCode {
         Command::Run { open, .. }
         | Command::Inverse { open, .. }
         | Command::Envelope { open, .. }
+        | Command::Plan { open, .. }
         | Command::Design { open, .. }
         | Command::Sweep { open, .. } => open.open,
         _ => false,
@@ -197,6 +206,7 @@ fn dispatch(command: Command) -> Result<ExitCode, String> {
         }
         Command::Inverse { options, .. } => inverse::run(&options),
         Command::Envelope { options, .. } => envelope::run(&options),
+        Command::Plan { options, .. } => plan::run(&options),
         Command::ExportSsp { system, out, source_dir, ssd, fmus, robot } => {
             let overrides = Overrides { robot, ..Default::default() };
             match (out, source_dir) {

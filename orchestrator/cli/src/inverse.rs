@@ -4,9 +4,7 @@
 //! verdict at every sample, into `inverse.csv` and five SVG plots.
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use crate::options::{
-    check, hitch_line, load_profile, load_robot, slope, CartGeometry, ModelOptions,
-};
+use crate::options::{check, hitch_line, load_profile, load_robot, LoadCase, ModelOptions};
 use crate::plot::{self, Chart, Series};
 use agv_models::environment::Tow;
 use agv_models::inverse::Solution;
@@ -23,20 +21,8 @@ pub struct InverseOptions {
     pub profile: String,
     #[command(flatten)]
     pub model: ModelOptions,
-    /// Static friction coefficient wheel-floor (eq. 4.3).
-    #[arg(long, default_value_t = 0.6)]
-    pub mu: f64,
-    /// Mass of a towed cart [kg]; without it, no cart.
-    #[arg(long, value_name = "KG")]
-    pub cart_mass: Option<f64>,
     #[command(flatten)]
-    pub cart: CartGeometry,
-    /// Inclination of the ground [deg].
-    #[arg(long, default_value_t = 0.0, value_name = "DEG")]
-    pub slope_deg: f64,
-    /// World heading the ground falls toward [deg] (0: world x).
-    #[arg(long, default_value_t = 0.0, value_name = "DEG", allow_negative_numbers = true)]
-    pub slope_direction_deg: f64,
+    pub load: LoadCase,
     /// Sample interval [s]; the last sample is at the profile's end.
     #[arg(long, default_value_t = 0.01, value_name = "S")]
     pub dt: f64,
@@ -161,15 +147,8 @@ impl Extreme {
 pub fn run(o: &InverseOptions) -> Result<(), String> {
     let profile = load_profile(&o.profile)?;
     let robot = load_robot(&o.model.robot)?;
-    let model = o.model.model(&robot, o.mu)?;
-    let cart = match o.cart_mass {
-        Some(mass) => Some(o.cart.cart(mass)?),
-        None if !o.cart.is_default() => {
-            return Err("--cart-inertia, --cart-x, --cart-y and --cart-c-rr need --cart-mass".into())
-        }
-        None => None,
-    };
-    let slope = slope(o.slope_deg, o.slope_direction_deg)?;
+    let model = o.model.model(&robot, o.load.mu)?;
+    let (cart, slope) = (o.load.cart()?, o.load.slope()?);
     let duration = profile.duration();
     let times = sample_times(duration, o.dt)?;
 

@@ -128,6 +128,44 @@ impl ModelOptions {
     }
 }
 
+/// One load case of the inverse model (`inverse`, `plan`): the floor's
+/// grip, a towed cart and the slope.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct LoadCase {
+    /// Static friction coefficient wheel-floor (eq. 4.3).
+    #[arg(long, default_value_t = 0.6)]
+    pub mu: f64,
+    /// Mass of a towed cart [kg]; without it, no cart.
+    #[arg(long, value_name = "KG")]
+    pub cart_mass: Option<f64>,
+    #[command(flatten)]
+    pub cart: CartGeometry,
+    /// Inclination of the ground [deg].
+    #[arg(long, default_value_t = 0.0, value_name = "DEG")]
+    pub slope_deg: f64,
+    /// World heading the ground falls toward [deg] (0: world x).
+    #[arg(long, default_value_t = 0.0, value_name = "DEG", allow_negative_numbers = true)]
+    pub slope_direction_deg: f64,
+}
+
+impl LoadCase {
+    /// The cart, if `--cart-mass` is given; its other options need it.
+    pub fn cart(&self) -> Result<Option<Cart>, String> {
+        match self.cart_mass {
+            Some(mass) => self.cart.cart(mass).map(Some),
+            None if !self.cart.is_default() => {
+                Err("--cart-inertia, --cart-x, --cart-y and --cart-c-rr need --cart-mass".into())
+            }
+            None => Ok(None),
+        }
+    }
+
+    /// The ground of `--slope-deg` and `--slope-direction-deg`.
+    pub fn slope(&self) -> Result<Slope, String> {
+        slope(self.slope_deg, self.slope_direction_deg)
+    }
+}
+
 /// The towed cart's inertia and mass centre (its mass is given apart).
 #[derive(Debug, Clone, Copy, clap::Args)]
 pub struct CartGeometry {

@@ -6,7 +6,7 @@
 //! time for its paths (test 4, the lap).
 // The clap help texts (doc comments) give units in brackets, like [kg].
 #![allow(rustdoc::broken_intra_doc_links)]
-use crate::options::{check, hitch_line, load_robot, slope, CartGeometry, ModelOptions};
+use crate::options::{check, hitch_line, load_robot, LoadCase, ModelOptions};
 use crate::plot::{self, Chart, Series};
 use agv_models::path::Path;
 use agv_models::plan::{plan, Options, Plan, Vehicle};
@@ -23,23 +23,11 @@ pub struct PlanOptions {
     pub path: String,
     #[command(flatten)]
     pub model: ModelOptions,
-    /// Static friction coefficient wheel-floor (eq. 4.3).
-    #[arg(long, default_value_t = 0.6)]
-    pub mu: f64,
+    #[command(flatten)]
+    pub load: LoadCase,
     /// Motor speed limit [rad/s] at the motor side; 0: none.
     #[arg(long, default_value_t = 0.0, value_name = "RAD/S")]
     pub speed_max: f64,
-    /// Mass of a towed cart [kg]; without it, no cart.
-    #[arg(long, value_name = "KG")]
-    pub cart_mass: Option<f64>,
-    #[command(flatten)]
-    pub cart: CartGeometry,
-    /// Inclination of the ground [deg].
-    #[arg(long, default_value_t = 0.0, value_name = "DEG")]
-    pub slope_deg: f64,
-    /// World heading the ground falls toward [deg] (0: world x).
-    #[arg(long, default_value_t = 0.0, value_name = "DEG", allow_negative_numbers = true)]
-    pub slope_direction_deg: f64,
     /// Largest grid step along the path [m].
     #[arg(long, default_value_t = 0.01, value_name = "M")]
     pub ds: f64,
@@ -145,17 +133,10 @@ fn row(sample: &agv_models::plan::Sample, vehicle: &Vehicle) -> Vec<f64> {
 pub fn run(o: &PlanOptions) -> Result<(), String> {
     let (path, thesis) = load_path(&o.path)?;
     let robot = load_robot(&o.model.robot)?;
-    let model = o.model.model(&robot, o.mu)?;
+    let model = o.model.model(&robot, o.load.mu)?;
     check("--speed-max", o.speed_max, o.speed_max >= 0.0, ">= 0")?;
     check("--ds", o.ds, o.ds > 0.0, "> 0")?;
-    let cart = match o.cart_mass {
-        Some(mass) => Some(o.cart.cart(mass)?),
-        None if !o.cart.is_default() => {
-            return Err("--cart-inertia, --cart-x, --cart-y and --cart-c-rr need --cart-mass".into())
-        }
-        None => None,
-    };
-    let mut vehicle = Vehicle::new(model, slope(o.slope_deg, o.slope_direction_deg)?, cart);
+    let mut vehicle = Vehicle::new(model, o.load.slope()?, o.load.cart()?);
     vehicle.speed_max = o.speed_max;
     let began = Instant::now();
     let plan = plan(&path, &vehicle, &Options { ds: o.ds })?;

@@ -20,6 +20,7 @@ pub mod output;
 pub mod plots;
 pub mod pool;
 pub mod spec;
+pub mod units;
 
 use crate::interrupt::Interrupt;
 use agvsim_engine::system::Value;

@@ -12,10 +12,12 @@
 //!   a value, stacked by verdict.
 use super::output::Row;
 use super::spec::Sweep;
+use super::units::label;
 use crate::plot::{draw_chart, Chart, Series};
 use agvsim_engine::system::Location;
 use plotters::prelude::*;
 use serde::Deserialize;
+use std::collections::HashMap;
 use std::path::Path;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,8 +81,15 @@ const PASS: RGBColor = RGBColor(30, 150, 60);
 const FAIL: RGBColor = RGBColor(210, 40, 40);
 const ERROR: RGBColor = RGBColor(150, 150, 150);
 
-/// Draws every plot of `sweep` into `out` from `rows` of `header`.
-pub fn draw(out: &Path, sweep: &Sweep, header: &[String], rows: &[Row]) -> Result<(), String> {
+/// Draws every plot of `sweep` into `out` from `rows` of `header`, the axes
+/// named with the columns' `units` (`units` module).
+pub fn draw(
+    out: &Path,
+    sweep: &Sweep,
+    header: &[String],
+    rows: &[Row],
+    units: &HashMap<String, String>,
+) -> Result<(), String> {
     let verdict = header.iter().position(|h| h == "verdict").ok_or("no verdict column")?;
     for p in &sweep.plots {
         let path = out.join(&p.file);
@@ -94,13 +103,18 @@ pub fn draw(out: &Path, sweep: &Sweep, header: &[String], rows: &[Row]) -> Resul
         };
         let columns: Vec<Vec<f64>> = p.columns.iter().map(|c| column(c)).collect();
         let verdicts: Vec<&str> = rows.iter().map(|r| r[verdict].as_str()).collect();
+        let axes: Vec<String> = p.columns.iter().map(|c| label(c, units)).collect();
         match (p.kind, columns.as_slice()) {
-            (PlotKind::Scatter, [x, y, s]) => lines(&path, p, x, y, s),
-            (PlotKind::Scatter, [x, y]) => scatter(&path, p, x, y, &verdicts).map_err(|e| fail(&e)),
-            (PlotKind::Heatmap, [x, y, z]) => {
-                heatmap(&path, p, x, y, z, &verdicts).map_err(|e| fail(&e))
+            (PlotKind::Scatter, [x, y, s]) => lines(&path, p, &axes, x, y, s),
+            (PlotKind::Scatter, [x, y]) => {
+                scatter(&path, p, &axes, x, y, &verdicts).map_err(|e| fail(&e))
             }
-            (PlotKind::Histogram, [x]) => histogram(&path, p, x, &verdicts).map_err(|e| fail(&e)),
+            (PlotKind::Heatmap, [x, y, z]) => {
+                heatmap(&path, p, &axes, [x, y, z], &verdicts).map_err(|e| fail(&e))
+            }
+            (PlotKind::Histogram, [x]) => {
+                histogram(&path, p, &axes, x, &verdicts).map_err(|e| fail(&e))
+            }
             _ => unreachable!("the sweep checked the plot's columns"),
         }?;
     }
@@ -147,7 +161,14 @@ fn range(v: &[f64]) -> (f64, f64) {
     }
 }
 
-fn scatter(path: &Path, p: &SweepPlot, x: &[f64], y: &[f64], verdicts: &[&str]) -> DrawResult {
+fn scatter(
+    path: &Path,
+    p: &SweepPlot,
+    axes: &[String],
+    x: &[f64],
+    y: &[f64],
+    verdicts: &[&str],
+) -> DrawResult {
     let root = titled(path, p)?;
     let ((x0, x1), (y0, y1)) = (range(x), range(y));
     let mut chart = ChartBuilder::on(&root)
@@ -155,7 +176,7 @@ fn scatter(path: &Path, p: &SweepPlot, x: &[f64], y: &[f64], verdicts: &[&str]) 
         .x_label_area_size(40)
         .y_label_area_size(70)
         .build_cartesian_2d(x0..x1, y0..y1)?;
-    chart.configure_mesh().x_desc(p.columns[0].as_str()).y_desc(p.columns[1].as_str()).draw()?;
+    chart.configure_mesh().x_desc(axes[0].as_str()).y_desc(axes[1].as_str()).draw()?;
     for (name, v) in [("pass", "pass"), ("fail", "fail"), ("error", "error")] {
         let c = colour(v);
         let points: Vec<(f64, f64)> = (0..x.len())
@@ -176,7 +197,14 @@ fn scatter(path: &Path, p: &SweepPlot, x: &[f64], y: &[f64], verdicts: &[&str]) 
 }
 
 /// A line per value of `s` through its runs, sorted by x.
-fn lines(path: &Path, p: &SweepPlot, x: &[f64], y: &[f64], s: &[f64]) -> Result<(), String> {
+fn lines(
+    path: &Path,
+    p: &SweepPlot,
+    axes: &[String],
+    x: &[f64],
+    y: &[f64],
+    s: &[f64],
+) -> Result<(), String> {
     let mut values: Vec<f64> = s.to_vec();
     values.sort_by(f64::total_cmp);
     values.dedup();
@@ -189,7 +217,7 @@ fn lines(path: &Path, p: &SweepPlot, x: &[f64], y: &[f64], s: &[f64]) -> Result<
         })
         .collect();
     let title = crate::plot::humanised(Path::new(&p.file));
-    let chart = Chart::new(&title, &p.columns[0], &p.columns[1], &series);
+    let chart = Chart::new(&title, &axes[0], &axes[1], &series);
     draw_chart(path, &chart).map_err(|e| format!("{}: {e}", p.at))
 }
 
@@ -204,9 +232,8 @@ fn levels(v: &[f64]) -> Vec<f64> {
 fn heatmap(
     path: &Path,
     p: &SweepPlot,
-    x: &[f64],
-    y: &[f64],
-    z: &[f64],
+    axes: &[String],
+    [x, y, z]: [&[f64]; 3],
     verdicts: &[&str],
 ) -> DrawResult {
     let (xs, ys) = (levels(x), levels(y));
@@ -238,8 +265,8 @@ fn heatmap(
                 String::new()
             }
         })
-        .x_desc(p.columns[0].as_str())
-        .y_desc(p.columns[1].as_str())
+        .x_desc(axes[0].as_str())
+        .y_desc(axes[1].as_str())
         .draw()?;
     let mut filled = vec![false; xs.len() * ys.len()];
     for i in 0..x.len() {
@@ -269,7 +296,7 @@ fn heatmap(
         .margin_left(0)
         .x_label_area_size(40)
         .y_label_area_size(90)
-        .caption(p.columns[2].as_str(), ("sans-serif", 14))
+        .caption(axes[2].as_str(), ("sans-serif", 14))
         .build_cartesian_2d(0.0..1.0, z0..z1)?;
     scale
         .configure_mesh()
@@ -293,7 +320,13 @@ fn blend(u: f64) -> RGBColor {
     RGBColor(mix(40, 250), mix(60, 220), mix(160, 40))
 }
 
-fn histogram(path: &Path, p: &SweepPlot, x: &[f64], verdicts: &[&str]) -> DrawResult {
+fn histogram(
+    path: &Path,
+    p: &SweepPlot,
+    axes: &[String],
+    x: &[f64],
+    verdicts: &[&str],
+) -> DrawResult {
     let finite: Vec<usize> = (0..x.len()).filter(|&i| x[i].is_finite()).collect();
     let bins = ((finite.len().max(1) as f64).log2().ceil() as usize + 1).max(1);
     let (lo, hi) = range(x);
@@ -317,7 +350,7 @@ fn histogram(path: &Path, p: &SweepPlot, x: &[f64], verdicts: &[&str]) -> DrawRe
         .build_cartesian_2d(lo..hi, 0.0..top as f64 * 1.05)?;
     chart
         .configure_mesh()
-        .x_desc(p.columns[0].as_str())
+        .x_desc(axes[0].as_str())
         .y_desc("runs")
         .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()?;

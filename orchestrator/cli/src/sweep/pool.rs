@@ -9,8 +9,8 @@
 use super::case::{self, CaseOutcome};
 use super::cases::Case;
 use super::output::{self, Identity, Row, RunsFile};
-use super::plots;
 use super::spec::{Keep, Sweep};
+use super::{plots, units};
 use crate::interrupt::Interrupt;
 use agvsim_engine::observer::OutDir;
 use agvsim_engine::system::System;
@@ -104,7 +104,7 @@ pub fn run(
         wall: began.elapsed().as_secs_f64(),
     };
     output::write_json(out, &id, &header, &rows)?;
-    plots::draw(out, sweep, &header, &rows)?;
+    plots::draw(out, sweep, &header, &rows, &units::of_columns(sweep, base))?;
     let verdict = header.iter().position(|h| h == "verdict").unwrap_or(0);
     let count = |v: &str| rows.iter().filter(|r| r[verdict] == v).count();
     let summary = format!(

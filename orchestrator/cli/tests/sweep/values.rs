@@ -263,6 +263,8 @@ fn the_declared_plots_are_drawn_and_a_plot_of_an_unknown_column_is_refused() {
     }
     // The heat map: 3 x 2 cells, each failed one framed in red (4 px).
     let map = std::fs::read_to_string(out.join("map.svg")).unwrap();
+    // Its axes: the stop time in s; FirstOrder's k and y declare no unit.
+    assert!(map.contains("\nstop [s]\n") && map.contains("\nsrc.k\n"), "{map}");
     let failed = runs(&out).iter().filter(|r| r["verdict"] == "fail").count();
     assert!(failed > 0 && failed < 6, "{failed} failed");
     assert_eq!(map.matches("stroke=\"#D22828\"").count(), failed);
@@ -308,6 +310,15 @@ fn the_controller_sweep_measures_eq_7_30_on_the_ch_7_4_ramp() {
     let (fine, coarse) = (&rows[0], &rows[1]);
     assert!(number(coarse, "ramp_L.overshoot_pct") > 2.0 * number(fine, "ramp_L.overshoot_pct"));
     assert!(number(coarse, "ramp_L.settling") > number(fine, "ramp_L.settling"));
+    // The axes' units: Ts from SpeedController's modelDescription, the
+    // overshoot in %, the settling time in s.
+    let overshoot = std::fs::read_to_string(out.join("overshoot.svg")).unwrap();
+    assert!(overshoot.contains("\nTs [s]\n"), "{overshoot}");
+    assert!(overshoot.contains("\nramp_L.overshoot_pct [%]\n"), "{overshoot}");
+    let settling = std::fs::read_to_string(out.join("settling.svg")).unwrap();
+    assert!(settling.contains("\nramp_L.settling [s]\n"));
+    let error = std::fs::read_to_string(out.join("ramp_error.svg")).unwrap();
+    assert!(error.contains("\nramp_L.error [rad/s]\n"), "gear_L.omega_m's unit");
     for r in &rows {
         assert_eq!(r["verdict"], "fail", "the ramp error misses e_bar: {r:?}");
         assert!(r["violated"].contains("ramp_L.error <= 1"), "{r:?}");

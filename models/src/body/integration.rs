@@ -101,8 +101,9 @@ impl BodyInputs {
 /// new headings; so the wheels' loads hold at the next start unless
 /// `mu_scale` changed, the castors' unless they were turned (always with
 /// castor friction on, where nothing turns them but the integration). Any
-/// other change of the state (a set state, a restored snapshot) fails the
-/// comparison, and the loads are computed anew.
+/// other change of the state fails the comparison, and the loads are
+/// computed anew; a snapshot keeps them with its state, so a restored one
+/// steps as the original did.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub(super) struct LastLoads {
     /// The state they were computed at, its quaternion normalised.
